@@ -1,0 +1,146 @@
+#pragma once
+/// Everything derived from one state: air, gravity, thrust, steering, forces. Computed once per
+/// right-hand-side call and reused for outputs, so the CSV shows exactly what was integrated.
+
+#include <algorithm>
+#include <cmath>
+
+#include "mslv/core/constants.hpp"
+#include "mslv/dynamics/rotating_frame_terms.hpp"
+#include "mslv/environment/environment.hpp"
+#include "mslv/guidance/steering.hpp"
+#include "mslv/vehicle/vehicle.hpp"
+
+namespace mslv {
+
+/// What stays constant between two discontinuities (events): the active configuration.
+struct FlightSegment {
+  const Stage* stage = nullptr;            ///< lowest attached stage (area, aerodynamics, engine)
+  bool thrusting = false;                  ///< its engine burns
+  double ignition_time_s = 0.0;            ///< of the current stage (thrust-curve clock)
+  double stage_ignition_mass_kg = 1.0;     ///< m_0i, mass at the stage's ignition (for mu)
+  double burnout_mass_kg = 0.0;            ///< mass when the stage's propellant is exhausted
+  double phase_start_time_s = 0.0;
+  const Steering* steering = nullptr;
+};
+
+/// Kinematic state in flight-path variables (the inertial form converts to these first).
+struct KinematicState {
+  double t_s = 0.0, r_m = 0.0, lon_rad = 0.0, lat_rad = 0.0;
+  double speed_mps = 0.0, gamma_rad = 0.0, chi_rad = 0.0, mass_kg = 0.0;
+};
+
+struct FlightConditions {
+  KinematicState x;
+  double alt_m = 0.0;
+  AtmosphereSample air;
+  double mach = 0.0, q_Pa = 0.0, heat_flux_Wpm2 = 0.0;  ///< heat flux: free-molecular rho V^3 / 2
+  GravitySample gravity;
+  double thrust_vac_N = 0.0, thrust_N = 0.0, mass_flow_kgps = 0.0, throttle = 0.0;
+  double mass_fraction = 0.0;
+  SteeringCommand::Mode mode = SteeringCommand::Mode::kAttitude;
+  double alpha_rad = 0.0, beta_rad = 0.0;
+  bool alpha_limited = false;        ///< the commanded flight-path rate needed |alpha| > alpha_max
+  double cd = 0.0, cl_alpha_per_rad = 0.0;
+  double drag_N = 0.0, lift_N = 0.0, side_force_N = 0.0;
+  double force_along_N = 0.0, force_normal_N = 0.0, force_side_N = 0.0;  ///< F_V, F_N, F_S
+  RotatingFrameTerms frame;          ///< gravity/centrifugal/Coriolis accelerations
+  bool hold() const { return mode == SteeringCommand::Mode::kHold; }
+};
+
+/// Solves T sin(alpha) + k alpha = f for alpha (Newton; k = q S C_L_alpha >= 0), limited to
+/// |alpha| <= alpha_max (pi/2 when alpha_max <= 0). Sets `limited` when the limit binds.
+inline double solve_alpha(double thrust_N, double k_N, double f_N, double alpha_max_rad, bool& limited) {
+  const double cap = alpha_max_rad > 0.0 ? alpha_max_rad : 0.5 * kPi;
+  limited = false;
+  if (thrust_N + k_N <= 1e-9) {
+    limited = f_N != 0.0;
+    return 0.0;
+  }
+  if (std::abs(f_N) >= thrust_N * std::sin(cap) + k_N * cap) {
+    limited = true;
+    return f_N > 0.0 ? cap : -cap;
+  }
+  double a = f_N / (thrust_N + k_N);
+  for (int i = 0; i < 8; ++i) {
+    const double step = (thrust_N * std::sin(a) + k_N * a - f_N) / (thrust_N * std::cos(a) + k_N);
+    a -= step;
+    if (std::abs(step) < 1e-15) break;
+  }
+  return std::clamp(a, -cap, cap);
+}
+
+/// Evaluates the flight conditions of kinematic state `k` in segment `seg`. Pure and
+/// allocation-free; the steering law is called once.
+inline FlightConditions compute_flight_conditions(const KinematicState& k, const FlightSegment& seg,
+                                                  const Environment& env) {
+  FlightConditions fc;
+  fc.x = k;
+  fc.alt_m = k.r_m - env.earth.radius_m;
+  fc.air = env.atmosphere->sample(fc.alt_m);
+  fc.gravity = env.gravity->at(k.r_m, k.lat_rad);
+  const double v = k.speed_mps;
+  fc.mach = std::abs(v) / fc.air.speed_of_sound_mps;
+  fc.q_Pa = 0.5 * fc.air.density_kgpm3 * v * v;
+  fc.heat_flux_Wpm2 = 0.5 * fc.air.density_kgpm3 * std::abs(v) * v * v;
+  fc.mass_fraction = 1.0 - k.mass_kg / seg.stage_ignition_mass_kg;
+
+  const Stage& stage = *seg.stage;
+  const double t_vac_full = seg.thrusting ? stage.engine.thrust_vac(k.t_s - seg.ignition_time_s) : 0.0;
+  const double mdot_full = seg.thrusting ? stage.engine.mass_flow(t_vac_full, env.earth.g0_mps2) : 0.0;
+
+  SteeringInput in;
+  in.t_s = k.t_s;
+  in.phase_time_s = k.t_s - seg.phase_start_time_s;
+  in.r_m = k.r_m;
+  in.lon_rad = k.lon_rad;
+  in.lat_rad = k.lat_rad;
+  in.alt_m = fc.alt_m;
+  in.speed_mps = v;
+  in.gamma_rad = k.gamma_rad;
+  in.chi_rad = k.chi_rad;
+  in.mass_kg = k.mass_kg;
+  in.mass_fraction = fc.mass_fraction;
+  in.mass_fraction_rate_ps = mdot_full / seg.stage_ignition_mass_kg;
+  in.mach = fc.mach;
+  in.q_Pa = fc.q_Pa;
+  in.thrust_N = stage.engine.thrust(t_vac_full, fc.air.pressure_Pa);
+  const SteeringCommand cmd = seg.steering->command(in);
+
+  fc.mode = cmd.mode;
+  fc.throttle = seg.thrusting ? std::clamp(cmd.throttle, 0.0, 1.0) : 0.0;
+  fc.thrust_vac_N = fc.throttle * t_vac_full;
+  fc.mass_flow_kgps = fc.throttle * mdot_full;
+  fc.thrust_N = stage.engine.thrust(fc.thrust_vac_N, fc.air.pressure_Pa);
+  fc.frame = rotating_frame_terms(k.r_m, k.lat_rad, v, k.gamma_rad, k.chi_rad,
+                                  fc.gravity.radial_mps2, fc.gravity.north_mps2, env.earth.rotation_radps);
+
+  const double qs = fc.q_Pa * stage.reference_area_m2;
+  fc.cl_alpha_per_rad = stage.aerodynamics->lift_slope_per_rad(fc.mach);
+  switch (cmd.mode) {
+    case SteeringCommand::Mode::kHold:
+      break;
+    case SteeringCommand::Mode::kAttitude:
+      fc.alpha_rad = cmd.alpha_rad;
+      fc.beta_rad = cmd.beta_rad;
+      break;
+    case SteeringCommand::Mode::kFlightPathRate: {
+      const double f_required = k.mass_kg * (v * cmd.gamma_rate_radps - fc.frame.normal);
+      fc.alpha_rad = solve_alpha(fc.thrust_N, qs * fc.cl_alpha_per_rad, f_required,
+                                 cmd.alpha_max_rad, fc.alpha_limited);
+      break;
+    }
+  }
+  const double total_alpha = std::acos(std::clamp(std::cos(fc.alpha_rad) * std::cos(fc.beta_rad), -1.0, 1.0));
+  fc.cd = stage.aerodynamics->drag_coefficient(fc.mach, total_alpha);
+  fc.drag_N = qs * fc.cd;
+  fc.lift_N = qs * fc.cl_alpha_per_rad * fc.alpha_rad;
+  fc.side_force_N = qs * fc.cl_alpha_per_rad * fc.beta_rad;
+  const double ca = std::cos(fc.alpha_rad);
+  fc.force_along_N = fc.thrust_N * ca * std::cos(fc.beta_rad) - fc.drag_N;
+  fc.force_normal_N = fc.thrust_N * std::sin(fc.alpha_rad) + fc.lift_N;
+  fc.force_side_N = fc.thrust_N * ca * std::sin(fc.beta_rad) + fc.side_force_N;
+  return fc;
+}
+
+}  // namespace mslv

@@ -1,0 +1,22 @@
+#pragma once
+/// Point-mass (inverse-square) gravity.
+
+#include "mslv/environment/gravity.hpp"
+
+namespace mslv {
+
+/// g = mu / r^2, radial. `from_surface(g0, R)` gives the same law as g0 (R/r)^2 (Curtis form).
+class PointMassGravity final : public Gravity {
+ public:
+  explicit PointMassGravity(double mu_m3ps2) : mu_(mu_m3ps2) {}
+  static PointMassGravity from_surface(double g0_mps2, double radius_m) {
+    return PointMassGravity(g0_mps2 * radius_m * radius_m);
+  }
+  GravitySample at(double r_m, double) const override { return {mu_ / (r_m * r_m), 0.0}; }
+  double mu_m3ps2() const { return mu_; }
+
+ private:
+  double mu_;
+};
+
+}  // namespace mslv

@@ -1,0 +1,50 @@
+#pragma once
+/// Flight-path-angle program gamma(mu) (paper eq. 7, after He Linshu 2007).
+
+#include "mslv/guidance/steering.hpp"
+
+namespace mslv {
+
+/// gamma = gamma_start for mu <= mu1; gamma_end + (gamma_start - gamma_end) ((mu - mu2)/(mu1 - mu2))^2
+/// for mu1 < mu <= mu2; gamma_end for mu > mu2. Commands the rate
+/// d(gamma)/dt = dgamma/dmu * dmu/dt + (gamma_program - gamma) / tracking_time_s,
+/// which the dynamics realise by solving the angle of attack; with a consistent start the
+/// tracking term stays zero and the vehicle follows the program exactly.
+class GammaProgram final : public Steering {
+ public:
+  struct Parameters {
+    double mu1 = 0.0, mu2 = 1.0;
+    double gamma_start_rad = 0.0, gamma_end_rad = 0.0;
+    double alpha_max_rad = 0.0;     ///< 0 = no limit
+    double tracking_time_s = 2.0;
+  };
+  explicit GammaProgram(const Parameters& p) : p_(p) {}
+
+  /// Programmed flight-path angle at mass fraction mu [rad].
+  double gamma(double mu) const {
+    if (mu <= p_.mu1) return p_.gamma_start_rad;
+    if (mu >= p_.mu2) return p_.gamma_end_rad;
+    const double z = (mu - p_.mu2) / (p_.mu1 - p_.mu2);
+    return p_.gamma_end_rad + (p_.gamma_start_rad - p_.gamma_end_rad) * z * z;
+  }
+  /// d(gamma)/d(mu) of the program [rad].
+  double slope(double mu) const {
+    if (mu <= p_.mu1 || mu >= p_.mu2) return 0.0;
+    const double d = p_.mu1 - p_.mu2;
+    return 2.0 * (p_.gamma_start_rad - p_.gamma_end_rad) * (mu - p_.mu2) / (d * d);
+  }
+  SteeringCommand command(const SteeringInput& in) const override {
+    SteeringCommand c;
+    c.mode = SteeringCommand::Mode::kFlightPathRate;
+    c.gamma_rate_radps = slope(in.mass_fraction) * in.mass_fraction_rate_ps +
+                         (gamma(in.mass_fraction) - in.gamma_rad) / p_.tracking_time_s;
+    c.alpha_max_rad = p_.alpha_max_rad;
+    return c;
+  }
+  const Parameters& parameters() const { return p_; }
+
+ private:
+  Parameters p_;
+};
+
+}  // namespace mslv

@@ -1,0 +1,52 @@
+#pragma once
+/// ODE integrator with root finding (CVODE behind a firewall: no SUNDIALS types here).
+
+#include <memory>
+#include <vector>
+
+#include "mslv/simulation/mission.hpp"
+
+namespace mslv {
+
+/// The system integrated: right-hand side and root functions. Implementations must not throw
+/// from these (the integrator catches and rethrows after CVODE returns, but cheaper not to).
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual void rhs(double t, const double* y, double* ydot) = 0;
+  virtual void roots(double t, const double* y, double* g) = 0;
+};
+
+/// Counters accumulated over the whole run.
+struct IntegratorStats {
+  long steps = 0, rhs_evaluations = 0, root_evaluations = 0, error_test_failures = 0;
+  long nonlinear_failures = 0, reinitialisations = 0;
+};
+
+/// Variable-order, variable-step integrator (CVODE Adams or BDF) with directional root finding
+/// and dense output. One per Simulation; not shared between threads.
+class Integrator {
+ public:
+  enum class Outcome { kStep, kRoot, kStop };
+  Integrator(OdeSystem& system, std::size_t n, const IntegratorSettings& settings,
+             const std::vector<double>& abs_tol);
+  ~Integrator();
+  Integrator(const Integrator&) = delete;
+  Integrator& operator=(const Integrator&) = delete;
+
+  /// (Re)starts at (t0, y0) with `directions.size()` root functions (+1 rising, -1 falling).
+  void reset(double t0, const double* y0, const std::vector<int>& directions);
+  /// Takes one internal step, never past `t_stop`; stops early at a root. Returns the time
+  /// reached in `t`, the state in `y` and, on kRoot, which roots fired in `roots_found`
+  /// (sized to the number of roots; +1/-1 = fired rising/falling, 0 = not).
+  Outcome step(double t_stop, double& t, double* y, std::vector<int>& roots_found);
+  /// Interpolated state at `t` within the last step (dense output).
+  void interpolate(double t, double* y) const;
+  IntegratorStats stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mslv

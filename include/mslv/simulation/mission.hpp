@@ -1,0 +1,192 @@
+#pragma once
+/// A mission as plain, editable configuration: vehicle, launch site, environment choices,
+/// flight plan, integrator and output settings. SI units and radians throughout; a Simulation
+/// builds its models from it. Loaded from TOML by io/mission_loader.hpp or filled in code.
+
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "mslv/core/interpolation.hpp"
+#include "mslv/environment/environment.hpp"
+#include "mslv/environment/exponential_atmosphere.hpp"
+
+namespace mslv {
+
+// ---- environment choices ---------------------------------------------------------------
+struct Us76AtmosphereConfig {};
+struct ExponentialAtmosphereConfig {
+  std::vector<ExponentialLayer> layers = ExponentialAtmosphere::paper_layers();
+};
+struct TableAtmosphereConfig {
+  std::string source;  ///< where the rows came from (for messages)
+  std::vector<double> alt_m, density_kgpm3, pressure_Pa, temperature_K;
+};
+using AtmosphereConfig = std::variant<Us76AtmosphereConfig, ExponentialAtmosphereConfig, TableAtmosphereConfig>;
+
+struct Igf1980GravityConfig {};           ///< paper eq. 5: IGF-1980 g0(lat) (R/r)^2
+struct PointMassGravityConfig {};         ///< mu / r^2 with the Earth's mu
+struct InverseSquareGravityConfig {       ///< g0 (R/r)^2 with a chosen g0 and R
+  double g0_mps2 = kG0_mps2;
+  double radius_m = kEarthRadius_m;
+};
+struct J2GravityConfig { double j2 = kEarthJ2; };
+using GravityConfig = std::variant<Igf1980GravityConfig, PointMassGravityConfig, InverseSquareGravityConfig, J2GravityConfig>;
+
+// ---- vehicle -----------------------------------------------------------------------------
+struct PaperDragConfig {};
+struct ConstantDragConfig { double cd = 0.5; };
+struct TableDragConfig {
+  std::string source;
+  std::variant<Table1D, Table2D> cd;  ///< C_D(M) or C_D(M, alpha [rad])
+};
+struct AerodynamicsConfig {
+  std::variant<PaperDragConfig, ConstantDragConfig, TableDragConfig> drag;
+  Table1D lift_slope_per_rad;  ///< dC_L/dalpha against Mach; empty = no lift
+};
+
+struct StageConfig {
+  std::string name;
+  double inert_mass_kg = 0.0;
+  double propellant_mass_kg = 0.0;
+  double isp_vac_s = 0.0;
+  Table1D thrust_vac_N;              ///< against burn time [s]; one knot = constant thrust
+  std::string thrust_source;         ///< thrust-curve file, if any (for messages)
+  double nozzle_exit_area_m2 = 0.0;
+  double exit_area_factor = 1.0;     ///< eps_n
+  double reference_area_m2 = 0.0;
+  AerodynamicsConfig aerodynamics;
+};
+
+struct JettisonItemConfig {
+  std::string name;
+  double mass_kg = 0.0;
+};
+
+struct VehicleConfig {
+  std::vector<StageConfig> stages;
+  double payload_mass_kg = 0.0;
+  std::vector<JettisonItemConfig> jettison_items;
+};
+
+// ---- flight plan ---------------------------------------------------------------------------
+/// A condition found by root finding, with its crossing direction.
+struct Trigger {
+  enum class Kind {
+    kDepletion,            ///< propellant of the burning stage exhausted
+    kDuration,             ///< value seconds after the phase began
+    kTime,                 ///< mission elapsed time reaches value [s]
+    kAltitude,             ///< altitude rises through value [m]
+    kSpeed,                ///< Earth-relative speed rises through value [m/s]
+    kDynamicPressureBelow, ///< q falls through value [Pa]
+    kHeatFluxBelow,        ///< free-molecular heat flux rho V^3/2 falls through value [W/m^2]
+    kApogee,               ///< gamma falls through zero
+    kApogeeAltitude,       ///< osculating apogee altitude rises through value [m] (cut-off)
+    kImpact,               ///< altitude falls through value [m]
+    kStall                 ///< speed falls through value [m/s] outside the vertical rise
+  };
+  Kind kind = Kind::kDepletion;
+  double value = 0.0;
+};
+
+/// Name of a trigger kind as used in files and event tables.
+inline const char* trigger_name(Trigger::Kind k) {
+  switch (k) {
+    case Trigger::Kind::kDepletion: return "depletion";
+    case Trigger::Kind::kDuration: return "duration_s";
+    case Trigger::Kind::kTime: return "time_s";
+    case Trigger::Kind::kAltitude: return "altitude_m";
+    case Trigger::Kind::kSpeed: return "speed_m_s";
+    case Trigger::Kind::kDynamicPressureBelow: return "dynamic_pressure_below_Pa";
+    case Trigger::Kind::kHeatFluxBelow: return "heat_flux_below_W_m2";
+    case Trigger::Kind::kApogee: return "apogee";
+    case Trigger::Kind::kApogeeAltitude: return "apogee_altitude_m";
+    case Trigger::Kind::kImpact: return "impact";
+    case Trigger::Kind::kStall: return "stall";
+  }
+  return "?";
+}
+
+struct VerticalRiseConfig {};
+struct GravityTurnConfig {};
+struct GammaProgramConfig {
+  double mu1 = 0.0, mu2 = 1.0;
+  std::optional<double> gamma_start_rad;  ///< default: gamma at the start of the phase
+  double gamma_end_rad = 0.0;
+  double alpha_max_rad = 0.0;             ///< 0 = unlimited
+  double tracking_time_s = 2.0;
+};
+struct AlphaProgramConfig {
+  double alpha_m_rad = 0.0, a_ps = 0.1;
+  std::optional<double> t1_s;             ///< default: start of the phase
+};
+struct AttitudeTableConfig {
+  Table1D pitch_rad;                      ///< against mission time [s]
+  Table1D yaw_rad;                        ///< empty: stay in the velocity plane
+};
+struct ExternalSteeringConfig {};         ///< the callback given to Simulation
+using SteeringConfig = std::variant<VerticalRiseConfig, GravityTurnConfig, GammaProgramConfig,
+                                    AlphaProgramConfig, AttitudeTableConfig, ExternalSteeringConfig>;
+
+struct PhaseConfig {
+  std::string name;
+  bool thrust = false;                    ///< the current stage's engine burns (else coast)
+  SteeringConfig steering = GravityTurnConfig{};
+  double pitch_kick_rad = 0.0;            ///< gamma decrement applied as the phase begins
+  std::vector<Trigger> end;               ///< first to fire ends the phase (+ depletion if thrust)
+  bool separate = false;                  ///< drop the current stage when the phase ends
+  std::vector<std::string> jettison;      ///< items dropped when the phase ends
+};
+
+struct JettisonEventConfig {
+  std::string item;
+  Trigger when;
+};
+
+struct FlightPlan {
+  std::vector<PhaseConfig> phases;
+  std::vector<JettisonEventConfig> jettison_events;  ///< armed in every phase until they fire
+  double max_time_s = 10000.0;
+  double impact_altitude_m = 0.0;
+  double min_perigee_altitude_m = 100e3;  ///< an orbit counts as reached above this perigee
+};
+
+// ---- numerics and output -----------------------------------------------------------------
+struct IntegratorSettings {
+  enum class Method { kAdams, kBdf };
+  Method method = Method::kAdams;
+  double rtol = 1e-8;
+  double atol_scale = 1.0;      ///< atol_i = rtol * atol_scale * typical size of component i
+  double max_step_s = 0.0;      ///< 0 = unlimited
+  long max_steps = 100000;      ///< per output interval
+};
+
+struct OutputSettings {
+  double dt_s = 1.0;            ///< fixed output grid spacing
+};
+
+struct LaunchSite {
+  double latitude_rad = 0.0, longitude_rad = 0.0;
+  double altitude_m = 0.0;
+  double azimuth_rad = 0.5 * kPi;  ///< launch heading, from north towards east
+};
+
+struct Mission {
+  std::string name = "mission";
+  std::string source_file;      ///< file it was loaded from, empty if built in code
+  EarthConstants earth;
+  LaunchSite launch;
+  AtmosphereConfig atmosphere = Us76AtmosphereConfig{};
+  GravityConfig gravity = Igf1980GravityConfig{};
+  VehicleConfig vehicle;
+  FlightPlan flight;
+  IntegratorSettings integrator;
+  OutputSettings output;
+};
+
+/// Checks a mission built in code or loaded from a file. Throws ConfigError whose key() is
+/// the mission-file key path of the bad value (e.g. "vehicle.stage[2].isp_vac_s").
+void validate(const Mission& mission);
+
+}  // namespace mslv

@@ -1,0 +1,81 @@
+#pragma once
+/// How a flight ended, the events met on the way, and the run summary.
+
+#include <string>
+
+#include "mslv/analysis/orbit.hpp"
+#include "mslv/simulation/integrator.hpp"
+
+namespace mslv {
+
+/// Expected endings of a flight (failures of the numerics are IntegrationError instead).
+enum class Status {
+  kRunning,     ///< not finished yet (stepping API)
+  kOrbit,       ///< flight plan completed, perigee above flight.min_perigee_altitude_m
+  kSuborbital,  ///< flight plan completed, perigee below it
+  kImpact,      ///< altitude fell through flight.impact_altitude_m
+  kStalled,     ///< speed fell to zero outside the vertical rise (fell back)
+  kTimeLimit,   ///< flight.max_time_s reached
+  kNoLiftoff    ///< thrust below weight on the pad
+};
+
+inline const char* status_name(Status s) {
+  switch (s) {
+    case Status::kRunning: return "running";
+    case Status::kOrbit: return "orbit";
+    case Status::kSuborbital: return "suborbital";
+    case Status::kImpact: return "impact";
+    case Status::kStalled: return "stalled";
+    case Status::kTimeLimit: return "time_limit";
+    case Status::kNoLiftoff: return "no_liftoff";
+  }
+  return "?";
+}
+
+/// One event: a phase ending, a stage separating, an item jettisoned, the flight terminating.
+/// "before"/"after" values bracket the discontinuity (the paper's hidden jump at separation).
+struct EventRecord {
+  std::string name;                 ///< e.g. "stage1 burn end", "jettison fairing"
+  std::string trigger;              ///< trigger that fired (trigger_name) or "sequence"
+  double t_s = 0.0;
+  std::string phase_before, phase_after;
+  int stage_before = 0, stage_after = 0;  ///< 1-based; 0 = none
+  double alt_m = 0.0, speed_mps = 0.0, gamma_rad = 0.0, downrange_m = 0.0;
+  double mass_before_kg = 0.0, mass_after_kg = 0.0;
+  double alpha_before_rad = 0.0, alpha_after_rad = 0.0;
+  double gamma_rate_before_radps = 0.0, gamma_rate_after_radps = 0.0;
+  double thrust_before_N = 0.0, thrust_after_N = 0.0;
+};
+
+/// Delta-v budget [m/s]: ideal = achieved + losses + (rotation and frame terms).
+struct LossBudget {
+  double ideal_mps = 0.0, gravity_mps = 0.0, drag_mps = 0.0, steering_mps = 0.0, back_pressure_mps = 0.0;
+  double inertial_speed_gain_mps = 0.0;  ///< |v_I| at the end minus at lift-off
+  double residual_mps() const {
+    return ideal_mps - gravity_mps - drag_mps - steering_mps - back_pressure_mps - inertial_speed_gain_mps;
+  }
+};
+
+struct Extremum {
+  double value = 0.0, t_s = 0.0, alt_m = 0.0;
+};
+
+struct Summary {
+  Status status = Status::kRunning;
+  std::string message;
+  double t_final_s = 0.0;
+  std::string final_phase;
+  // state at the end of the flight (injection when status == kOrbit)
+  double alt_m = 0.0, lat_rad = 0.0, lon_rad = 0.0, speed_mps = 0.0, inertial_speed_mps = 0.0;
+  double gamma_rad = 0.0, chi_rad = 0.0, mass_kg = 0.0, downrange_m = 0.0;
+  OrbitElements orbit;
+  double perigee_alt_m = 0.0, apogee_alt_m = 0.0;
+  LossBudget losses;
+  Extremum max_q_Pa, max_axial_accel_g, max_heat_flux_Wpm2;
+  double first_alpha_limited_t_s = -1.0;  ///< first time alpha hit alpha_max (-1: never)
+  long alpha_limited_rows = 0;
+  IntegratorStats integrator;
+  double cpu_time_s = 0.0;
+};
+
+}  // namespace mslv

@@ -1,0 +1,123 @@
+#pragma once
+/// Columnar trajectory: one vector per output column, names carrying units.
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "mslv/core/constants.hpp"
+#include "mslv/core/errors.hpp"
+#include "mslv/core/state.hpp"
+#include "mslv/dynamics/flight_conditions.hpp"
+
+namespace mslv {
+
+/// Everything one output row is made from.
+struct TrajectoryRow {
+  const FlightConditions* fc = nullptr;
+  const StateVector* x = nullptr;
+  const StateVector* xdot = nullptr;
+  int phase = 0, stage = 0, event = 0;  ///< event: 0 on grid rows, k on the rows of event k (1-based)
+  double inertial_speed_mps = 0.0;
+  double pitch_rate_radps = 0.0;
+  double g0_mps2 = kG0_mps2;
+};
+
+/// Sensed (non-gravitational) acceleration along the thrust axis and normal to it [m/s^2].
+inline void body_accelerations(const FlightConditions& fc, double& axial, double& normal) {
+  const double m = fc.x.mass_kg;
+  const double av = fc.force_along_N / m, an = fc.force_normal_N / m, as = fc.force_side_N / m;
+  const double ca = std::cos(fc.alpha_rad);
+  const double ux = ca * std::cos(fc.beta_rad), uy = std::sin(fc.alpha_rad), uz = ca * std::sin(fc.beta_rad);
+  axial = av * ux + an * uy + as * uz;
+  const double nx = av - axial * ux, ny = an - axial * uy, nz = as - axial * uz;
+  normal = std::sqrt(nx * nx + ny * ny + nz * nz);
+}
+
+/// The single definition of the output columns: calls f(name, value) for each, in order.
+/// Documented in docs/outputs.md.
+template <class F>
+void for_each_column(const TrajectoryRow& row, F&& f) {
+  const FlightConditions& fc = *row.fc;
+  const StateVector& x = *row.x;
+  const StateVector& xd = *row.xdot;
+  double axial = 0.0, normal = 0.0;
+  body_accelerations(fc, axial, normal);
+  f("t_s", fc.x.t_s);
+  f("phase", row.phase);
+  f("stage", row.stage);
+  f("event", row.event);
+  f("alt_m", fc.alt_m);
+  f("r_m", x[kRadius]);
+  f("lat_deg", x[kLatitude] * kRadToDeg);
+  f("lon_deg", x[kLongitude] * kRadToDeg);
+  f("downrange_m", x[kDownrange]);
+  f("speed_m_s", x[kSpeed]);
+  f("inertial_speed_m_s", row.inertial_speed_mps);
+  f("gamma_deg", x[kFlightPathAngle] * kRadToDeg);
+  f("chi_deg", x[kHeading] * kRadToDeg);
+  f("gamma_rate_deg_s", xd[kFlightPathAngle] * kRadToDeg);
+  f("mass_kg", x[kMass]);
+  f("mass_fraction", fc.mass_fraction);
+  f("thrust_N", fc.thrust_N);
+  f("thrust_vac_N", fc.thrust_vac_N);
+  f("mass_flow_kg_s", fc.mass_flow_kgps);
+  f("drag_N", fc.drag_N);
+  f("lift_N", fc.lift_N);
+  f("side_force_N", fc.side_force_N);
+  f("cd", fc.cd);
+  f("alpha_deg", fc.alpha_rad * kRadToDeg);
+  f("beta_deg", fc.beta_rad * kRadToDeg);
+  f("alpha_limited", fc.alpha_limited ? 1.0 : 0.0);
+  f("pitch_deg", (x[kFlightPathAngle] + fc.alpha_rad) * kRadToDeg);
+  f("pitch_rate_deg_s", row.pitch_rate_radps * kRadToDeg);
+  f("mach", fc.mach);
+  f("q_Pa", fc.q_Pa);
+  f("heat_flux_W_m2", fc.heat_flux_Wpm2);
+  f("density_kg_m3", fc.air.density_kgpm3);
+  f("pressure_Pa", fc.air.pressure_Pa);
+  f("temperature_K", fc.air.temperature_K);
+  f("speed_of_sound_m_s", fc.air.speed_of_sound_mps);
+  f("gravity_m_s2", fc.gravity.radial_mps2);
+  f("gravity_north_m_s2", fc.gravity.north_mps2);
+  f("axial_accel_g", axial / row.g0_mps2);
+  f("normal_accel_g", normal / row.g0_mps2);
+  f("loss_gravity_m_s", x[kLossGravity]);
+  f("loss_drag_m_s", x[kLossDrag]);
+  f("loss_steering_m_s", x[kLossSteering]);
+  f("loss_back_pressure_m_s", x[kLossBackPressure]);
+  f("ideal_delta_v_m_s", x[kIdealDeltaV]);
+}
+
+/// The recorded time series, column by column.
+class Trajectory {
+ public:
+  void append(const TrajectoryRow& row) {
+    std::size_t i = 0;
+    const bool first = names_.empty();
+    for_each_column(row, [&](const char* name, double value) {
+      if (first) {
+        names_.emplace_back(name);
+        columns_.emplace_back();
+      }
+      columns_[i++].push_back(value);
+    });
+  }
+  std::size_t rows() const { return columns_.empty() ? 0 : columns_.front().size(); }
+  const std::vector<std::string>& names() const { return names_; }
+  const std::vector<std::vector<double>>& columns() const { return columns_; }
+  /// Column by name; throws ConfigError naming the available columns if absent.
+  const std::vector<double>& column(const std::string& name) const {
+    for (std::size_t i = 0; i < names_.size(); ++i)
+      if (names_[i] == name) return columns_[i];
+    std::string known;
+    for (const auto& n : names_) known += (known.empty() ? "" : ", ") + n;
+    throw ConfigError("no trajectory column '" + name + "' (columns: " + known + ")");
+  }
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<std::vector<double>> columns_;
+};
+
+}  // namespace mslv

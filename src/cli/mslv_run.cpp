@@ -1,0 +1,69 @@
+// mslv-run: run a mission file, write trajectory CSV, events CSV and summary JSON.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+#include "mslv/io/mission_loader.hpp"
+#include "mslv/io/output_writers.hpp"
+#include "mslv/simulation/simulation.hpp"
+
+namespace {
+constexpr int kExitOk = 0, kExitBadInput = 2, kExitSimulationFailed = 3;
+}
+
+int main(int argc, char** argv) {
+  CLI::App app{"Simulate a launch-vehicle ascent from a mission file (TOML) and write CSV/JSON.\n"
+               "Exit codes: 0 the flight was simulated (any ending: orbit, impact, ...), 2 bad input,\n"
+               "3 the simulation failed numerically.",
+               "mslv-run"};
+  std::string mission_path, traj_path, events_path, summary_path;
+  double dt = 0.0;
+  bool quiet = false;
+  app.add_option("mission", mission_path, "Mission file (TOML); schema in docs/mission-format.md")
+      ->required()->check(CLI::ExistingFile);
+  app.add_option("-o,--output", traj_path, "Trajectory CSV (default: standard output)");
+  app.add_option("--events", events_path, "Event table CSV");
+  app.add_option("--summary", summary_path, "Summary JSON");
+  app.add_option("--dt", dt, "Output grid spacing in seconds (overrides output.dt_s)")->check(CLI::PositiveNumber);
+  app.add_flag("-q,--quiet", quiet, "Do not print the summary line on standard error");
+  app.set_version_flag("--version", std::string("mslv-run ") + MSLV_VERSION);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? kExitOk : kExitBadInput;
+  }
+
+  mslv::Mission mission;
+  try {
+    mission = mslv::load_mission(mission_path);
+    if (dt > 0.0) mission.output.dt_s = dt;
+  } catch (const mslv::ConfigError& e) {
+    std::cerr << "mslv-run: error: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  try {
+    mslv::Simulation sim(mission);
+    sim.run();
+    const mslv::Summary s = sim.summary();
+    if (traj_path.empty()) mslv::write_trajectory_csv(std::cout, sim.trajectory());
+    else mslv::write_trajectory_csv(traj_path, sim.trajectory());
+    if (!events_path.empty()) mslv::write_events_csv(events_path, sim.events());
+    if (!summary_path.empty()) mslv::write_summary_json(summary_path, s, mission);
+    if (!quiet) {
+      std::fprintf(stderr, "mslv-run: %s: %s (t = %.3f s, %ld steps, %.2f ms CPU)\n", mission.name.c_str(),
+                   s.message.c_str(), s.t_final_s, s.integrator.steps, 1e3 * s.cpu_time_s);
+    }
+    return kExitOk;
+  } catch (const mslv::ConfigError& e) {
+    std::cerr << "mslv-run: error: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const mslv::IntegrationError& e) {
+    std::cerr << "mslv-run: simulation failed: " << e.what() << '\n';
+    return kExitSimulationFailed;
+  } catch (const mslv::Error& e) {
+    std::cerr << "mslv-run: error: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+}

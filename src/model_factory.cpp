@@ -1,0 +1,122 @@
+// Mission configuration -> model objects.
+#include "mslv/simulation/model_factory.hpp"
+
+#include "mslv/environment/exponential_atmosphere.hpp"
+#include "mslv/environment/igf1980_gravity.hpp"
+#include "mslv/environment/j2_gravity.hpp"
+#include "mslv/environment/point_mass_gravity.hpp"
+#include "mslv/environment/table_atmosphere.hpp"
+#include "mslv/environment/us76_atmosphere.hpp"
+#include "mslv/guidance/alpha_program.hpp"
+#include "mslv/guidance/attitude_table.hpp"
+#include "mslv/guidance/gamma_program.hpp"
+#include "mslv/guidance/gravity_turn.hpp"
+#include "mslv/guidance/vertical_rise.hpp"
+#include "mslv/vehicle/constant_aerodynamics.hpp"
+#include "mslv/vehicle/paper_drag_correlation.hpp"
+#include "mslv/vehicle/table_aerodynamics.hpp"
+
+namespace mslv {
+namespace {
+template <class... Ts> struct Overloaded : Ts... { using Ts::operator()...; };
+template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
+}  // namespace
+
+std::shared_ptr<const Atmosphere> make_atmosphere(const AtmosphereConfig& config) {
+  return std::visit(Overloaded{
+      [](const Us76AtmosphereConfig&) -> std::shared_ptr<const Atmosphere> {
+        return std::make_shared<Us76Atmosphere>();
+      },
+      [](const ExponentialAtmosphereConfig& c) -> std::shared_ptr<const Atmosphere> {
+        return std::make_shared<ExponentialAtmosphere>(c.layers);
+      },
+      [](const TableAtmosphereConfig& c) -> std::shared_ptr<const Atmosphere> {
+        return std::make_shared<TableAtmosphere>(c.alt_m, c.density_kgpm3, c.pressure_Pa, c.temperature_K,
+                                                 c.source.empty() ? "atmosphere table" : c.source);
+      }}, config);
+}
+
+std::shared_ptr<const Gravity> make_gravity(const GravityConfig& config, const EarthConstants& earth) {
+  return std::visit(Overloaded{
+      [&](const Igf1980GravityConfig&) -> std::shared_ptr<const Gravity> {
+        return std::make_shared<Igf1980Gravity>(earth.radius_m);
+      },
+      [&](const PointMassGravityConfig&) -> std::shared_ptr<const Gravity> {
+        return std::make_shared<PointMassGravity>(earth.mu_m3ps2);
+      },
+      [&](const InverseSquareGravityConfig& c) -> std::shared_ptr<const Gravity> {
+        return std::make_shared<PointMassGravity>(PointMassGravity::from_surface(c.g0_mps2, c.radius_m));
+      },
+      [&](const J2GravityConfig& c) -> std::shared_ptr<const Gravity> {
+        return std::make_shared<J2Gravity>(earth.mu_m3ps2, earth.radius_m, c.j2);
+      }}, config);
+}
+
+Environment make_environment(const Mission& mission) {
+  return {mission.earth, make_atmosphere(mission.atmosphere), make_gravity(mission.gravity, mission.earth)};
+}
+
+std::shared_ptr<const Aerodynamics> make_aerodynamics(const AerodynamicsConfig& config) {
+  LiftSlope lift(config.lift_slope_per_rad);
+  return std::visit(Overloaded{
+      [&](const PaperDragConfig&) -> std::shared_ptr<const Aerodynamics> {
+        return std::make_shared<PaperDragCorrelation>(lift);
+      },
+      [&](const ConstantDragConfig& c) -> std::shared_ptr<const Aerodynamics> {
+        return std::make_shared<ConstantAerodynamics>(c.cd, lift);
+      },
+      [&](const TableDragConfig& c) -> std::shared_ptr<const Aerodynamics> {
+        return std::visit([&](const auto& table) -> std::shared_ptr<const Aerodynamics> {
+          return std::make_shared<TableAerodynamics>(table, lift);
+        }, c.cd);
+      }}, config.drag);
+}
+
+Vehicle make_vehicle(const VehicleConfig& config) {
+  Vehicle v;
+  v.payload_mass_kg = config.payload_mass_kg;
+  for (const auto& s : config.stages) {
+    Stage st;
+    st.name = s.name;
+    st.inert_mass_kg = s.inert_mass_kg;
+    st.propellant_mass_kg = s.propellant_mass_kg;
+    st.reference_area_m2 = s.reference_area_m2;
+    st.engine.isp_vac_s = s.isp_vac_s;
+    st.engine.nozzle_exit_area_m2 = s.nozzle_exit_area_m2;
+    st.engine.exit_area_factor = s.exit_area_factor;
+    st.engine.thrust_vac_N = s.thrust_vac_N;
+    st.aerodynamics = make_aerodynamics(s.aerodynamics);
+    v.stages.push_back(std::move(st));
+  }
+  for (const auto& j : config.jettison_items) v.jettison_items.push_back({j.name, j.mass_kg});
+  return v;
+}
+
+std::unique_ptr<Steering> make_steering(const SteeringConfig& config, const SteeringStart& start) {
+  return std::visit(Overloaded{
+      [](const VerticalRiseConfig&) -> std::unique_ptr<Steering> { return std::make_unique<VerticalRise>(); },
+      [](const GravityTurnConfig&) -> std::unique_ptr<Steering> { return std::make_unique<GravityTurn>(); },
+      [&](const GammaProgramConfig& c) -> std::unique_ptr<Steering> {
+        GammaProgram::Parameters p;
+        p.mu1 = c.mu1;
+        p.mu2 = c.mu2;
+        p.gamma_start_rad = c.gamma_start_rad.value_or(start.gamma_rad);
+        p.gamma_end_rad = c.gamma_end_rad;
+        p.alpha_max_rad = c.alpha_max_rad;
+        p.tracking_time_s = c.tracking_time_s;
+        return std::make_unique<GammaProgram>(p);
+      },
+      [&](const AlphaProgramConfig& c) -> std::unique_ptr<Steering> {
+        return std::make_unique<AlphaProgram>(c.alpha_m_rad, c.a_ps, c.t1_s.value_or(start.t_s));
+      },
+      [](const AttitudeTableConfig& c) -> std::unique_ptr<Steering> {
+        return std::make_unique<AttitudeTable>(c.pitch_rad, c.yaw_rad);
+      },
+      [&](const ExternalSteeringConfig&) -> std::unique_ptr<Steering> {
+        if (!start.external || !*start.external)
+          throw ConfigError("steering law 'external' needs a callback given to the Simulation");
+        return std::make_unique<ExternalSteering>(*start.external);
+      }}, config);
+}
+
+}  // namespace mslv

@@ -1,0 +1,591 @@
+// The flight executive: phases, events, integrator restarts, recording.
+#include "mslv/simulation/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <limits>
+
+#include "mslv/analysis/orbit.hpp"
+#include "mslv/core/frames.hpp"
+#include "mslv/dynamics/flight_path_eom.hpp"
+#include "mslv/simulation/integrator.hpp"
+#include "mslv/simulation/model_factory.hpp"
+
+namespace mslv {
+namespace {
+
+/// A root function of the current segment and what it means.
+struct RootSpec {
+  enum class Source { kPhaseEnd, kDepletion, kJettison, kImpact, kStall };
+  Source source = Source::kPhaseEnd;
+  Trigger trigger;
+  int jettison_event = -1;
+};
+
+int direction_of(Trigger::Kind k) {
+  switch (k) {
+    case Trigger::Kind::kDuration:
+    case Trigger::Kind::kTime:
+    case Trigger::Kind::kAltitude:
+    case Trigger::Kind::kSpeed:
+    case Trigger::Kind::kApogeeAltitude:
+      return +1;
+    default:
+      return -1;
+  }
+}
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace
+
+struct Simulation::Impl final : OdeSystem {
+  Mission mission;
+  SteeringCallback external;
+  Environment env;
+  Vehicle vehicle;
+  std::unique_ptr<Steering> steering;
+  FlightSegment seg;
+
+  std::vector<double> propellant_left_kg, ignition_time_s, ignition_mass_kg;
+  std::vector<char> ignited, item_attached, jettison_fired;
+  int phase = 0, stage = 0;
+
+  double t = 0.0;          // time of the published state
+  StateVector x{};
+  double t_int = 0.0;      // integrator's time (>= t)
+  StateVector x_int{};
+  enum class Pending { kNone, kRoot, kStop } pending = Pending::kNone;
+
+  std::vector<RootSpec> roots_spec;
+  std::vector<int> root_dirs, roots_found;
+  std::unique_ptr<Integrator> integrator;
+
+  Trajectory trajectory;
+  std::vector<EventRecord> events;
+  long next_row = 1;
+  Status status = Status::kRunning;
+  std::string message;
+
+  Extremum max_q, max_g, max_heat;
+  double q_hist_t[2] = {0, 0}, q_hist_v[2] = {0, 0};
+  int q_hist_n = 0;
+  double t_step_start = 0.0;  // start of the integrator's last step (dense output valid after it)
+  double first_alpha_limited_t = -1.0;
+  long alpha_limited_rows = 0;
+  double initial_inertial_speed = 0.0;
+  double cpu_s = 0.0;
+
+  // ---- OdeSystem ----------------------------------------------------------------------
+  void rhs(double tt, const double* y, double* ydot) override {
+    const FlightConditions fc = compute_flight_conditions(kinematic_state(tt, y), seg, env);
+    flight_path_derivatives(fc, env, ydot);
+  }
+
+  void roots(double tt, const double* y, double* g) override {
+    for (std::size_t i = 0; i < roots_spec.size(); ++i) g[i] = root_value(roots_spec[i], tt, y);
+  }
+
+  double root_value(const RootSpec& rs, double tt, const double* y) const {
+    if (rs.source == RootSpec::Source::kDepletion) return y[kMass] - seg.burnout_mass_kg;
+    const double alt = y[kRadius] - env.earth.radius_m;
+    const double v = y[kSpeed];
+    const double val = rs.trigger.value;
+    switch (rs.trigger.kind) {
+      case Trigger::Kind::kDepletion: return y[kMass] - seg.burnout_mass_kg;
+      case Trigger::Kind::kDuration: return tt - (seg.phase_start_time_s + val);
+      case Trigger::Kind::kTime: return tt - val;
+      case Trigger::Kind::kAltitude: return alt - val;
+      case Trigger::Kind::kSpeed: return v - val;
+      case Trigger::Kind::kDynamicPressureBelow:
+        return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * v * v - val;
+      case Trigger::Kind::kHeatFluxBelow:
+        return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * std::abs(v) * v * v - val;
+      case Trigger::Kind::kApogee: return std::sin(y[kFlightPathAngle]);
+      case Trigger::Kind::kApogeeAltitude: {
+        const OrbitElements o = orbit_elements(inertial(tt, y), env.earth.mu_m3ps2);
+        const double ra = std::isfinite(o.apoapsis_radius_m) ? o.apoapsis_radius_m : 1e15;
+        return ra - env.earth.radius_m - val;
+      }
+      case Trigger::Kind::kImpact: return alt - val;
+      case Trigger::Kind::kStall: return v - val;
+    }
+    return 1.0;
+  }
+
+  InertialState inertial(double tt, const double* y) const {
+    return inertial_from_flight_path(tt, y[kRadius], y[kLongitude], y[kLatitude], y[kSpeed],
+                                     y[kFlightPathAngle], y[kHeading], env.earth.rotation_radps);
+  }
+
+  // ---- set-up --------------------------------------------------------------------------
+  Impl(Mission m, SteeringCallback ext) : mission(std::move(m)), external(std::move(ext)) {
+    validate(mission);
+    env = make_environment(mission);
+    vehicle = make_vehicle(mission.vehicle);
+    const std::size_t ns = vehicle.stages.size();
+    for (const auto& s : vehicle.stages) propellant_left_kg.push_back(s.propellant_mass_kg);
+    ignition_time_s.assign(ns, 0.0);
+    ignition_mass_kg.assign(ns, 0.0);
+    ignited.assign(ns, 0);
+    item_attached.assign(vehicle.jettison_items.size(), 1);
+    jettison_fired.assign(mission.flight.jettison_events.size(), 0);
+
+    const LaunchSite& ls = mission.launch;
+    x.fill(0.0);
+    x[kRadius] = env.earth.radius_m + ls.altitude_m;
+    x[kLongitude] = ls.longitude_rad;
+    x[kLatitude] = ls.latitude_rad;
+    x[kSpeed] = 0.0;
+    x[kFlightPathAngle] = 0.5 * kPi;
+    x[kHeading] = ls.azimuth_rad;
+    x[kMass] = vehicle.liftoff_mass_kg();
+    initial_inertial_speed = inertial(0.0, x.data()).v_I.norm();
+
+    std::vector<double> atol(kStateSize);
+    for (std::size_t i = 0; i < kStateSize; ++i)
+      atol[i] = mission.integrator.rtol * mission.integrator.atol_scale * kStateScale[i];
+    atol[kMass] *= std::max(1.0, 1e-3 * x[kMass]);
+    integrator = std::make_unique<Integrator>(*this, kStateSize, mission.integrator, atol);
+
+    begin_phase();
+    if (status == Status::kRunning) check_liftoff();
+    if (status == Status::kRunning || trajectory.rows() == 0) record_row(0);
+  }
+
+  void check_liftoff() {
+    const FlightConditions fc = conditions(t, x);
+    StateVector xd{};
+    flight_path_derivatives(fc, env, xd.data());
+    if (xd[kSpeed] > 0.0) return;
+    const double weight = x[kMass] * fc.gravity.radial_mps2;
+    status = Status::kNoLiftoff;
+    message = "cannot lift off: thrust " + std::to_string(fc.thrust_N) + " N against weight " +
+              std::to_string(weight) + " N (T/W = " + std::to_string(fc.thrust_N / weight) +
+              ") in phase '" + phase_cfg().name + "'";
+  }
+
+  const PhaseConfig& phase_cfg() const { return mission.flight.phases[static_cast<std::size_t>(phase)]; }
+
+  FlightConditions conditions(double tt, const StateVector& y) const {
+    return compute_flight_conditions(kinematic_state(tt, y.data()), seg, env);
+  }
+
+  void begin_phase() {
+    const PhaseConfig& p = phase_cfg();
+    const auto s = static_cast<std::size_t>(stage);
+    x[kFlightPathAngle] -= p.pitch_kick_rad;
+    seg.phase_start_time_s = t;
+    seg.thrusting = p.thrust;
+    seg.stage = &vehicle.stages[s];
+    if (p.thrust && !ignited[s]) {
+      ignited[s] = 1;
+      ignition_time_s[s] = t;
+      ignition_mass_kg[s] = x[kMass];
+    }
+    seg.ignition_time_s = ignited[s] ? ignition_time_s[s] : t;
+    seg.stage_ignition_mass_kg = ignited[s] ? ignition_mass_kg[s] : x[kMass];
+    seg.burnout_mass_kg = x[kMass] - propellant_left_kg[s];
+    SteeringStart start{t, x[kFlightPathAngle], &external};
+    steering = make_steering(p.steering, start);
+    seg.steering = steering.get();
+
+    roots_spec.clear();
+    bool immediate = false;
+    Trigger immediate_trigger;
+    for (const Trigger& tr : p.end) {
+      roots_spec.push_back({RootSpec::Source::kPhaseEnd, tr, -1});
+      const bool passed = (tr.kind == Trigger::Kind::kDuration && tr.value <= 0.0) ||
+                          (tr.kind == Trigger::Kind::kTime && tr.value <= t);
+      if (passed && !immediate) { immediate = true; immediate_trigger = tr; }
+    }
+    if (p.thrust) {
+      roots_spec.push_back({RootSpec::Source::kDepletion, {Trigger::Kind::kDepletion, 0.0}, -1});
+      if (propellant_left_kg[s] <= 0.0 && !immediate) {
+        immediate = true;
+        immediate_trigger = {Trigger::Kind::kDepletion, 0.0};
+      }
+    }
+    for (std::size_t j = 0; j < mission.flight.jettison_events.size(); ++j)
+      if (!jettison_fired[j])
+        roots_spec.push_back({RootSpec::Source::kJettison, mission.flight.jettison_events[j].when, static_cast<int>(j)});
+    roots_spec.push_back({RootSpec::Source::kImpact, {Trigger::Kind::kImpact, mission.flight.impact_altitude_m}, -1});
+    if (!std::holds_alternative<VerticalRiseConfig>(p.steering))
+      roots_spec.push_back({RootSpec::Source::kStall, {Trigger::Kind::kStall, 1.0}, -1});
+    root_dirs.clear();
+    for (const auto& rs : roots_spec) root_dirs.push_back(direction_of(rs.trigger.kind));
+    roots_found.assign(roots_spec.size(), 0);
+    integrator->reset(t, x.data(), root_dirs);
+    t_int = t;
+    x_int = x;
+    pending = Pending::kNone;
+    q_hist_n = 0;
+    if (immediate) {
+      const auto before = snapshot();
+      end_phase(trigger_name(immediate_trigger.kind), before);
+    }
+  }
+
+  struct Snapshot {
+    FlightConditions fc;
+    StateVector xdot{};
+    std::string phase_name;
+    int stage = 0;
+  };
+  Snapshot snapshot() const {
+    Snapshot sn;
+    sn.fc = conditions(t, x);
+    flight_path_derivatives(sn.fc, env, sn.xdot.data());
+    sn.phase_name = phase_cfg().name;
+    sn.stage = stage + 1;
+    return sn;
+  }
+
+  EventRecord make_record(const std::string& name, const std::string& trigger, const Snapshot& before) const {
+    EventRecord e;
+    e.name = name;
+    e.trigger = trigger;
+    e.t_s = t;
+    e.phase_before = before.phase_name;
+    e.stage_before = before.stage;
+    e.alt_m = before.fc.alt_m;
+    e.speed_mps = x[kSpeed];
+    e.gamma_rad = before.fc.x.gamma_rad;
+    e.downrange_m = x[kDownrange];
+    e.mass_before_kg = before.fc.x.mass_kg;
+    e.alpha_before_rad = before.fc.alpha_rad;
+    e.gamma_rate_before_radps = before.xdot[kFlightPathAngle];
+    e.thrust_before_N = before.fc.thrust_N;
+    return e;
+  }
+
+  void complete_record(EventRecord& e) const {
+    e.mass_after_kg = x[kMass];
+    e.stage_after = stage + 1;
+    if (status == Status::kRunning) {
+      const Snapshot after = snapshot();
+      e.phase_after = after.phase_name;
+      e.alpha_after_rad = after.fc.alpha_rad;
+      e.gamma_rate_after_radps = after.xdot[kFlightPathAngle];
+      e.thrust_after_N = after.fc.thrust_N;
+    } else {
+      e.phase_after = "";
+      e.alpha_after_rad = e.alpha_before_rad;
+      e.gamma_rate_after_radps = e.gamma_rate_before_radps;
+      e.thrust_after_N = e.thrust_before_N;
+    }
+  }
+
+  void drop_item(std::size_t item) {
+    if (!item_attached[item]) return;
+    item_attached[item] = 0;
+    x[kMass] -= vehicle.jettison_items[item].mass_kg;
+    seg.burnout_mass_kg -= vehicle.jettison_items[item].mass_kg;
+  }
+
+  std::size_t item_index(const std::string& name) const {
+    for (std::size_t i = 0; i < vehicle.jettison_items.size(); ++i)
+      if (vehicle.jettison_items[i].name == name) return i;
+    return 0;  // validated: cannot happen
+  }
+
+  /// Ends the current phase (actions, next phase or end of the plan).
+  void end_phase(const std::string& trigger, const Snapshot& before) {
+    const PhaseConfig& p = phase_cfg();
+    const auto s = static_cast<std::size_t>(stage);
+    if (seg.thrusting) propellant_left_kg[s] = std::max(0.0, x[kMass] - seg.burnout_mass_kg);
+    EventRecord rec = make_record(p.name + " end", trigger, before);
+    for (const auto& item : p.jettison) drop_item(item_index(item));
+    if (p.separate) {
+      x[kMass] -= vehicle.stages[s].inert_mass_kg + propellant_left_kg[s];
+      propellant_left_kg[s] = 0.0;
+      ++stage;
+      rec.name = p.name + " end, " + vehicle.stages[s].name + " separation";
+    }
+    ++phase;
+    const std::size_t event_index = events.size();
+    if (static_cast<std::size_t>(phase) >= mission.flight.phases.size()) {
+      phase = static_cast<int>(mission.flight.phases.size()) - 1;
+      finish_plan();
+      complete_record(rec);
+      events.push_back(std::move(rec));
+      return;
+    }
+    events.push_back(rec);
+    begin_phase();  // may recurse through immediate endings, appending later events
+    complete_record(events[event_index]);
+  }
+
+  void finish_plan() {
+    const OrbitElements o = orbit_elements(inertial(t, x.data()), env.earth.mu_m3ps2);
+    const double hp = o.periapsis_radius_m - env.earth.radius_m;
+    const bool closed = o.eccentricity < 1.0;
+    status = closed && hp > mission.flight.min_perigee_altitude_m ? Status::kOrbit : Status::kSuborbital;
+    message = status == Status::kOrbit
+                  ? "orbit reached: perigee " + std::to_string(hp / 1000.0) + " km, apogee " +
+                        std::to_string((o.apoapsis_radius_m - env.earth.radius_m) / 1000.0) + " km"
+                  : "flight plan completed without orbit: perigee altitude " + std::to_string(hp / 1000.0) +
+                        " km (orbit needs > " + std::to_string(mission.flight.min_perigee_altitude_m / 1000.0) + " km)";
+  }
+
+  // ---- stepping ------------------------------------------------------------------------
+  void handle_root() {
+    const Snapshot before = snapshot();
+    track_extrema_at(before.fc, before.xdot);
+    const std::size_t first_event = events.size();
+    record_row(static_cast<int>(first_event) + 1, &before);
+    bool phase_ended = false;
+    std::string phase_trigger;
+    for (std::size_t i = 0; i < roots_spec.size(); ++i) {
+      if (roots_found[i] == 0) continue;
+      const RootSpec& rs = roots_spec[i];
+      switch (rs.source) {
+        case RootSpec::Source::kImpact:
+          if (status == Status::kRunning) {
+            status = Status::kImpact;
+            message = "ground impact at t = " + std::to_string(t) + " s, downrange " +
+                      std::to_string(x[kDownrange] / 1000.0) + " km, in phase '" + phase_cfg().name + "'";
+            EventRecord e = make_record("impact", "impact", before);
+            complete_record(e);
+            events.push_back(e);
+          }
+          break;
+        case RootSpec::Source::kStall:
+          if (status == Status::kRunning) {
+            status = Status::kStalled;
+            message = "speed fell to zero at t = " + std::to_string(t) + " s, altitude " +
+                      std::to_string(before.fc.alt_m / 1000.0) + " km, in phase '" + phase_cfg().name +
+                      "': the vehicle falls back";
+            EventRecord e = make_record("stall", "stall", before);
+            complete_record(e);
+            events.push_back(e);
+          }
+          break;
+        case RootSpec::Source::kJettison: {
+          const auto j = static_cast<std::size_t>(rs.jettison_event);
+          jettison_fired[j] = 1;
+          const std::string& item = mission.flight.jettison_events[j].item;
+          EventRecord e = make_record("jettison " + item, trigger_name(rs.trigger.kind), before);
+          drop_item(item_index(item));
+          e.mass_after_kg = x[kMass];
+          events.push_back(e);
+          break;
+        }
+        case RootSpec::Source::kPhaseEnd:
+        case RootSpec::Source::kDepletion:
+          if (!phase_ended) {
+            phase_ended = true;
+            phase_trigger = trigger_name(rs.trigger.kind);
+          }
+          break;
+      }
+    }
+    if (status == Status::kRunning) {
+      if (phase_ended) {
+        end_phase(phase_trigger, before);
+      } else {  // jettison only: restart with the new mass and without the fired root
+        restart_same_phase();
+      }
+    }
+    for (std::size_t e = first_event; e < events.size(); ++e)
+      if (events[e].phase_after.empty() && status == Status::kRunning) complete_record(events[e]);
+    record_row(static_cast<int>(first_event) + 1);
+  }
+
+  /// Re-initialises the integrator after a jettison (mass jump), keeping the phase.
+  void restart_same_phase() {
+    std::vector<RootSpec> kept;
+    for (const auto& rs : roots_spec)
+      if (rs.source != RootSpec::Source::kJettison || !jettison_fired[static_cast<std::size_t>(rs.jettison_event)])
+        kept.push_back(rs);
+    roots_spec = kept;
+    root_dirs.clear();
+    for (const auto& rs : roots_spec) root_dirs.push_back(direction_of(rs.trigger.kind));
+    roots_found.assign(roots_spec.size(), 0);
+    integrator->reset(t, x.data(), root_dirs);
+    t_int = t;
+    x_int = x;
+    q_hist_n = 0;
+  }
+
+  void track_extrema_at(const FlightConditions& fc, const StateVector&) {
+    double axial = 0.0, normal = 0.0;
+    body_accelerations(fc, axial, normal);
+    const double g = axial / mission.earth.g0_mps2;
+    if (g > max_g.value) max_g = {g, fc.x.t_s, fc.alt_m};
+    if (fc.q_Pa > max_q.value) max_q = {fc.q_Pa, fc.x.t_s, fc.alt_m};
+    if (fc.heat_flux_Wpm2 > max_heat.value) max_heat = {fc.heat_flux_Wpm2, fc.x.t_s, fc.alt_m};
+    if (fc.alpha_limited && first_alpha_limited_t < 0.0) first_alpha_limited_t = fc.x.t_s;
+  }
+
+  /// After each step: dynamic pressure maximum refined by a parabola through three step ends.
+  void track_step_q() {
+    const double alt = x_int[kRadius] - env.earth.radius_m;
+    const double v = x_int[kSpeed];
+    const double rho = env.atmosphere->sample(alt).density_kgpm3;
+    const double q = 0.5 * rho * v * v;
+    if (q > max_q.value) max_q = {q, t_int, alt};
+    const double heat = q * std::abs(v);
+    if (heat > max_heat.value) max_heat = {heat, t_int, alt};
+    if (q_hist_n == 2 && q_hist_v[1] > q_hist_v[0] && q_hist_v[1] >= q) {
+      const double t0 = q_hist_t[0], t1 = q_hist_t[1], t2 = t_int;
+      const double y0 = q_hist_v[0], y1 = q_hist_v[1], y2 = q;
+      const double d0 = (y1 - y0) / (t1 - t0), d1 = (y2 - y1) / (t2 - t1);
+      const double curv = (d1 - d0) / (t2 - t0);
+      if (curv < 0.0) {
+        const double tv = 0.5 * (t0 + t1) - d0 / (2.0 * curv);
+        if (tv > t0 && tv < t2) {
+          StateVector xs{};
+          if (tv >= t_step_start) {
+            integrator->interpolate(tv, xs.data());  // within the last step
+            const double a2 = xs[kRadius] - env.earth.radius_m;
+            const double qv = 0.5 * env.atmosphere->sample(a2).density_kgpm3 * xs[kSpeed] * xs[kSpeed];
+            if (qv > max_q.value) max_q = {qv, tv, a2};
+          }
+        }
+      }
+    }
+    if (q_hist_n == 2) {
+      q_hist_t[0] = q_hist_t[1];
+      q_hist_v[0] = q_hist_v[1];
+    }
+    q_hist_t[std::min(q_hist_n, 1)] = t_int;
+    q_hist_v[std::min(q_hist_n, 1)] = q;
+    if (q_hist_n < 2) ++q_hist_n;
+  }
+
+  void record_row(int event_id, const Snapshot* given = nullptr) {
+    Snapshot local;
+    const Snapshot& sn = given ? *given : (local = snapshot(), local);
+    TrajectoryRow row;
+    row.fc = &sn.fc;
+    row.x = &x;
+    row.xdot = &sn.xdot;
+    row.phase = phase + 1;
+    row.stage = stage + 1;
+    row.event = event_id;
+    row.inertial_speed_mps = inertial(t, x.data()).v_I.norm();
+    row.pitch_rate_radps = sn.xdot[kFlightPathAngle] + alpha_rate(sn);
+    row.g0_mps2 = mission.earth.g0_mps2;
+    trajectory.append(row);
+    if (sn.fc.alpha_limited) ++alpha_limited_rows;
+    track_extrema_at(sn.fc, sn.xdot);
+  }
+
+  /// d(alpha)/dt along the trajectory by a central difference on the flow [rad/s].
+  double alpha_rate(const Snapshot& sn) const {
+    if (sn.fc.hold()) return 0.0;
+    const double h = 1e-3;
+    StateVector xp = x, xm = x;
+    for (std::size_t i = 0; i < kStateSize; ++i) {
+      xp[i] += h * sn.xdot[i];
+      xm[i] -= h * sn.xdot[i];
+    }
+    return (conditions(t + h, xp).alpha_rad - conditions(t - h, xm).alpha_rad) / (2.0 * h);
+  }
+
+  double grid_time(long k) const { return static_cast<double>(k) * mission.output.dt_s; }
+
+  Status advance_to(double target) {
+    const double c0 = thread_cpu_seconds();
+    target = std::min(target, mission.flight.max_time_s);
+    while (status == Status::kRunning) {
+      if (t_int > t) {
+        const double t_end = std::min(t_int, target);
+        while (grid_time(next_row) <= t_end) {
+          const double tg = grid_time(next_row++);
+          if (tg <= t) continue;
+          t = tg;
+          if (tg == t_int) x = x_int; else integrator->interpolate(tg, x.data());
+          record_row(0);
+        }
+        if (t_end == t_int) { t = t_int; x = x_int; }
+        else if (t != t_end) { t = t_end; integrator->interpolate(t_end, x.data()); }
+        if (t == t_int && pending == Pending::kRoot) {
+          pending = Pending::kNone;
+          handle_root();
+        } else if (t == t_int && pending == Pending::kStop) {
+          pending = Pending::kNone;
+          status = Status::kTimeLimit;
+          message = "time limit flight.max_time_s = " + std::to_string(mission.flight.max_time_s) +
+                    " s reached in phase '" + phase_cfg().name + "'";
+          if (trajectory.column("t_s").back() != t) record_row(0);
+        }
+        if (t >= target) break;
+        continue;
+      }
+      if (t >= target) break;
+      t_step_start = t_int;
+      const auto outcome = integrator->step(mission.flight.max_time_s, t_int, x_int.data(), roots_found);
+      for (double v : x_int)
+        if (!std::isfinite(v)) throw IntegrationError("state became non-finite", t_int);
+      track_step_q();
+      pending = outcome == Integrator::Outcome::kRoot ? Pending::kRoot
+                : outcome == Integrator::Outcome::kStop ? Pending::kStop : Pending::kNone;
+    }
+    cpu_s += thread_cpu_seconds() - c0;
+    return status;
+  }
+
+  Summary summary() const {
+    Summary s;
+    s.status = status;
+    s.message = message;
+    s.t_final_s = t;
+    s.final_phase = phase_cfg().name;
+    s.alt_m = x[kRadius] - env.earth.radius_m;
+    s.lat_rad = x[kLatitude];
+    s.lon_rad = x[kLongitude];
+    s.speed_mps = x[kSpeed];
+    const InertialState is = inertial(t, x.data());
+    s.inertial_speed_mps = is.v_I.norm();
+    s.gamma_rad = x[kFlightPathAngle];
+    s.chi_rad = x[kHeading];
+    s.mass_kg = x[kMass];
+    s.downrange_m = x[kDownrange];
+    s.orbit = orbit_elements(is, env.earth.mu_m3ps2);
+    s.perigee_alt_m = s.orbit.periapsis_radius_m - env.earth.radius_m;
+    s.apogee_alt_m = s.orbit.apoapsis_radius_m - env.earth.radius_m;
+    s.losses.ideal_mps = x[kIdealDeltaV];
+    s.losses.gravity_mps = x[kLossGravity];
+    s.losses.drag_mps = x[kLossDrag];
+    s.losses.steering_mps = x[kLossSteering];
+    s.losses.back_pressure_mps = x[kLossBackPressure];
+    s.losses.inertial_speed_gain_mps = s.inertial_speed_mps - initial_inertial_speed;
+    s.max_q_Pa = max_q;
+    s.max_axial_accel_g = max_g;
+    s.max_heat_flux_Wpm2 = max_heat;
+    s.first_alpha_limited_t_s = first_alpha_limited_t;
+    s.alpha_limited_rows = alpha_limited_rows;
+    s.integrator = integrator->stats();
+    s.cpu_time_s = cpu_s;
+    return s;
+  }
+};
+
+Simulation::Simulation(Mission mission, SteeringCallback external)
+    : impl_(std::make_unique<Impl>(std::move(mission), std::move(external))) {}
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+Status Simulation::run() { return impl_->advance_to(std::numeric_limits<double>::infinity()); }
+Status Simulation::advance_to(double t_s) { return impl_->advance_to(t_s); }
+double Simulation::time_s() const { return impl_->t; }
+const StateVector& Simulation::state() const { return impl_->x; }
+FlightConditions Simulation::flight_conditions() const { return impl_->conditions(impl_->t, impl_->x); }
+int Simulation::phase_index() const { return impl_->phase; }
+const std::string& Simulation::phase_name() const { return impl_->phase_cfg().name; }
+int Simulation::stage_index() const { return impl_->stage; }
+Status Simulation::status() const { return impl_->status; }
+const Trajectory& Simulation::trajectory() const { return impl_->trajectory; }
+const std::vector<EventRecord>& Simulation::events() const { return impl_->events; }
+Summary Simulation::summary() const { return impl_->summary(); }
+const Mission& Simulation::mission() const { return impl_->mission; }
+
+}  // namespace mslv

@@ -1,0 +1,9 @@
+find_package(Catch2 REQUIRED)
+add_executable(mslv_tests
+  cpp/test_main.cpp
+  cpp/test_atmosphere.cpp)
+target_link_libraries(mslv_tests PRIVATE mslv::mslv Catch2::Catch2)
+target_compile_options(mslv_tests PRIVATE ${MSLV_WARNINGS})
+target_compile_definitions(mslv_tests PRIVATE
+  MSLV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MSLV_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_test(NAME cpp_tests COMMAND mslv_tests)
