@@ -1,7 +1,6 @@
 find_package(Catch2 REQUIRED)
-add_executable(mslv_tests
-  cpp/test_main.cpp
-  cpp/test_atmosphere.cpp)
+file(GLOB MSLV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/test_*.cpp)
+add_executable(mslv_tests ${MSLV_TEST_SOURCES})
 target_link_libraries(mslv_tests PRIVATE mslv::mslv Catch2::Catch2)
 target_compile_options(mslv_tests PRIVATE ${MSLV_WARNINGS})
 target_compile_definitions(mslv_tests PRIVATE
