@@ -22,14 +22,14 @@ class GammaProgram final : public Steering {
 
   /// Programmed flight-path angle at mass fraction mu [rad].
   double gamma(double mu) const {
-    if (mu <= p_.mu1) return p_.gamma_start_rad;
+    if (mu < p_.mu1) return p_.gamma_start_rad;
     if (mu >= p_.mu2) return p_.gamma_end_rad;
     const double z = (mu - p_.mu2) / (p_.mu1 - p_.mu2);
     return p_.gamma_end_rad + (p_.gamma_start_rad - p_.gamma_end_rad) * z * z;
   }
   /// d(gamma)/d(mu) of the program [rad].
   double slope(double mu) const {
-    if (mu <= p_.mu1 || mu >= p_.mu2) return 0.0;
+    if (mu < p_.mu1 || mu >= p_.mu2) return 0.0;  // the turn starts at mu1 with its full rate
     const double d = p_.mu1 - p_.mu2;
     return 2.0 * (p_.gamma_start_rad - p_.gamma_end_rad) * (mu - p_.mu2) / (d * d);
   }
