@@ -126,6 +126,10 @@ struct Simulation::Impl final : OdeSystem {
   // ---- set-up --------------------------------------------------------------------------
   Impl(Mission m, SteeringCallback ext) : mission(std::move(m)), external(std::move(ext)) {
     validate(mission);
+    for (std::size_t i = 0; i < mission.flight.phases.size(); ++i)
+      if (std::holds_alternative<ExternalSteeringConfig>(mission.flight.phases[i].steering) && !external)
+        throw ConfigError("steering law 'external' needs a callback given to the Simulation", mission.source_file,
+                          "flight.phase[" + std::to_string(i + 1) + "].steering.law");
     env = make_environment(mission);
     vehicle = make_vehicle(mission.vehicle);
     const std::size_t ns = vehicle.stages.size();
@@ -141,8 +145,8 @@ struct Simulation::Impl final : OdeSystem {
     x[kRadius] = env.earth.radius_m + ls.altitude_m;
     x[kLongitude] = ls.longitude_rad;
     x[kLatitude] = ls.latitude_rad;
-    x[kSpeed] = 0.0;
-    x[kFlightPathAngle] = 0.5 * kPi;
+    x[kSpeed] = ls.speed_mps;
+    x[kFlightPathAngle] = ls.flight_path_angle_rad;
     x[kHeading] = ls.azimuth_rad;
     x[kMass] = vehicle.liftoff_mass_kg();
     initial_inertial_speed = inertial(0.0, x.data()).v_I.norm();
@@ -154,7 +158,7 @@ struct Simulation::Impl final : OdeSystem {
     integrator = std::make_unique<Integrator>(*this, kStateSize, mission.integrator, atol);
 
     begin_phase();
-    if (status == Status::kRunning) check_liftoff();
+    if (status == Status::kRunning && ls.speed_mps == 0.0) check_liftoff();
     if (status == Status::kRunning || trajectory.rows() == 0) record_row(0);
   }
 

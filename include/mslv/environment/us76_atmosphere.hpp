@@ -27,29 +27,25 @@ class Us76Atmosphere final : public Atmosphere {
       const double dh = kHb[b + 1] - kHb[b];
       base_p_[b + 1] = layer_pressure(b, base_p_[b], dh);
     }
+    // The upper table starts from the layer model's own 86 km values: continuous by construction.
+    upper_rho_ = kUpperRho;
+    upper_p_ = kUpperP;
+    const AtmosphereSample top = lower(86000.0);
+    upper_rho_[0] = top.density_kgpm3;
+    upper_p_[0] = top.pressure_Pa;
   }
 
   AtmosphereSample sample(double alt_m) const override {
     const double z = alt_m < -5000.0 ? -5000.0 : alt_m;
+    if (z <= 86000.0) return lower(z);
     AtmosphereSample s;
-    if (z < 86000.0) {
-      const double h = kR0_m * z / (kR0_m + z);  // geopotential altitude
-      int b = 0;
-      while (b < 6 && h >= kHb[b + 1]) ++b;
-      const double tm = kTb[b] + kLb[b] * (h - kHb[b]);  // molecular-scale temperature
-      s.pressure_Pa = layer_pressure(b, base_p_[b], h - kHb[b]);
-      s.density_kgpm3 = s.pressure_Pa * kM0 / (kRstar * tm);
-      s.temperature_K = tm * molecular_weight_ratio(z);
-      s.speed_of_sound_mps = std::sqrt(kGammaAir * s.pressure_Pa / s.density_kgpm3);
-      return s;
-    }
     const double zk = z / 1000.0;
     s.temperature_K = upper_temperature(zk);
     std::size_t i = 0;
     while (i + 2 < kUpperZ.size() && zk >= kUpperZ[i + 1]) ++i;
     const double w = (zk - kUpperZ[i]) / (kUpperZ[i + 1] - kUpperZ[i]);  // > 1 above 1000 km
-    s.density_kgpm3 = std::exp(std::log(kUpperRho[i]) + w * std::log(kUpperRho[i + 1] / kUpperRho[i]));
-    s.pressure_Pa = std::exp(std::log(kUpperP[i]) + w * std::log(kUpperP[i + 1] / kUpperP[i]));
+    s.density_kgpm3 = std::exp(std::log(upper_rho_[i]) + w * std::log(upper_rho_[i + 1] / upper_rho_[i]));
+    s.pressure_Pa = std::exp(std::log(upper_p_[i]) + w * std::log(upper_p_[i + 1] / upper_p_[i]));
     s.speed_of_sound_mps = std::sqrt(kGammaAir * s.pressure_Pa / s.density_kgpm3);
     return s;
   }
@@ -68,6 +64,20 @@ class Us76Atmosphere final : public Atmosphere {
   }
 
  private:
+  /// The seven geopotential layers, valid up to 86 km geometric.
+  AtmosphereSample lower(double z) const {
+    const double h = kR0_m * z / (kR0_m + z);  // geopotential altitude
+    int b = 0;
+    while (b < 6 && h >= kHb[b + 1]) ++b;
+    const double tm = kTb[b] + kLb[b] * (h - kHb[b]);  // molecular-scale temperature
+    AtmosphereSample s;
+    s.pressure_Pa = layer_pressure(b, base_p_[b], h - kHb[b]);
+    s.density_kgpm3 = s.pressure_Pa * kM0 / (kRstar * tm);
+    s.temperature_K = tm * molecular_weight_ratio(z);
+    s.speed_of_sound_mps = std::sqrt(kGammaAir * s.pressure_Pa / s.density_kgpm3);
+    return s;
+  }
+
   static double layer_pressure(int b, double pb, double dh) {
     const double k = kG0 * kM0 / kRstar;  // K/m
     if (kLb[b] == 0.0) return pb * std::exp(-k * dh / kTb[b]);
@@ -104,6 +114,7 @@ class Us76Atmosphere final : public Atmosphere {
       1.4518e-6, 3.0236e-7, 8.2130e-8, 3.1908e-8, 1.7036e-8, 1.0873e-8, 7.5138e-9};
 
   std::array<double, 8> base_p_{};
+  std::array<double, 21> upper_rho_{}, upper_p_{};
 };
 
 }  // namespace mslv

@@ -166,10 +166,14 @@ struct OutputSettings {
   double dt_s = 1.0;            ///< fixed output grid spacing
 };
 
+/// Where and how the flight starts. The default is at rest on the pad, pointing up; a non-zero
+/// initial speed starts the flight in the air (an upper stage, a coast arc, a test case).
 struct LaunchSite {
   double latitude_rad = 0.0, longitude_rad = 0.0;
   double altitude_m = 0.0;
-  double azimuth_rad = 0.5 * kPi;  ///< launch heading, from north towards east
+  double azimuth_rad = 0.5 * kPi;        ///< initial heading chi, from north towards east
+  double speed_mps = 0.0;                ///< initial Earth-relative speed V
+  double flight_path_angle_rad = 0.5 * kPi;  ///< initial gamma (must be 90 deg when speed is 0)
 };
 
 struct Mission {

@@ -7,8 +7,8 @@
 
 namespace mslv {
 
-/// C_D = 0.25 (1 + M^2) for M < 1.3 and 0.765 / sqrt(M) for M >= 1.3 (continuous to 0.2 %,
-/// peak 0.6725 at M = 1.3). The printed 0.765/M^2 and "C_Dmax = 0.067" are garbles.
+/// C_D = 0.25 (1 + M^2) for M < 1.3 and 0.765 / sqrt(M) for M >= 1.3 (the branches meet to 0.23 %,
+/// peak 0.6725 just below M = 1.3). The printed 0.765/M^2 and "C_Dmax = 0.067" are garbles.
 class PaperDragCorrelation final : public Aerodynamics {
  public:
   explicit PaperDragCorrelation(LiftSlope lift = {}) : lift_(std::move(lift)) {}

@@ -1,0 +1,110 @@
+// Exact solutions (DESIGN.md section 5): Tsiolkovsky, vertical flight in uniform gravity,
+// burnout time, throttled burn.
+#include <cmath>
+
+#include "catch_compat.hpp"
+#include "mslv/simulation/simulation.hpp"
+#include "test_support.hpp"
+
+using namespace mslv;
+using Catch::Matchers::WithinRel;
+using Catch::Matchers::WithinAbs;
+
+TEST_CASE("vacuum, no gravity: final speed is the Tsiolkovsky delta-v", "[analytic]") {
+  const double inert = 1000.0, prop = 4000.0, isp = 300.0, thrust = 50e3;
+  Mission m = mslv_test::vertical_burn(inert, prop, isp, thrust, 0.0, 6.378e6);
+  Simulation sim(m);
+  REQUIRE(sim.run() == Status::kSuborbital);
+  const double c = isp * m.earth.g0_mps2;
+  const double dv = c * std::log((inert + prop) / inert);
+  CHECK_THAT(sim.state()[kSpeed], WithinRel(dv, 1e-9));
+  CHECK_THAT(sim.summary().losses.ideal_mps, WithinRel(dv, 1e-9));
+  CHECK_THAT(sim.state()[kMass], WithinRel(inert, 1e-12));
+}
+
+TEST_CASE("vertical flight in uniform gravity matches v(t) and h(t) in closed form", "[analytic]") {
+  // A huge Earth makes gravity uniform (g varies by 2 h / R < 2e-8 over the flight).
+  const double inert = 2000.0, prop = 8000.0, isp = 250.0, thrust = 250e3, g = 9.81, R = 1e13;
+  Mission m = mslv_test::vertical_burn(inert, prop, isp, thrust, g, R);
+  m.output.dt_s = 5.0;
+  Simulation sim(m);
+  sim.run();
+  const double c = isp * m.earth.g0_mps2, mdot = thrust / c, m0 = inert + prop;
+  const auto& t = sim.trajectory().column("t_s");
+  const auto& v = sim.trajectory().column("speed_m_s");
+  const auto& h = sim.trajectory().column("alt_m");
+  REQUIRE(t.size() > 5);
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const double mt = m0 - mdot * t[i];
+    const double v_exact = c * std::log(m0 / mt) - g * t[i];
+    const double h_exact = c * (t[i] - mt / mdot * std::log(m0 / mt)) - 0.5 * g * t[i] * t[i];
+    INFO("t = " << t[i]);
+    CHECK_THAT(v[i], WithinRel(v_exact, 1e-7));
+    // r - R loses 2 mm to rounding on an Earth of 1e13 m radius
+    CHECK_THAT(h[i], WithinAbs(h_exact, 1e-8 * h_exact + 5e-3));
+  }
+}
+
+TEST_CASE("burnout event is found at propellant / mass flow to the integrator tolerance", "[analytic][events]") {
+  for (double rtol : {1e-6, 1e-9, 1e-12}) {
+    Mission m = mslv_test::vertical_burn(500.0, 3000.0, 280.0, 60e3, 9.81, 6.378e6);
+    m.integrator.rtol = rtol;
+    Simulation sim(m);
+    sim.run();
+    const double t_burn = 3000.0 / (60e3 / (280.0 * m.earth.g0_mps2));
+    REQUIRE(sim.events().size() == 1);
+    INFO("rtol " << rtol);
+    CHECK(sim.events()[0].trigger == "depletion");
+    CHECK_THAT(sim.events()[0].t_s, WithinRel(t_burn, 10 * rtol));
+  }
+}
+
+TEST_CASE("an external callback with throttle 1/2 doubles the burn time", "[analytic][steering]") {
+  Mission m = mslv_test::vertical_burn(500.0, 3000.0, 280.0, 60e3, 9.81, 6.378e6);
+  m.flight.phases[0].end = {{Trigger::Kind::kAltitude, 100.0}};
+  PhaseConfig p2;
+  p2.name = "external";
+  p2.thrust = true;
+  p2.pitch_kick_rad = 1.0 * kDegToRad;
+  p2.steering = ExternalSteeringConfig{};
+  m.flight.phases.push_back(p2);
+  int calls = 0;
+  Simulation sim(m, [&](const SteeringInput&) {
+    ++calls;
+    SteeringCommand c;
+    c.throttle = 0.5;
+    return c;
+  });
+  sim.run();
+  const double mdot = 60e3 / (280.0 * m.earth.g0_mps2);
+  const double t_up = sim.events().at(0).t_s;
+  const double t_end = sim.events().back().t_s;
+  CHECK(calls > 10);
+  CHECK_THAT(t_end, WithinRel(t_up + (3000.0 - mdot * t_up) / (0.5 * mdot), 1e-9));
+}
+
+TEST_CASE("thrust below weight ends with status no_liftoff, not an exception", "[analytic][status]") {
+  Mission m = mslv_test::vertical_burn(5000.0, 5000.0, 250.0, 90e3, 9.81, 6.378e6);  // T/W = 0.92
+  Simulation sim(m);
+  CHECK(sim.run() == Status::kNoLiftoff);
+  CHECK_THAT(sim.summary().message, mslv_test::contains("T/W"));
+  CHECK(sim.trajectory().rows() == 1);
+}
+
+TEST_CASE("a vehicle that burns out during the vertical rise falls back and impacts", "[analytic][status]") {
+  Mission m = mslv_test::vertical_burn(1000.0, 1000.0, 250.0, 30e3, 9.81, 6.378e6);
+  m.flight.phases[0].end = {{Trigger::Kind::kAltitude, 1e6}};
+  PhaseConfig coast;
+  coast.name = "ballistic";
+  coast.steering = VerticalRiseConfig{};
+  coast.end = {{Trigger::Kind::kDuration, 1e5}};
+  m.flight.phases.push_back(coast);
+  m.flight.impact_altitude_m = 0.0;
+  Simulation sim(m);
+  CHECK(sim.run() == Status::kImpact);
+  // Apex and impact in closed form for uniform-ish gravity are checked loosely; the point here
+  // is that the ending is a status with a message.
+  CHECK_THAT(sim.summary().message, mslv_test::contains("impact"));
+  CHECK(sim.state()[kSpeed] < -100.0);
+  CHECK_THAT(sim.state()[kRadius] - m.earth.radius_m, WithinAbs(0.0, 1e-3));
+}

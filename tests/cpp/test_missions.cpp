@@ -1,0 +1,185 @@
+// Whole missions: Curtis gravity turn (published table), the default MSLV and VEGA reaching orbit,
+// event accuracy, the delta-v budget, the gamma program, determinism, the stepping API.
+#include <cmath>
+#include <thread>
+
+#include "catch_compat.hpp"
+#include "mslv/io/mission_loader.hpp"
+#include "mslv/simulation/simulation.hpp"
+#include "test_support.hpp"
+
+using namespace mslv;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+namespace {
+Mission load(const std::string& name) { return load_mission(mslv_test::source_path("data/missions/" + name)); }
+
+double at_time(const Trajectory& tr, const std::string& col, double t) {
+  const auto& ts = tr.column("t_s");
+  const auto& c = tr.column(col);
+  for (std::size_t i = 0; i < ts.size(); ++i)
+    if (ts[i] == t) return c[i];
+  FAIL("no row at t = " << t);
+  return 0.0;
+}
+}  // namespace
+
+TEST_CASE("Curtis gravity turn n = 7 matches the published table to 0.1 %", "[missions][curtis]") {
+  Simulation sim(load("curtis_n7.toml"));
+  sim.run();
+  const Summary s = sim.summary();
+  const double tol = 1e-3;
+  CHECK_THAT(s.t_final_s, WithinRel(238.776, tol));
+  CHECK_THAT(s.speed_mps, WithinRel(5736.6, tol));
+  CHECK_THAT(s.gamma_rad * kRadToDeg, WithinRel(9.165, tol));
+  CHECK_THAT(s.alt_m, WithinRel(110.38e3, tol));
+  CHECK_THAT(s.downrange_m, WithinRel(318.33e3, tol));
+  CHECK_THAT(s.losses.drag_mps, WithinRel(298.0, tol));
+  CHECK_THAT(s.losses.gravity_mps, WithinRel(1410.3, tol));
+  CHECK_THAT(s.max_q_Pa.value, WithinRel(15.86e3, tol));
+  CHECK_THAT(s.max_q_Pa.t_s, WithinRel(67.85, tol));
+  CHECK_THAT(s.max_q_Pa.alt_m, WithinRel(9.79e3, tol));
+  const Trajectory& tr = sim.trajectory();
+  const double t_ref[] = {50, 100, 150, 200}, v_ref[] = {216.4, 579.7, 1478.6, 3203.2};
+  const double g_ref[] = {79.52, 48.07, 23.89, 12.66}, h_ref[] = {5.31, 21.39, 47.54, 80.03};
+  for (int i = 0; i < 4; ++i) {
+    INFO("t = " << t_ref[i]);
+    CHECK_THAT(at_time(tr, "speed_m_s", t_ref[i]), WithinRel(v_ref[i], 1e-3));
+    CHECK_THAT(at_time(tr, "gamma_deg", t_ref[i]), WithinRel(g_ref[i], 1e-3));
+    CHECK_THAT(at_time(tr, "alt_m", t_ref[i]) / 1e3, WithinRel(h_ref[i], 1.5e-3));  // table gives 3-4 digits
+  }
+}
+
+TEST_CASE("Curtis gravity turn n = 15 matches the published table to 0.1 %", "[missions][curtis]") {
+  Simulation sim(load("curtis_n15.toml"));
+  sim.run();
+  const Summary s = sim.summary();
+  CHECK_THAT(s.t_final_s, WithinRel(260.000, 1e-3));
+  CHECK_THAT(s.speed_mps, WithinRel(8621.3, 1e-3));
+  CHECK_THAT(s.gamma_rad * kRadToDeg, WithinRel(8.813, 1e-3));
+  CHECK_THAT(s.alt_m, WithinRel(133.30e3, 1e-3));
+  CHECK_THAT(s.downrange_m, WithinRel(462.28e3, 1e-3));
+  CHECK_THAT(s.losses.drag_mps, WithinRel(298.1, 1e-3));
+  CHECK_THAT(s.losses.gravity_mps, WithinRel(1441.3, 1e-3));
+}
+
+TEST_CASE("the default MSLV reaches a closed orbit with perigee above 200 km", "[missions]") {
+  Simulation sim(load("mslv_default.toml"));
+  REQUIRE(sim.run() == Status::kOrbit);
+  const Summary s = sim.summary();
+  CHECK(s.perigee_alt_m > 200e3);
+  CHECK(s.orbit.eccentricity < 0.05);
+  const Mission& m = sim.mission();
+  const double liftoff = m.vehicle.payload_mass_kg + 100.0 + 1000 + 9000 + 350 + 2800 + 90 + 700;
+  CHECK(liftoff > 10e3);
+  CHECK(liftoff < 25e3);
+  // Separations drop exactly the inert mass of the spent stage.
+  for (const auto& e : sim.events())
+    if (e.name.find("S1 separation") != std::string::npos) CHECK_THAT(e.mass_before_kg - e.mass_after_kg, WithinRel(1000.0, 1e-9));
+}
+
+TEST_CASE("VEGA reaches orbit with its four stages and the fairing dropped on heat flux", "[missions][vega]") {
+  Simulation sim(load("vega.toml"));
+  REQUIRE(sim.run() == Status::kOrbit);
+  const Summary s = sim.summary();
+  CHECK(s.perigee_alt_m > 600e3);
+  CHECK(s.apogee_alt_m < 800e3);
+  CHECK_THAT(s.orbit.inclination_rad * kRadToDeg, WithinAbs(97.5, 1.5));
+  bool fairing = false;
+  for (const auto& e : sim.events()) {
+    if (e.name != "jettison fairing") continue;
+    fairing = true;
+    CHECK_THAT(e.mass_before_kg - e.mass_after_kg, WithinRel(540.0, 1e-12));
+    // The root lies on the threshold: rho V^3 / 2 = 1135 W/m^2 at the event row.
+    const auto& tr = sim.trajectory();
+    const auto& t = tr.column("t_s");
+    const auto& q = tr.column("heat_flux_W_m2");
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (t[i] == e.t_s) CHECK_THAT(q[i], WithinRel(1135.0, 1e-6));
+  }
+  CHECK(fairing);
+  // Published sequence: max q near 53 s (we: constant average thrust).
+  CHECK_THAT(s.max_q_Pa.t_s, WithinAbs(55.0, 8.0));
+}
+
+TEST_CASE("delta-v budget closes on a non-rotating Earth", "[missions][budget]") {
+  Mission m = load("mslv_default.toml");
+  m.earth.rotation_radps = 0.0;
+  m.integrator.rtol = 1e-10;
+  Simulation sim(m);
+  sim.run();
+  const LossBudget b = sim.summary().losses;
+  CHECK(b.gravity_mps > 500.0);
+  CHECK(b.drag_mps > 50.0);
+  CHECK(b.steering_mps > 1.0);
+  CHECK(b.back_pressure_mps > 10.0);
+  CHECK_THAT(b.residual_mps(), WithinAbs(0.0, 1e-6 * b.ideal_mps));
+}
+
+TEST_CASE("the vehicle follows the gamma(mu) program it is given", "[missions][steering]") {
+  Mission m = load("mslv_default.toml");
+  Simulation sim(m);
+  sim.run();
+  const auto& g = std::get<GammaProgramConfig>(m.flight.phases[1].steering);
+  const Trajectory& tr = sim.trajectory();
+  const auto& phase = tr.column("phase");
+  const auto& mu = tr.column("mass_fraction");
+  const auto& gamma = tr.column("gamma_deg");
+  const auto& limited = tr.column("alpha_limited");
+  const double g_start = 89.5;  // 90 deg less the pitch kick
+  int checked = 0;
+  for (std::size_t i = 0; i < phase.size(); ++i) {
+    if (phase[i] != 2 || limited[i] != 0.0 || mu[i] < g.mu1 + 0.02) continue;
+    const double z = mu[i] >= g.mu2 ? 0.0 : (mu[i] - g.mu2) / (g.mu1 - g.mu2);
+    const double prog = g.gamma_end_rad * kRadToDeg + (g_start - g.gamma_end_rad * kRadToDeg) * z * z;
+    CHECK_THAT(gamma[i], WithinAbs(prog, 0.2));  // within the tracking transient of the start
+    ++checked;
+  }
+  CHECK(checked > 50);
+}
+
+TEST_CASE("two simulations on two threads give the same bits as run one after the other", "[determinism]") {
+  const Mission a = load("mslv_default.toml");
+  const Mission b = load("vega.toml");
+  Simulation sa(a), sb(b);
+  sa.run();
+  sb.run();
+  Simulation ta(a), tb(b);
+  std::thread t1([&] { ta.run(); });
+  std::thread t2([&] { tb.run(); });
+  t1.join();
+  t2.join();
+  REQUIRE(ta.trajectory().columns() == sa.trajectory().columns());
+  REQUIRE(tb.trajectory().columns() == sb.trajectory().columns());
+  CHECK(ta.summary().integrator.steps == sa.summary().integrator.steps);
+}
+
+TEST_CASE("stepping with advance_to ends where run() ends, bit for bit", "[api]") {
+  const Mission m = load("mslv_default.toml");
+  Simulation whole(m);
+  whole.run();
+  Simulation stepped(m);
+  double t = 0.0;
+  int guard = 0;
+  while (stepped.advance_to(t += 7.3) == Status::kRunning && ++guard < 10000) {
+    CHECK_THAT(stepped.time_s(), WithinAbs(t, 1e-9));
+    const FlightConditions fc = stepped.flight_conditions();
+    CHECK(fc.x.t_s == stepped.time_s());
+  }
+  CHECK(stepped.status() == whole.status());
+  CHECK(stepped.state() == whole.state());
+  CHECK(stepped.events().size() == whole.events().size());
+}
+
+TEST_CASE("external steering reproducing the gravity turn gives identical results", "[api][steering]") {
+  Mission m = load("curtis_n7.toml");
+  Simulation builtin(m);
+  builtin.run();
+  m.flight.phases[1].steering = ExternalSteeringConfig{};
+  Simulation ext(m, [](const SteeringInput&) { return SteeringCommand{}; });
+  ext.run();
+  CHECK(ext.state() == builtin.state());
+  Mission no_cb = m;
+  CHECK_THROWS_AS(Simulation(no_cb).run(), ConfigError);
+}

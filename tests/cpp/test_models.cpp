@@ -1,0 +1,162 @@
+// Gravity, aerodynamics, propulsion, steering laws and orbit elements against closed forms.
+#include <cmath>
+
+#include "catch_compat.hpp"
+#include "mslv/analysis/orbit.hpp"
+#include "mslv/dynamics/flight_conditions.hpp"
+#include "mslv/environment/igf1980_gravity.hpp"
+#include "mslv/environment/j2_gravity.hpp"
+#include "mslv/environment/point_mass_gravity.hpp"
+#include "mslv/guidance/alpha_program.hpp"
+#include "mslv/guidance/attitude_table.hpp"
+#include "mslv/guidance/gamma_program.hpp"
+#include "mslv/vehicle/paper_drag_correlation.hpp"
+#include "mslv/vehicle/propulsion.hpp"
+#include "mslv/vehicle/table_aerodynamics.hpp"
+
+using namespace mslv;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+TEST_CASE("IGF-1980: closed form at equator and pole, and against the series", "[gravity]") {
+  CHECK_THAT(Igf1980Gravity::surface_gravity(0.0), WithinRel(9.7803267715, 1e-12));
+  CHECK_THAT(Igf1980Gravity::surface_gravity(0.5 * kPi), WithinRel(9.8321863685, 1e-10));
+  for (double lat_deg = 0; lat_deg <= 90; lat_deg += 15) {
+    const double l = lat_deg * kDegToRad, s = std::sin(l), s2 = std::sin(2 * l);
+    const double series = 9.780327 * (1 + 0.0053024 * s * s - 0.0000058 * s2 * s2);
+    CHECK_THAT(Igf1980Gravity::surface_gravity(l), WithinAbs(series, 2e-5));
+  }
+  const Igf1980Gravity g(6378137.0);
+  CHECK_THAT(g.at(6378137.0 + 300e3, 0.0).radial_mps2,
+             WithinRel(9.7803267715 * std::pow(6378137.0 / 6678137.0, 2), 1e-12));
+}
+
+TEST_CASE("J2 gravity equals the gradient of its potential", "[gravity]") {
+  const double mu = kEarthMu_m3ps2, R = kEarthRadius_m, j2 = kEarthJ2;
+  const J2Gravity g(mu, R, j2);
+  auto U = [&](double r, double lat) {
+    const double s = std::sin(lat);
+    return mu / r * (1.0 - j2 * (R / r) * (R / r) * (3 * s * s - 1) / 2);
+  };
+  for (double lat_deg : {-60.0, -20.0, 0.0, 35.0, 80.0}) {
+    const double r = R + 400e3, lat = lat_deg * kDegToRad, hr = 1.0, hl = 1e-7;
+    const double dUdr = (U(r + hr, lat) - U(r - hr, lat)) / (2 * hr);
+    const double dUdl = (U(r, lat + hl) - U(r, lat - hl)) / (2 * hl);
+    const GravitySample s = g.at(r, lat);
+    INFO("lat " << lat_deg);
+    CHECK_THAT(s.radial_mps2, WithinRel(-dUdr, 1e-8));
+    CHECK_THAT(s.north_mps2, WithinAbs(dUdl / r, 1e-6 * std::abs(s.north_mps2) + 1e-12));
+  }
+  CHECK_THAT(g.at(R, 0).radial_mps2, WithinRel(mu / (R * R) * (1 + 1.5 * j2), 1e-14));
+}
+
+TEST_CASE("paper drag correlation: continuous at M = 1.3, peak 0.6725", "[aero]") {
+  CHECK_THAT(PaperDragCorrelation::cd(0.0), WithinRel(0.25, 1e-15));
+  CHECK_THAT(PaperDragCorrelation::cd(1.3 - 1e-12), WithinRel(0.6725, 1e-10));
+  CHECK_THAT(PaperDragCorrelation::cd(1.3), WithinRel(0.765 / std::sqrt(1.3), 1e-15));
+  CHECK_THAT(PaperDragCorrelation::cd(1.3), WithinRel(0.6725, 2.5e-3));  // the branches meet to 0.23 %
+  CHECK_THAT(PaperDragCorrelation::cd(4.0), WithinRel(0.3825, 1e-12));
+}
+
+TEST_CASE("table aerodynamics interpolate linearly and clamp", "[aero]") {
+  const TableAerodynamics t1(Table1D({0.8, 1.0, 1.2}, {0.35, 0.64, 0.69}));
+  CHECK_THAT(t1.drag_coefficient(0.9, 0.0), WithinRel(0.495, 1e-12));
+  CHECK_THAT(t1.drag_coefficient(5.0, 0.0), WithinRel(0.69, 1e-15));
+  CHECK_THAT(t1.drag_coefficient(0.1, 0.0), WithinRel(0.35, 1e-15));
+  const TableAerodynamics t2(Table2D({1.0, 2.0}, {0.0, 0.1}, {0.5, 0.7, 0.3, 0.6}), LiftSlope(Table1D({0.0}, {2.0})));
+  CHECK_THAT(t2.drag_coefficient(1.5, 0.05), WithinRel(0.25 * (0.5 + 0.7 + 0.3 + 0.6), 1e-12));
+  CHECK_THAT(t2.lift_slope_per_rad(3.0), WithinRel(2.0, 1e-15));
+}
+
+TEST_CASE("propulsion: back-pressure loss and mass flow", "[propulsion]") {
+  Engine e;
+  e.isp_vac_s = 280.0;
+  e.nozzle_exit_area_m2 = 2.0;
+  e.exit_area_factor = 1.05;
+  e.thrust_vac_N = Table1D({0.0, 10.0}, {1e6, 2e6});
+  CHECK_THAT(e.thrust_vac(5.0), WithinRel(1.5e6, 1e-15));
+  CHECK_THAT(e.thrust(1.5e6, 101325.0), WithinRel(1.5e6 - 1.05 * 2.0 * 101325.0, 1e-15));
+  CHECK(e.thrust(1e3, 101325.0) == 0.0);  // never negative
+  CHECK_THAT(e.mass_flow(1.5e6, 9.80665), WithinRel(1.5e6 / (280.0 * 9.80665), 1e-15));
+}
+
+TEST_CASE("gamma(mu) program: endpoints, continuity and slope", "[steering]") {
+  GammaProgram::Parameters p;
+  p.mu1 = 0.1;
+  p.mu2 = 0.7;
+  p.gamma_start_rad = 80 * kDegToRad;
+  p.gamma_end_rad = 30 * kDegToRad;
+  const GammaProgram g(p);
+  CHECK_THAT(g.gamma(0.05), WithinRel(p.gamma_start_rad, 1e-15));
+  CHECK_THAT(g.gamma(0.1), WithinRel(p.gamma_start_rad, 1e-15));
+  CHECK_THAT(g.gamma(0.7), WithinRel(p.gamma_end_rad, 1e-15));
+  CHECK_THAT(g.gamma(0.9), WithinRel(p.gamma_end_rad, 1e-15));
+  CHECK_THAT(g.gamma(0.4), WithinRel((30 + 50 * 0.25) * kDegToRad, 1e-14));
+  const double h = 1e-6;
+  CHECK_THAT(g.slope(0.3), WithinRel((g.gamma(0.3 + h) - g.gamma(0.3 - h)) / (2 * h), 1e-8));
+}
+
+TEST_CASE("subsonic-turn alpha program peaks at alpha_m at t1 + ln2/a", "[steering]") {
+  const AlphaProgram a(3.0 * kDegToRad, 0.2, 10.0);
+  CHECK(a.alpha(5.0) == 0.0);
+  CHECK_THAT(a.alpha(10.0 + std::log(2.0) / 0.2), WithinRel(-3.0 * kDegToRad, 1e-13));
+  CHECK(std::abs(a.alpha(10.0 + std::log(2.0) / 0.2 + 0.5)) < 3.0 * kDegToRad);
+  CHECK(std::abs(a.alpha(200.0)) < 1e-6);
+}
+
+TEST_CASE("attitude table: alpha = pitch - gamma in the velocity plane, beta from yaw", "[steering]") {
+  const AttitudeTable t(Table1D({0.0, 100.0}, {80 * kDegToRad, 60 * kDegToRad}), Table1D());
+  SteeringInput in;
+  in.t_s = 50.0;
+  in.gamma_rad = 65 * kDegToRad;
+  in.chi_rad = 90 * kDegToRad;
+  const SteeringCommand c = t.command(in);
+  CHECK_THAT(c.alpha_rad, WithinRel(5 * kDegToRad, 1e-12));
+  CHECK_THAT(c.beta_rad, WithinAbs(0.0, 1e-15));
+  const AttitudeTable y(Table1D({0.0}, {0.0}), Table1D({0.0}, {100 * kDegToRad}));
+  in.gamma_rad = 0.0;
+  const SteeringCommand cy = y.command(in);
+  CHECK_THAT(cy.beta_rad, WithinRel(10 * kDegToRad, 1e-12));
+  CHECK_THAT(cy.alpha_rad, WithinAbs(0.0, 1e-15));
+}
+
+TEST_CASE("alpha solver: T sin(alpha) + k alpha = F, limit flagged", "[steering]") {
+  bool limited = false;
+  const double a = solve_alpha(1e5, 3e4, 2e4, 0.0, limited);
+  CHECK_THAT(1e5 * std::sin(a) + 3e4 * a, WithinRel(2e4, 1e-13));
+  CHECK_FALSE(limited);
+  const double b = solve_alpha(1e5, 0.0, 5e4, 10 * kDegToRad, limited);
+  CHECK(limited);
+  CHECK_THAT(b, WithinRel(10 * kDegToRad, 1e-15));
+}
+
+TEST_CASE("orbit elements of known states", "[orbit]") {
+  const double mu = kEarthMu_m3ps2, r = 7000e3, v = std::sqrt(mu / r);
+  InertialState s;
+  s.r_I = {r, 0, 0};
+  s.v_I = {0, v * std::cos(0.5), v * std::sin(0.5)};
+  OrbitElements o = orbit_elements(s, mu);
+  CHECK_THAT(o.semi_major_axis_m, WithinRel(r, 1e-12));
+  CHECK_THAT(o.eccentricity, WithinAbs(0.0, 1e-12));
+  CHECK_THAT(o.inclination_rad, WithinRel(0.5, 1e-12));
+  CHECK_THAT(o.raan_rad, WithinAbs(0.0, 1e-12));
+  // Perigee state of an ellipse: r_p = a (1 - e), v_p = sqrt(mu (1 + e) / r_p).
+  const double e = 0.1, rp = 7000e3;
+  s.r_I = {0, rp, 0};
+  s.v_I = {-std::sqrt(mu * (1 + e) / rp), 0, 0};
+  o = orbit_elements(s, mu);
+  CHECK_THAT(o.eccentricity, WithinRel(e, 1e-12));
+  CHECK_THAT(o.periapsis_radius_m, WithinRel(rp, 1e-12));
+  CHECK_THAT(o.apoapsis_radius_m, WithinRel(rp * (1 + e) / (1 - e), 1e-12));
+  CHECK_THAT(o.true_anomaly_rad, WithinAbs(0.0, 1e-9));
+}
+
+TEST_CASE("inertial velocity adds the Earth's rotation", "[frames]") {
+  const double w = kEarthRotation_radps, r = kEarthRadius_m;
+  const InertialState s = inertial_from_flight_path(0.0, r, 0.0, 0.0, 0.0, 0.5 * kPi, 0.0, w);
+  CHECK_THAT(s.v_I.norm(), WithinRel(w * r, 1e-14));
+  const InertialState s2 = inertial_from_flight_path(1000.0, r, 0.3, 0.2, 100.0, 0.0, 0.5 * kPi, w);
+  CHECK_THAT(s2.v_I.norm(), WithinRel(100.0 + w * r * std::cos(0.2), 1e-13));
+  CHECK_THAT(s2.r_I.norm(), WithinRel(r, 1e-15));
+  CHECK_THAT(std::atan2(s2.r_I.y(), s2.r_I.x()), WithinRel(0.3 + w * 1000.0, 1e-13));
+}

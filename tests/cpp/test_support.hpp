@@ -1,0 +1,44 @@
+#pragma once
+// Shared helpers for the C++ tests: missions built in code, file locations.
+#include <string>
+
+#include "mslv/simulation/mission.hpp"
+
+namespace mslv_test {
+
+inline std::string source_path(const std::string& rel) { return std::string(MSLV_SOURCE_DIR) + "/" + rel; }
+
+/// One stage, constant vacuum thrust, no nozzle back-pressure, C_D = `cd`, non-rotating Earth of
+/// radius `radius_m` with inverse-square gravity g0 (R/r)^2, a single vertical burn to depletion.
+inline mslv::Mission vertical_burn(double inert_kg, double prop_kg, double isp_s, double thrust_N,
+                                   double g0_gravity, double radius_m, double cd = 0.0) {
+  using namespace mslv;
+  Mission m;
+  m.name = "vertical_burn";
+  m.earth.radius_m = radius_m;
+  m.earth.rotation_radps = 0.0;
+  m.earth.mu_m3ps2 = (g0_gravity > 0 ? g0_gravity : 1e-30) * radius_m * radius_m;
+  m.gravity = PointMassGravityConfig{};
+  m.atmosphere = Us76AtmosphereConfig{};
+  StageConfig s;
+  s.name = "S";
+  s.inert_mass_kg = inert_kg;
+  s.propellant_mass_kg = prop_kg;
+  s.isp_vac_s = isp_s;
+  s.thrust_vac_N = Table1D({0.0}, {thrust_N});
+  s.reference_area_m2 = 1.0;
+  s.aerodynamics.drag = ConstantDragConfig{cd};
+  m.vehicle.stages.push_back(s);
+  PhaseConfig p;
+  p.name = "burn";
+  p.thrust = true;
+  p.steering = VerticalRiseConfig{};
+  m.flight.phases.push_back(p);
+  m.flight.min_perigee_altitude_m = -1e300;
+  m.flight.impact_altitude_m = -1e9;
+  m.integrator.rtol = 1e-11;
+  m.output.dt_s = 1.0;
+  return m;
+}
+
+}  // namespace mslv_test
