@@ -59,6 +59,12 @@ install(TARGETS mslv EXPORT mslvTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/mslv DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT mslvTargets NAMESPACE mslv:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mslv)
+get_target_property(MSLV_LIBRARY_TYPE mslv TYPE)
+if(MSLV_LIBRARY_TYPE STREQUAL "STATIC_LIBRARY")
+  set(MSLV_STATIC_LIBRARY TRUE)
+else()
+  set(MSLV_STATIC_LIBRARY FALSE)
+endif()
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/mslvConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mslvConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mslv)
