@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -45,8 +46,14 @@ const std::vector<double>& CsvTable::column(const std::string& name) const {
 
 CsvTable read_csv_table(const std::string& path, const std::vector<std::string>& required,
                         const std::vector<std::string>& optional) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw ConfigError("table file not found", path);
+  if (std::filesystem::is_directory(path, ec)) throw ConfigError("is a directory, not a table file", path);
+  errno = 0;
   std::ifstream in(path);
-  if (!in) throw ConfigError("cannot open table file: " + std::string(std::strerror(errno)), path);
+  if (!in)
+    throw ConfigError("cannot open table file" + (errno ? ": " + std::string(std::strerror(errno)) : std::string()),
+                      path);
   CsvTable t;
   t.path = path;
   std::string line;
@@ -54,12 +61,17 @@ CsvTable read_csv_table(const std::string& path, const std::vector<std::string>&
   bool header = false;
   while (std::getline(in, line)) {
     ++lineno;
+    if (lineno == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);  // UTF-8 byte-order mark
     const std::string s = trim(line);
     if (s.empty() || s[0] == '#') continue;
     const auto cells = split(s);
     if (!header) {
       header = true;
       t.names = cells;
+      for (std::size_t i = 0; i < t.names.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+          if (t.names[i] == t.names[j])
+            throw ConfigError("header names column '" + t.names[i] + "' twice", path, "", lineno);
       for (const auto& r : required)
         if (std::find(t.names.begin(), t.names.end(), r) == t.names.end())
           throw ConfigError("header lacks column '" + r + "' (needs " + join(required) +

@@ -41,9 +41,10 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 std::string quote_node(const toml::node& n) {
   if (n.is_table()) return "a table";
   if (n.is_array()) return "an array";
+  if (n.is_string()) return "string \"" + n.value<std::string>().value_or("") + "\"";
   std::ostringstream os;
   n.visit([&](auto&& v) { os << v; });
-  return (n.is_string() ? "string " : n.is_boolean() ? "boolean " : "") + os.str();
+  return (n.is_boolean() ? "boolean " : "") + os.str();
 }
 
 std::string fmt(double v) {
@@ -52,11 +53,34 @@ std::string fmt(double v) {
   return buf;
 }
 
+using Keys = std::vector<std::string>;
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+/// "; did you mean 'x'?" for the option closest to `word`, or "" when none is close.
+std::string suggest(const std::string& word, const std::vector<std::string>& options) {
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const auto& o : options) {
+    const std::size_t d = edit_distance(word, o);
+    if (d < best_d) { best_d = d; best = o; }
+  }
+  if (best.empty() || best_d == 0 || best_d > std::max<std::size_t>(2, word.size() / 3)) return "";
+  return "; did you mean '" + best + "'?";
+}
+
 /// A TOML table being read: typed accessors that record lines and remember which keys were
-/// asked for, so that `finish()` can reject the rest with a suggestion.
+/// asked for, so that `finish()` can reject the rest with a suggestion. `schema` lists every key
+/// the table can hold under any choice (of model, law, ...); a key of the schema that the chosen
+/// variant does not read is reported as "does not apply", any other as unknown.
 class Table {
  public:
-  Table(const toml::table& t, std::string path, Context& ctx) : t_(t), path_(std::move(path)), ctx_(ctx) {
+  Table(const toml::table& t, std::string path, Context& ctx, const Keys& schema)
+      : t_(t), path_(std::move(path)), ctx_(ctx), schema_(schema.begin(), schema.end()) {
     ctx_.lines.emplace(path_, line(t_));
   }
 
@@ -70,6 +94,27 @@ class Table {
 
   [[noreturn]] void fail(const std::string& k, const std::string& msg) const {
     throw ConfigError(msg, ctx_.file, key(k), line_of(k));
+  }
+  /// Reports required key `k` as missing, unless an unknown key of this table looks like a
+  /// misspelling of it: then that key is reported, with the suggestion.
+  [[noreturn]] void missing(const std::string& k, const std::string& what) const {
+    for (auto&& [name, v] : t_) {
+      const std::string n(name.str());
+      if (known_.count(n) || schema_.count(n)) continue;
+      if (!suggest(n, {k}).empty())
+        throw ConfigError("unknown key '" + n + "'" + suggest(n, {k}) + " (" + k + " is required here: " + what + ")",
+                          ctx_.file, key(n), line(v));
+    }
+    fail(k, "missing required key (" + what + ")");
+  }
+  /// A problem in the table file named by key `k`: reported at the file's line `csv_line` when
+  /// there is one, else at the key's line in the mission file.
+  [[noreturn]] void table_fail(const std::string& k, const std::string& csv_path, const std::string& msg,
+                               int csv_line) const {
+    if (csv_line > 0)
+      throw ConfigError(msg + " (table given at " + ctx_.file + ":" + std::to_string(line_of(k)) + ")", csv_path,
+                        key(k), csv_line);
+    throw ConfigError(csv_path + ": " + msg, ctx_.file, key(k), line_of(k));
   }
 
   bool has(const std::string& k) {
@@ -86,9 +131,9 @@ class Table {
   std::optional<double> maybe_number(const std::string& k, const std::string& unit) {
     const toml::node* n = node(k);
     if (!n) return std::nullopt;
-    if (!n->is_number()) fail(k, "expected a number" + (unit.empty() ? "" : " in " + unit) + ", got " + quote_node(*n));
+    if (!n->is_number()) fail(k, "expected a number" + in_unit(unit) + ", got " + quote_node(*n));
     const double v = n->value<double>().value_or(NAN);
-    if (!std::isfinite(v)) fail(k, "expected a finite number, got " + fmt(v));
+    if (!std::isfinite(v)) fail(k, "expected a finite number" + in_unit(unit) + ", got " + fmt(v));
     return v;
   }
   double number(const std::string& k, double def, const std::string& unit) {
@@ -96,7 +141,7 @@ class Table {
   }
   double required_number(const std::string& k, const std::string& unit) {
     auto v = maybe_number(k, unit);
-    if (!v) fail(k, "missing required key (a number in " + unit + ")");
+    if (!v) missing(k, "a number" + in_unit(unit));
     return *v;
   }
   std::optional<std::string> maybe_string(const std::string& k) {
@@ -105,15 +150,21 @@ class Table {
     if (!n->is_string()) fail(k, "expected a string, got " + quote_node(*n));
     return n->value<std::string>().value_or("");
   }
+  /// A string from `allowed`; `def` empty makes the key required. Remembers the choice for the
+  /// "does not apply" message of finish().
   std::string choice(const std::string& k, const std::string& def, const std::vector<std::string>& allowed) {
-    const auto v = maybe_string(k);
-    if (!v) {
-      if (def.empty()) fail(k, "missing required key (one of " + join(allowed) + ")");
-      return def;
+    const toml::node* n = node(k);
+    std::string v = def;
+    if (!n) {
+      if (def.empty()) missing(k, "one of " + join(allowed));
+    } else {
+      if (!n->is_string()) fail(k, "expected a string, one of " + join(allowed) + "; got " + quote_node(*n));
+      v = n->value<std::string>().value_or("");
+      if (std::find(allowed.begin(), allowed.end(), v) == allowed.end())
+        fail(k, "unknown value \"" + v + "\": allowed are " + join(allowed) + suggest(v, allowed));
     }
-    if (std::find(allowed.begin(), allowed.end(), *v) == allowed.end())
-      fail(k, "unknown value \"" + *v + "\": allowed are " + join(allowed) + suggest(*v, allowed));
-    return *v;
+    selector_ = k + " = \"" + v + "\"";
+    return v;
   }
   bool boolean(const std::string& k, bool def) {
     const toml::node* n = node(k);
@@ -121,22 +172,23 @@ class Table {
     if (!n->is_boolean()) fail(k, "expected true or false, got " + quote_node(*n));
     return n->value<bool>().value_or(def);
   }
-  std::optional<Table> table(const std::string& k) {
+  std::optional<Table> table(const std::string& k, const Keys& schema) {
     const toml::node* n = node(k);
     if (!n) return std::nullopt;
     if (!n->is_table()) fail(k, "expected a table, got " + quote_node(*n));
-    return Table(*n->as_table(), key(k), ctx_);
+    return Table(*n->as_table(), key(k), ctx_, schema);
   }
-  std::vector<Table> tables(const std::string& k) {
+  std::vector<Table> tables(const std::string& k, const Keys& schema) {
     std::vector<Table> out;
     const toml::node* n = node(k);
     if (!n) return out;
     const toml::array* a = n->as_array();
     if (!a) fail(k, "expected an array of tables ([[" + key(k) + "]]), got " + quote_node(*n));
     for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string ki = key(k) + "[" + std::to_string(i + 1) + "]";
       const toml::table* t = (*a)[i].as_table();
-      if (!t) fail(k, "element " + std::to_string(i + 1) + " is not a table");
-      out.emplace_back(*t, key(k) + "[" + std::to_string(i + 1) + "]", ctx_);
+      if (!t) throw ConfigError("expected a table, got " + quote_node((*a)[i]), ctx_.file, ki, line((*a)[i]));
+      out.emplace_back(*t, ki, ctx_, schema);
     }
     return out;
   }
@@ -145,11 +197,14 @@ class Table {
     const toml::node* n = node(k);
     if (!n) return out;
     const toml::array* a = n->as_array();
-    if (!a) fail(k, "expected an array of numbers in " + unit + ", got " + quote_node(*n));
+    if (!a) fail(k, "expected an array of numbers" + in_unit(unit) + ", got " + quote_node(*n));
     for (std::size_t i = 0; i < a->size(); ++i) {
       const toml::node& e = (*a)[i];
-      if (!e.is_number()) fail(k, "element " + std::to_string(i + 1) + ": expected a number in " + unit + ", got " + quote_node(e));
-      out.push_back(e.value<double>().value_or(NAN));
+      const std::string at = "element " + std::to_string(i + 1) + ": ";
+      if (!e.is_number()) fail(k, at + "expected a number" + in_unit(unit) + ", got " + quote_node(e));
+      const double v = e.value<double>().value_or(NAN);
+      if (!std::isfinite(v)) fail(k, at + "expected a finite number" + in_unit(unit) + ", got " + fmt(v));
+      out.push_back(v);
     }
     return out;
   }
@@ -161,7 +216,8 @@ class Table {
     const toml::array* a = n->as_array();
     if (!a) fail(k, "expected a string or an array of strings, got " + quote_node(*n));
     for (std::size_t i = 0; i < a->size(); ++i) {
-      if (!(*a)[i].is_string()) fail(k, "element " + std::to_string(i + 1) + " is not a string");
+      if (!(*a)[i].is_string())
+        fail(k, "element " + std::to_string(i + 1) + ": expected a string, got " + quote_node((*a)[i]));
       out.push_back((*a)[i].value<std::string>().value_or(""));
     }
     return out;
@@ -169,18 +225,18 @@ class Table {
   /// A file named by key `k`, resolved against the mission's folder.
   std::string file(const std::string& k) {
     const auto s = maybe_string(k);
-    if (!s) fail(k, "missing required key (a file name)");
+    if (!s) missing(k, "a file name");
+    if (s->empty()) fail(k, "empty file name");
     const fs::path p(*s);
     return (p.is_absolute() ? p : ctx_.base_dir / p).lexically_normal().string();
   }
-  /// Reads a CSV named by key `k`; table errors are reported with this key and line too.
+  /// Reads a CSV named by key `k`; its errors carry this key (see table_fail for the place).
   CsvTable csv(const std::string& k, const std::vector<std::string>& required, const std::vector<std::string>& optional = {}) {
     const std::string path = file(k);
     try {
       return read_csv_table(path, required, optional);
     } catch (const ConfigError& e) {
-      throw ConfigError(e.what() + std::string(" (table named by ") + key(k) + " at " + ctx_.file + ":" +
-                            std::to_string(line_of(k)) + ")", "", "", 0);
+      table_fail(k, path, e.detail(), e.line());
     }
   }
 
@@ -189,34 +245,80 @@ class Table {
     for (auto&& [k, v] : t_) {
       const std::string name(k.str());
       if (known_.count(name)) continue;
-      std::vector<std::string> known(known_.begin(), known_.end());
-      throw ConfigError("unknown key '" + name + "'" + suggest(name, known) +
-                            " (allowed here: " + join(known) + ")", ctx_.file, key(name), line(v));
+      const std::vector<std::string> used(known_.begin(), known_.end());
+      if (schema_.count(name))
+        throw ConfigError("key '" + name + "' does not apply " + (selector_.empty() ? "here" : "with " + selector_) +
+                              " (keys used here: " + join(used) + ")",
+                          ctx_.file, key(name), line(v));
+      throw ConfigError("unknown key '" + name + "'" + suggest(name, used) + " (allowed here: " + join(used) + ")",
+                        ctx_.file, key(name), line(v));
     }
-  }
-
-  static std::string join(const std::vector<std::string>& v) {
-    std::string s;
-    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-    return s;
-  }
-  static std::string suggest(const std::string& word, const std::vector<std::string>& options) {
-    std::string best;
-    std::size_t best_d = std::string::npos;
-    for (const auto& o : options) {
-      const std::size_t d = edit_distance(word, o);
-      if (d < best_d) { best_d = d; best = o; }
-    }
-    if (best.empty() || best_d > std::max<std::size_t>(2, word.size() / 3)) return "";
-    return "; did you mean '" + best + "'?";
   }
 
  private:
+  static std::string in_unit(const std::string& unit) { return unit.empty() || unit == "-" ? "" : " in " + unit; }
+
   const toml::table& t_;
   std::string path_;
   Context& ctx_;
+  std::set<std::string> schema_;
   std::set<std::string> known_;
+  std::string selector_;
 };
+
+// ---- schemas: every key a table can hold ---------------------------------------------------
+const Keys kRootKeys = {"name", "description", "earth", "launch", "atmosphere", "gravity",
+                        "vehicle", "flight", "integrator", "output"};
+const Keys kEarthKeys = {"radius_m", "mu_m3_s2", "rotation_rad_s", "g0_m_s2"};
+const Keys kLaunchKeys = {"latitude_deg", "longitude_deg", "altitude_m", "azimuth_deg"};
+const Keys kAtmosphereKeys = {"model", "layers", "file"};
+const Keys kLayerKeys = {"base_alt_m", "density_kg_m3", "scale_height_m"};
+const Keys kGravityKeys = {"model", "g0_m_s2", "radius_m", "j2"};
+const Keys kVehicleKeys = {"payload_mass_kg", "stage", "jettison"};
+const Keys kStageKeys = {"name", "inert_mass_kg", "propellant_mass_kg", "isp_vac_s", "thrust_vac_N", "thrust_curve",
+                         "nozzle_exit_area_m2", "nozzle_exit_diameter_m", "nozzle_area_factor",
+                         "reference_area_m2", "diameter_m", "aero"};
+const Keys kAeroKeys = {"drag", "cd", "file", "lift_slope_per_rad", "lift_slope_file"};
+const Keys kItemKeys = {"name", "mass_kg"};
+const Keys kFlightKeys = {"max_time_s", "impact_altitude_m", "min_perigee_altitude_m", "phase", "jettison"};
+const Keys kPhaseKeys = {"name", "thrust", "pitch_kick_deg", "separate", "jettison", "end", "steering"};
+const Keys kTriggerKeys = {"depletion", "duration_s", "time_s", "altitude_m", "speed_m_s",
+                           "dynamic_pressure_below_Pa", "heat_flux_below_W_m2", "apogee", "apogee_altitude_m"};
+const Keys kSteeringKeys = {"law", "mu1", "mu2", "gamma_start_deg", "gamma_end_deg", "alpha_max_deg",
+                            "tracking_time_s", "alpha_m_deg", "a_per_s", "t1_s", "file", "time_s",
+                            "pitch_deg", "yaw_deg"};
+const Keys kJettisonEventKeys = {"item", "when"};
+const Keys kIntegratorKeys = {"method", "rtol", "atol_scale", "max_step_s", "max_steps"};
+const Keys kOutputKeys = {"dt_s"};
+
+// ---- checks on table columns, reported at the row's line -----------------------------------
+void increasing(const Table& t, const std::string& k, const CsvTable& csv, const std::string& col) {
+  const auto& c = csv.column(col);
+  for (std::size_t r = 1; r < c.size(); ++r)
+    if (!(c[r] > c[r - 1]))
+      t.table_fail(k, csv.path, "column '" + col + "' must increase strictly: " + fmt(c[r]) + " follows " +
+                                    fmt(c[r - 1]) + " (line " + std::to_string(csv.lines[r - 1]) + ")",
+                   csv.lines[r]);
+}
+template <class Pred>
+void each_row(const Table& t, const std::string& k, const CsvTable& csv, const std::string& col, Pred ok,
+              const std::string& allowed) {
+  const auto& c = csv.column(col);
+  for (std::size_t r = 0; r < c.size(); ++r)
+    if (!ok(c[r])) t.table_fail(k, csv.path, "column '" + col + "': invalid value " + fmt(c[r]) + ": must be " + allowed, csv.lines[r]);
+}
+bool is_non_negative(double v) { return v >= 0.0; }
+bool is_positive(double v) { return v > 0.0; }
+
+/// y(x) from two columns of the table named by `k`; x must increase strictly.
+Table1D table1d(const Table& t, const std::string& k, const CsvTable& csv, const std::string& x, const std::string& y) {
+  increasing(t, k, csv, x);
+  try {
+    return Table1D(csv.column(x), csv.column(y), csv.path);
+  } catch (const ConfigError& e) {
+    t.table_fail(k, csv.path, e.detail(), 0);
+  }
+}
 
 double deg(double v) { return v * kDegToRad; }
 
@@ -247,7 +349,7 @@ AtmosphereConfig read_atmosphere(Table t) {
     ExponentialAtmosphereConfig c;
     if (t.has("layers")) {
       c.layers.clear();
-      for (auto& l : t.tables("layers")) {
+      for (auto& l : t.tables("layers", kLayerKeys)) {
         ExponentialLayer layer;
         layer.base_alt_m = l.number("base_alt_m", 0.0, "m");
         layer.density_kgpm3 = l.required_number("density_kg_m3", "kg/m^3");
@@ -255,11 +357,16 @@ AtmosphereConfig read_atmosphere(Table t) {
         l.finish();
         c.layers.push_back(layer);
       }
+      if (c.layers.empty()) t.fail("layers", "empty: give at least one layer, or leave layers out for the paper's two-layer fit");
     }
     out = c;
   } else {
     TableAtmosphereConfig c;
     const CsvTable csv = t.csv("file", {"alt_m", "density_kg_m3", "pressure_Pa", "temperature_K"});
+    if (csv.rows() < 2) t.table_fail("file", csv.path, "an atmosphere table needs at least two altitude rows", 0);
+    increasing(t, "file", csv, "alt_m");
+    for (const char* col : {"density_kg_m3", "pressure_Pa", "temperature_K"})
+      each_row(t, "file", csv, col, is_positive, "> 0");
     c.source = csv.path;
     c.alt_m = csv.column("alt_m");
     c.density_kgpm3 = csv.column("density_kg_m3");
@@ -291,16 +398,6 @@ GravityConfig read_gravity(Table t, const EarthConstants& earth) {
   return out;
 }
 
-Table1D table1d(const CsvTable& csv, const std::string& x, const std::string& y, double y_scale = 1.0) {
-  std::vector<double> ys = csv.column(y);
-  for (double& v : ys) v *= y_scale;
-  try {
-    return Table1D(csv.column(x), ys, csv.path);
-  } catch (const ConfigError& e) {
-    throw ConfigError(e.what());
-  }
-}
-
 AerodynamicsConfig read_aero(Table t) {
   AerodynamicsConfig a;
   const std::string drag = t.choice("drag", "paper", {"paper", "constant", "table"});
@@ -310,35 +407,57 @@ AerodynamicsConfig read_aero(Table t) {
     TableDragConfig c;
     const CsvTable csv = t.csv("file", {"mach", "cd"}, {"alpha_deg"});
     c.source = csv.path;
+    each_row(t, "file", csv, "mach", is_non_negative, ">= 0");
+    each_row(t, "file", csv, "cd", is_non_negative, ">= 0");
     const auto& names = csv.names;
     if (std::find(names.begin(), names.end(), "alpha_deg") == names.end()) {
-      c.cd = table1d(csv, "mach", "cd");
+      c.cd = table1d(t, "file", csv, "mach", "cd");
     } else {  // long format: every (mach, alpha) pair of a full grid, any order
-      std::vector<double> machs = csv.column("mach"), alphas = csv.column("alpha_deg");
+      const auto& mach_col = csv.column("mach");
+      const auto& alpha_col = csv.column("alpha_deg");
+      std::vector<double> machs = mach_col, alphas = alpha_col;
       std::sort(machs.begin(), machs.end());
       machs.erase(std::unique(machs.begin(), machs.end()), machs.end());
       std::sort(alphas.begin(), alphas.end());
       alphas.erase(std::unique(alphas.begin(), alphas.end()), alphas.end());
-      if (machs.size() * alphas.size() != csv.rows())
-        throw ConfigError("C_D(M, alpha) table must hold every pair of its " + std::to_string(machs.size()) +
-                          " Mach numbers and " + std::to_string(alphas.size()) + " angles once (has " +
-                          std::to_string(csv.rows()) + " rows)", csv.path);
-      std::vector<double> z(csv.rows(), NAN);
+      const std::size_t na = alphas.size();
+      std::vector<double> z(machs.size() * na, NAN);
+      std::vector<int> first_line(z.size(), 0);
       for (std::size_t r = 0; r < csv.rows(); ++r) {
-        const auto i = static_cast<std::size_t>(std::lower_bound(machs.begin(), machs.end(), csv.column("mach")[r]) - machs.begin());
-        const auto j = static_cast<std::size_t>(std::lower_bound(alphas.begin(), alphas.end(), csv.column("alpha_deg")[r]) - alphas.begin());
-        if (!std::isnan(z[i * alphas.size() + j]))
-          throw ConfigError("duplicate (mach, alpha_deg) pair", csv.path, "", csv.lines[r]);
-        z[i * alphas.size() + j] = csv.column("cd")[r];
+        const auto i = static_cast<std::size_t>(std::lower_bound(machs.begin(), machs.end(), mach_col[r]) - machs.begin());
+        const auto j = static_cast<std::size_t>(std::lower_bound(alphas.begin(), alphas.end(), alpha_col[r]) - alphas.begin());
+        if (first_line[i * na + j] > 0)
+          t.table_fail("file", csv.path,
+                       "duplicate point mach = " + fmt(mach_col[r]) + ", alpha_deg = " + fmt(alpha_col[r]) +
+                           " (first given at line " + std::to_string(first_line[i * na + j]) + ")",
+                       csv.lines[r]);
+        z[i * na + j] = csv.column("cd")[r];
+        first_line[i * na + j] = csv.lines[r];
       }
+      for (std::size_t i = 0; i < machs.size(); ++i)
+        for (std::size_t j = 0; j < na; ++j)
+          if (first_line[i * na + j] == 0)
+            t.table_fail("file", csv.path,
+                         "C_D(M, alpha) table lacks the point mach = " + fmt(machs[i]) + ", alpha_deg = " +
+                             fmt(alphas[j]) + ": the long format needs every pair of its " +
+                             std::to_string(machs.size()) + " Mach numbers and " + std::to_string(na) +
+                             " angles (" + std::to_string(machs.size() * na) + " rows), it has " +
+                             std::to_string(csv.rows()) + " rows",
+                         0);
       for (double& al : alphas) al *= kDegToRad;
-      c.cd = Table2D(machs, alphas, z, csv.path);
+      try {
+        c.cd = Table2D(machs, alphas, z, csv.path);
+      } catch (const ConfigError& e) {
+        t.table_fail("file", csv.path, e.detail(), 0);
+      }
     }
     a.drag = c;
   }
-  if (t.has("lift_slope_file")) {
-    a.lift_slope_per_rad = table1d(t.csv("lift_slope_file", {"mach", "cl_alpha_per_rad"}), "mach", "cl_alpha_per_rad");
-    if (t.has("lift_slope_per_rad")) t.fail("lift_slope_per_rad", "give lift_slope_per_rad or lift_slope_file, not both");
+  const bool slope_file = t.has("lift_slope_file"), slope_value = t.has("lift_slope_per_rad");
+  if (slope_file && slope_value) t.fail("lift_slope_per_rad", "give lift_slope_per_rad or lift_slope_file, not both");
+  if (slope_file) {
+    const CsvTable csv = t.csv("lift_slope_file", {"mach", "cl_alpha_per_rad"});
+    a.lift_slope_per_rad = table1d(t, "lift_slope_file", csv, "mach", "cl_alpha_per_rad");
   } else if (auto v = t.maybe_number("lift_slope_per_rad", "1/rad")) {
     a.lift_slope_per_rad = Table1D({0.0}, {*v});
   }
@@ -356,10 +475,14 @@ StageConfig read_stage(Table t, std::size_t index) {
   if (has_const && has_curve) t.fail("thrust_curve", "give thrust_vac_N or thrust_curve, not both");
   if (has_curve) {
     const CsvTable csv = t.csv("thrust_curve", {"time_s", "thrust_vac_N"});
+    each_row(t, "thrust_curve", csv, "time_s", is_non_negative, ">= 0 (burn time since ignition)");
+    each_row(t, "thrust_curve", csv, "thrust_vac_N", is_non_negative, ">= 0");
     s.thrust_source = csv.path;
-    s.thrust_vac_N = table1d(csv, "time_s", "thrust_vac_N");
-  } else {
+    s.thrust_vac_N = table1d(t, "thrust_curve", csv, "time_s", "thrust_vac_N");
+  } else if (has_const) {
     s.thrust_vac_N = Table1D({0.0}, {t.required_number("thrust_vac_N", "N")});
+  } else {
+    t.missing("thrust_vac_N", "a number in N, or thrust_curve = a CSV file");
   }
   const bool ae = t.has("nozzle_exit_area_m2"), de = t.has("nozzle_exit_diameter_m");
   if (ae && de) t.fail("nozzle_exit_diameter_m", "give nozzle_exit_area_m2 or nozzle_exit_diameter_m, not both");
@@ -373,7 +496,7 @@ StageConfig read_stage(Table t, std::size_t index) {
   s.exit_area_factor = t.number("nozzle_area_factor", 1.0, "-");
   const bool ar = t.has("reference_area_m2"), di = t.has("diameter_m");
   if (ar && di) t.fail("diameter_m", "give reference_area_m2 or diameter_m, not both");
-  if (!ar && !di) t.fail("diameter_m", "missing: give diameter_m or reference_area_m2");
+  if (!ar && !di) t.missing("diameter_m", "a number in m, or reference_area_m2 in m^2");
   if (di) {
     const double d = t.required_number("diameter_m", "m");
     if (!(d > 0.0)) t.fail("diameter_m", "invalid value " + fmt(d) + ": must be > 0");
@@ -381,7 +504,7 @@ StageConfig read_stage(Table t, std::size_t index) {
   } else {
     s.reference_area_m2 = t.required_number("reference_area_m2", "m^2");
   }
-  if (auto a = t.table("aero")) s.aerodynamics = read_aero(*a);
+  if (auto a = t.table("aero", kAeroKeys)) s.aerodynamics = read_aero(*a);
   t.finish();
   return s;
 }
@@ -389,10 +512,11 @@ StageConfig read_stage(Table t, std::size_t index) {
 void read_vehicle(Table t, VehicleConfig& v) {
   v.payload_mass_kg = t.number("payload_mass_kg", 0.0, "kg");
   std::size_t i = 0;
-  for (auto& s : t.tables("stage")) v.stages.push_back(read_stage(s, i++));
-  for (auto& j : t.tables("jettison")) {
+  for (auto& s : t.tables("stage", kStageKeys)) v.stages.push_back(read_stage(s, i++));
+  for (auto& j : t.tables("jettison", kItemKeys)) {
     JettisonItemConfig item;
     item.name = j.maybe_string("name").value_or("");
+    if (item.name.empty()) j.missing("name", "a non-empty string, used by jettison lists and [[flight.jettison]]");
     item.mass_kg = j.required_number("mass_kg", "kg");
     j.finish();
     v.jettison_items.push_back(item);
@@ -404,7 +528,7 @@ std::vector<Trigger> read_triggers(Table t) {
   std::vector<Trigger> out;
   auto flag = [&](const std::string& k, Trigger::Kind kind) {
     if (!t.has(k)) return;
-    if (!t.boolean(k, false)) t.fail(k, "set it to true or leave it out");
+    if (!t.boolean(k, false)) t.fail(k, k + " = false is not allowed: set it to true or leave the key out");
     out.push_back({kind, 0.0});
   };
   auto value = [&](const std::string& k, Trigger::Kind kind, const std::string& unit) {
@@ -450,25 +574,39 @@ SteeringConfig read_steering(Table t) {
   if (law == "attitude_table") {
     AttitudeTableConfig a;
     std::vector<double> time, pitch, yaw;
-    if (t.has("file")) {
+    std::string what = "pitch_deg against time_s";
+    const bool has_file = t.has("file");
+    const bool has_arrays = t.has("time_s") || t.has("pitch_deg") || t.has("yaw_deg");
+    if (has_file && has_arrays)
+      t.fail(t.has("time_s") ? "time_s" : t.has("pitch_deg") ? "pitch_deg" : "yaw_deg",
+             "give file or the time_s/pitch_deg (/yaw_deg) arrays, not both");
+    if (has_file) {
       const CsvTable csv = t.csv("file", {"time_s", "pitch_deg"}, {"yaw_deg"});
+      increasing(t, "file", csv, "time_s");
       time = csv.column("time_s");
       pitch = csv.column("pitch_deg");
       if (std::find(csv.names.begin(), csv.names.end(), "yaw_deg") != csv.names.end()) yaw = csv.column("yaw_deg");
+      what = csv.path;
     } else {
       time = t.numbers("time_s", "s");
       pitch = t.numbers("pitch_deg", "deg");
       yaw = t.numbers("yaw_deg", "deg");
-      if (time.empty()) t.fail("time_s", "missing: give time_s and pitch_deg arrays, or file");
+      if (time.empty()) t.missing("time_s", "an array of times in s with pitch_deg beside it, or file = a CSV file");
+      if (pitch.size() != time.size())
+        t.fail("pitch_deg", "has " + std::to_string(pitch.size()) + " values, time_s has " + std::to_string(time.size()) +
+                                ": give one pitch angle per time");
+      if (!yaw.empty() && yaw.size() != time.size())
+        t.fail("yaw_deg", "has " + std::to_string(yaw.size()) + " values, time_s has " + std::to_string(time.size()) +
+                              ": give one yaw angle per time, or leave yaw_deg out");
+      for (std::size_t i = 1; i < time.size(); ++i)
+        if (!(time[i] > time[i - 1]))
+          t.fail("time_s", "element " + std::to_string(i + 1) + ": " + fmt(time[i]) + " follows " + fmt(time[i - 1]) +
+                               ": times must increase strictly");
     }
     for (double& v : pitch) v *= kDegToRad;
     for (double& v : yaw) v *= kDegToRad;
-    try {
-      a.pitch_rad = Table1D(time, pitch, "pitch_deg against time_s");
-      if (!yaw.empty()) a.yaw_rad = Table1D(time, yaw, "yaw_deg against time_s");
-    } catch (const ConfigError& e) {
-      t.fail("pitch_deg", e.what());
-    }
+    a.pitch_rad = Table1D(time, pitch, what);
+    if (!yaw.empty()) a.yaw_rad = Table1D(time, yaw, what);
     out = a;
   }
   t.finish();
@@ -480,28 +618,30 @@ void read_flight(Table t, FlightPlan& f) {
   f.impact_altitude_m = t.number("impact_altitude_m", f.impact_altitude_m, "m");
   f.min_perigee_altitude_m = t.number("min_perigee_altitude_m", f.min_perigee_altitude_m, "m");
   std::size_t i = 0;
-  for (auto& p : t.tables("phase")) {
+  for (auto& p : t.tables("phase", kPhaseKeys)) {
     PhaseConfig ph;
     ph.name = p.maybe_string("name").value_or("phase" + std::to_string(i + 1));
     ph.thrust = p.boolean("thrust", false);
     ph.pitch_kick_rad = deg(p.number("pitch_kick_deg", 0.0, "deg"));
     ph.separate = p.boolean("separate", false);
     ph.jettison = p.strings("jettison");
-    if (auto e = p.table("end")) ph.end = read_triggers(*e);
-    if (auto s = p.table("steering")) ph.steering = read_steering(*s);
+    if (auto e = p.table("end", kTriggerKeys)) ph.end = read_triggers(*e);
+    if (auto s = p.table("steering", kSteeringKeys)) ph.steering = read_steering(*s);
     else ph.steering = i == 0 ? SteeringConfig{VerticalRiseConfig{}} : SteeringConfig{GravityTurnConfig{}};
     p.finish();
     f.phases.push_back(ph);
     ++i;
   }
-  for (auto& j : t.tables("jettison")) {
+  for (auto& j : t.tables("jettison", kJettisonEventKeys)) {
     JettisonEventConfig ev;
     ev.item = j.maybe_string("item").value_or("");
-    if (ev.item.empty()) j.fail("item", "missing required key (the name of a [[vehicle.jettison]] item)");
-    auto w = j.table("when");
-    if (!w) j.fail("when", "missing required key (a condition, e.g. when = { heat_flux_below_W_m2 = 1135 })");
+    if (ev.item.empty()) j.missing("item", "the name of a [[vehicle.jettison]] item");
+    auto w = j.table("when", kTriggerKeys);
+    if (!w) j.missing("when", "a condition, e.g. when = { heat_flux_below_W_m2 = 1135 }");
     const auto triggers = read_triggers(*w);
-    if (triggers.size() != 1) j.fail("when", "give exactly one condition (got " + std::to_string(triggers.size()) + ")");
+    if (triggers.size() != 1)
+      j.fail("when", "give exactly one condition (got " + std::to_string(triggers.size()) + "), one of " +
+                         join(kTriggerKeys));
     ev.when = triggers.front();
     j.finish();
     f.jettison_events.push_back(ev);
@@ -525,19 +665,19 @@ void read_integrator(Table t, IntegratorSettings& s) {
 Mission read_root(const toml::table& root, Context& ctx) {
   Mission m;
   m.source_file = ctx.file;
-  Table t(root, "", ctx);
+  Table t(root, "", ctx, kRootKeys);
   m.name = t.maybe_string("name").value_or(fs::path(ctx.file).stem().string());
   t.maybe_string("description");
-  if (auto s = t.table("earth")) read_earth(*s, m.earth);
-  if (auto s = t.table("launch")) read_launch(*s, m.launch);
-  if (auto s = t.table("atmosphere")) m.atmosphere = read_atmosphere(*s);
-  if (auto s = t.table("gravity")) m.gravity = read_gravity(*s, m.earth);
-  if (auto s = t.table("vehicle")) read_vehicle(*s, m.vehicle);
-  else t.fail("vehicle", "missing required table [vehicle]");
-  if (auto s = t.table("flight")) read_flight(*s, m.flight);
-  else t.fail("flight", "missing required table [flight]");
-  if (auto s = t.table("integrator")) read_integrator(*s, m.integrator);
-  if (auto s = t.table("output")) {
+  if (auto s = t.table("earth", kEarthKeys)) read_earth(*s, m.earth);
+  if (auto s = t.table("launch", kLaunchKeys)) read_launch(*s, m.launch);
+  if (auto s = t.table("atmosphere", kAtmosphereKeys)) m.atmosphere = read_atmosphere(*s);
+  if (auto s = t.table("gravity", kGravityKeys)) m.gravity = read_gravity(*s, m.earth);
+  if (auto s = t.table("vehicle", kVehicleKeys)) read_vehicle(*s, m.vehicle);
+  else t.missing("vehicle", "the table [vehicle] with its [[vehicle.stage]] entries");
+  if (auto s = t.table("flight", kFlightKeys)) read_flight(*s, m.flight);
+  else t.missing("flight", "the table [flight] with its [[flight.phase]] entries");
+  if (auto s = t.table("integrator", kIntegratorKeys)) read_integrator(*s, m.integrator);
+  if (auto s = t.table("output", kOutputKeys)) {
     m.output.dt_s = s->number("dt_s", m.output.dt_s, "s");
     s->finish();
   }
@@ -549,7 +689,7 @@ Mission read_root(const toml::table& root, Context& ctx) {
     int line = 0;
     while (!k.empty()) {  // nearest recorded key on the path
       auto it = ctx.lines.find(k);
-      if (it != ctx.lines.end()) { line = it->second; break; }
+      if (it != ctx.lines.end() && it->second > 0) { line = it->second; break; }
       const auto dot = k.find_last_of('.');
       k = dot == std::string::npos ? "" : k.substr(0, dot);
     }
@@ -563,8 +703,9 @@ Mission parse(const std::string& text, Context& ctx) {
   try {
     root = toml::parse(text, ctx.file);
   } catch (const toml::parse_error& e) {
-    throw ConfigError("TOML syntax error: " + std::string(e.description()), ctx.file, "",
-                      static_cast<int>(e.source().begin.line));
+    const auto& b = e.source().begin;
+    throw ConfigError("TOML syntax error (column " + std::to_string(b.column) + "): " + std::string(e.description()),
+                      ctx.file, "", static_cast<int>(b.line));
   }
   return read_root(root, ctx);
 }

@@ -1,5 +1,7 @@
 // validate(Mission): one set of checks for missions from files and from code.
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <string>
 
@@ -23,6 +25,17 @@ void positive(const std::string& key, double v) { require(std::isfinite(v) && v 
 void non_negative(const std::string& key, double v) { require(std::isfinite(v) && v >= 0.0, key, v, ">= 0"); }
 void in_range(const std::string& key, double v, double lo, double hi, const std::string& unit = "") {
   require(std::isfinite(v) && v >= lo && v <= hi, key, v, "between " + num(lo) + " and " + num(hi) + unit);
+}
+
+/// The mission-file name of a steering law.
+const char* law_name(const SteeringConfig& s) {
+  if (std::holds_alternative<VerticalRiseConfig>(s)) return "vertical";
+  if (std::holds_alternative<GravityTurnConfig>(s)) return "gravity_turn";
+  if (std::holds_alternative<GammaProgramConfig>(s)) return "gamma_program";
+  if (std::holds_alternative<AlphaProgramConfig>(s)) return "alpha_program";
+  if (std::holds_alternative<AttitudeTableConfig>(s)) return "attitude_table";
+  if (std::holds_alternative<ExternalSteeringConfig>(s)) return "external";
+  return "?";
 }
 
 std::string idx(const std::string& base, std::size_t i) { return base + "[" + std::to_string(i + 1) + "]"; }
@@ -62,7 +75,26 @@ void validate(const Mission& m) {
   in_range("launch.latitude_deg", m.launch.latitude_rad * kRadToDeg, -89.9, 89.9, " deg (poles excluded)");
   in_range("launch.longitude_deg", m.launch.longitude_rad * kRadToDeg, -360.0, 360.0, " deg");
   in_range("launch.altitude_m", m.launch.altitude_m, -500.0, 1e5, " m");
-  finite("launch.azimuth_deg", m.launch.azimuth_rad);
+  finite("launch.azimuth_deg", m.launch.azimuth_rad * kRadToDeg);
+  // Initial speed and flight-path angle (set in code; files always start at rest, pointing up).
+  non_negative("launch.speed_m_s", m.launch.speed_mps);
+  in_range("launch.flight_path_angle_deg", m.launch.flight_path_angle_rad * kRadToDeg, -90.0, 90.0, " deg");
+  const bool starts_vertical = std::abs(m.launch.flight_path_angle_rad - 0.5 * kPi) < 1e-12;
+  if (m.launch.speed_mps == 0.0 && !starts_vertical)
+    require(false, "launch.flight_path_angle_deg", m.launch.flight_path_angle_rad * kRadToDeg,
+            "90 deg when the flight starts at rest (launch.speed_m_s = 0)");
+  if (const auto* a = std::get_if<ExponentialAtmosphereConfig>(&m.atmosphere)) {
+    if (a->layers.empty()) throw ConfigError("the exponential atmosphere needs at least one layer", "", "atmosphere.layers");
+    for (std::size_t i = 0; i < a->layers.size(); ++i) {
+      const std::string k = idx("atmosphere.layers", i);
+      finite(k + ".base_alt_m", a->layers[i].base_alt_m);
+      if (i > 0)
+        require(a->layers[i].base_alt_m > a->layers[i - 1].base_alt_m, k + ".base_alt_m", a->layers[i].base_alt_m,
+                "> the previous layer's base_alt_m (" + num(a->layers[i - 1].base_alt_m) + " m)");
+      positive(k + ".density_kg_m3", a->layers[i].density_kgpm3);
+      positive(k + ".scale_height_m", a->layers[i].scale_height_m);
+    }
+  }
   build_under("atmosphere", [&] { make_atmosphere(m.atmosphere); });
   if (const auto* g = std::get_if<InverseSquareGravityConfig>(&m.gravity)) {
     positive("gravity.g0_m_s2", g->g0_mps2);
@@ -85,23 +117,34 @@ void validate(const Mission& m) {
       positive(k + ".isp_vac_s", s.isp_vac_s);
       const std::string tk = k + (s.thrust_source.empty() ? ".thrust_vac_N" : ".thrust_curve");
       if (s.thrust_vac_N.empty()) throw ConfigError("missing: give thrust_vac_N or thrust_curve", "", k + ".thrust_vac_N");
+      const auto& tx = s.thrust_vac_N.x();
+      const auto& ty = s.thrust_vac_N.y();
       double peak = 0.0;
-      for (double f : s.thrust_vac_N.y()) {
+      for (double f : ty) {
         require(f >= 0.0, tk, f, ">= 0 N");
         peak = std::max(peak, f);
       }
-      require(peak > 0.0, tk, peak, "> 0 N somewhere");
-      const auto& tx = s.thrust_vac_N.x();
-      const auto& ty = s.thrust_vac_N.y();
+      require(peak > 0.0, tk, peak, tx.size() == 1 ? "> 0 N" : "> 0 N at some point of the curve");
       if (tx.size() > 1 && ty.back() == 0.0) {  // the curve ends: it must burn all the propellant
-        double impulse = 0.0;
-        for (std::size_t j = 1; j < tx.size(); ++j) impulse += 0.5 * (ty[j] + ty[j - 1]) * (tx[j] - tx[j - 1]);
+        // Burn time runs from 0 at ignition; before the first knot the first value holds.
+        double impulse = ty.front() * std::max(0.0, tx.front());
+        for (std::size_t j = 1; j < tx.size(); ++j) {
+          const double a = std::max(0.0, tx[j - 1]), b = tx[j];
+          if (b <= a) continue;
+          const double slope = (ty[j] - ty[j - 1]) / (tx[j] - tx[j - 1]);
+          const double fa = ty[j - 1] + slope * (a - tx[j - 1]);
+          impulse += 0.5 * (fa + ty[j]) * (b - a);
+        }
         const double burned = impulse / (s.isp_vac_s * m.earth.g0_mps2);
         if (burned < s.propellant_mass_kg * (1.0 - 1e-9))
-          throw ConfigError("the curve's total impulse " + num(impulse) + " N s burns only " + num(burned) +
-                                " kg of the stage's " + num(s.propellant_mass_kg) +
-                                " kg propellant at Isp " + num(s.isp_vac_s) +
-                                " s: scale the curve or lower propellant_mass_kg", "", tk);
+          throw ConfigError("the curve" + (s.thrust_source.empty() ? std::string() : " " + s.thrust_source) +
+                                " ends at zero thrust with a total impulse of " + num(impulse) + " N s, which burns only " +
+                                num(burned) + " kg of the stage's " + num(s.propellant_mass_kg) +
+                                " kg propellant at Isp " + num(s.isp_vac_s) + " s and g0 " + num(m.earth.g0_mps2) +
+                                " m/s^2: the impulse must be >= " +
+                                num(s.propellant_mass_kg * s.isp_vac_s * m.earth.g0_mps2) +
+                                " N s (scale the curve or lower propellant_mass_kg)",
+                            "", tk);
       }
     }
     if (const auto* c = std::get_if<ConstantDragConfig>(&s.aerodynamics.drag)) non_negative(k + ".aero.cd", c->cd);
@@ -121,17 +164,24 @@ void validate(const Mission& m) {
   finite("flight.impact_altitude_m", f.impact_altitude_m);
   finite("flight.min_perigee_altitude_m", f.min_perigee_altitude_m);
   if (f.phases.empty()) throw ConfigError("the flight plan needs at least one [[flight.phase]]", "", "flight.phase");
-  if (!std::holds_alternative<VerticalRiseConfig>(f.phases.front().steering))
-    throw ConfigError("the first phase must use steering law 'vertical': the flight starts at rest (V = 0, gamma = 90 deg)",
+  if (starts_vertical && !std::holds_alternative<VerticalRiseConfig>(f.phases.front().steering))
+    throw ConfigError("law \"" + std::string(law_name(f.phases.front().steering)) +
+                          "\" is not allowed in the first phase: it must be 'vertical' (the flight starts " +
+                          (m.launch.speed_mps == 0.0 ? std::string("at rest, V = 0, ") : std::string()) +
+                          "pointing up, gamma = 90 deg, where the flight-path equations are singular; pitch over "
+                          "in a later phase)",
                       "", "flight.phase[1].steering.law");
-  std::set<std::string> dropped;
+  std::map<std::string, std::string> dropped;  // item -> key that drops it
   auto drop = [&](const std::string& item, const std::string& key) {
     if (!items.count(item)) {
       std::string known;
       for (const auto& n : items) known += (known.empty() ? "" : ", ") + n;
-      throw ConfigError("unknown jettison item '" + item + "' (items: " + (known.empty() ? "none" : known) + ")", "", key);
+      throw ConfigError("unknown jettison item '" + item + "' (defined by [[vehicle.jettison]]: " +
+                            (known.empty() ? "none" : known) + ")", "", key);
     }
-    if (!dropped.insert(item).second) throw ConfigError("item '" + item + "' is jettisoned twice", "", key);
+    const auto done = dropped.emplace(item, key);
+    if (!done.second)
+      throw ConfigError("item '" + item + "' is jettisoned twice (already by " + done.first->second + ")", "", key);
   };
   std::size_t separations = 0;
   for (std::size_t i = 0; i < f.phases.size(); ++i) {
@@ -140,10 +190,19 @@ void validate(const Mission& m) {
     if (!p.thrust && p.end.empty())
       throw ConfigError("a coast phase needs an end condition (e.g. end = { duration_s = 10 })", "", k + ".end");
     in_range(k + ".pitch_kick_deg", p.pitch_kick_rad * kRadToDeg, 0.0, 89.0, " deg");
-    for (const auto& tr : p.end) check_trigger(tr, k + ".end");
+    for (const auto& tr : p.end) {
+      check_trigger(tr, k + ".end");
+      if (tr.kind == Trigger::Kind::kDepletion && !p.thrust)
+        throw ConfigError("depletion cannot end a coast phase (thrust = false): no propellant burns; "
+                          "use another condition, e.g. duration_s", "", k + ".end.depletion");
+    }
     for (const auto& item : p.jettison) drop(item, k + ".jettison");
     if (p.separate && ++separations >= v.stages.size())
-      throw ConfigError("separates the last stage: the stack would have no stage left (payload separation is not modelled)",
+      throw ConfigError("separate = true here would drop stage " + std::to_string(separations) + " of " +
+                            std::to_string(v.stages.size()) +
+                            ", the last one: the stack would have no stage left (payload separation is not "
+                            "modelled); at most " + std::to_string(v.stages.size() - 1) +
+                            (v.stages.size() == 2 ? " phase" : " phases") + " may separate",
                         "", k + ".separate");
     const std::string sk = k + ".steering";
     if (const auto* g = std::get_if<GammaProgramConfig>(&p.steering)) {
