@@ -54,7 +54,8 @@ struct Integrator::Impl {
   std::exception_ptr pending;   // exception thrown inside a callback, rethrown after CVode
   std::string last_message;     // CVODE's own error text
   bool initialised = false;
-  long reinits = 0;
+  long reinits = 0;             // restarts after the first start
+  bool started = false;
   IntegratorStats done;         // counters of earlier segments (CVodeReInit zeroes CVODE's)
 
   IntegratorStats current() const {
@@ -180,7 +181,8 @@ void Integrator::reset(double t0, const double* y0, const std::vector<int>& dire
   s.done.error_test_failures += c.error_test_failures;
   s.done.nonlinear_failures += c.nonlinear_failures;
   s.check(CVodeReInit(s.mem.get(), t0, s.y.get()), "CVodeReInit", t0);
-  ++s.reinits;
+  if (s.started) ++s.reinits;
+  s.started = true;
   const int nr = static_cast<int>(directions.size());
   s.check(CVodeRootInit(s.mem.get(), nr, nr > 0 ? &Impl::root_cb : nullptr), "CVodeRootInit", t0);
   if (nr > 0) {

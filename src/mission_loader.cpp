@@ -270,7 +270,8 @@ class Table {
 const Keys kRootKeys = {"name", "description", "earth", "launch", "atmosphere", "gravity",
                         "vehicle", "flight", "integrator", "output"};
 const Keys kEarthKeys = {"radius_m", "mu_m3_s2", "rotation_rad_s", "g0_m_s2"};
-const Keys kLaunchKeys = {"latitude_deg", "longitude_deg", "altitude_m", "azimuth_deg"};
+const Keys kLaunchKeys = {"latitude_deg", "longitude_deg", "altitude_m", "azimuth_deg", "speed_m_s",
+                          "flight_path_angle_deg"};
 const Keys kAtmosphereKeys = {"model", "layers", "file"};
 const Keys kLayerKeys = {"base_alt_m", "density_kg_m3", "scale_height_m"};
 const Keys kGravityKeys = {"model", "g0_m_s2", "radius_m", "j2"};
@@ -281,9 +282,10 @@ const Keys kStageKeys = {"name", "inert_mass_kg", "propellant_mass_kg", "isp_vac
 const Keys kAeroKeys = {"drag", "cd", "file", "lift_slope_per_rad", "lift_slope_file"};
 const Keys kItemKeys = {"name", "mass_kg"};
 const Keys kFlightKeys = {"max_time_s", "impact_altitude_m", "min_perigee_altitude_m", "phase", "jettison"};
-const Keys kPhaseKeys = {"name", "thrust", "pitch_kick_deg", "separate", "jettison", "end", "steering"};
+const Keys kPhaseKeys = {"name", "thrust", "pitch_kick_deg", "separate", "jettison", "terminate", "end", "steering"};
 const Keys kTriggerKeys = {"depletion", "duration_s", "time_s", "altitude_m", "speed_m_s",
-                           "dynamic_pressure_below_Pa", "heat_flux_below_W_m2", "apogee", "apogee_altitude_m"};
+                           "dynamic_pressure_below_Pa", "heat_flux_below_W_m2", "apogee", "apogee_altitude_m",
+                           "perigee_altitude_m"};
 const Keys kSteeringKeys = {"law", "mu1", "mu2", "gamma_start_deg", "gamma_end_deg", "alpha_max_deg",
                             "tracking_time_s", "alpha_m_deg", "a_per_s", "t1_s", "file", "time_s",
                             "pitch_deg", "yaw_deg"};
@@ -337,6 +339,8 @@ void read_launch(Table t, LaunchSite& l) {
   l.longitude_rad = deg(t.number("longitude_deg", 0.0, "deg"));
   l.altitude_m = t.number("altitude_m", 0.0, "m");
   l.azimuth_rad = deg(t.number("azimuth_deg", 90.0, "deg"));
+  l.speed_mps = t.number("speed_m_s", 0.0, "m/s");
+  l.flight_path_angle_rad = deg(t.number("flight_path_angle_deg", 90.0, "deg"));
   t.finish();
 }
 
@@ -379,7 +383,7 @@ AtmosphereConfig read_atmosphere(Table t) {
 }
 
 GravityConfig read_gravity(Table t, const EarthConstants& earth) {
-  const std::string model = t.choice("model", "igf1980", {"igf1980", "point_mass", "inverse_square", "j2"});
+  const std::string model = t.choice("model", "j2", {"igf1980", "point_mass", "inverse_square", "j2"});
   GravityConfig out;
   if (model == "igf1980") out = Igf1980GravityConfig{};
   if (model == "point_mass") out = PointMassGravityConfig{};
@@ -543,6 +547,7 @@ std::vector<Trigger> read_triggers(Table t) {
   value("heat_flux_below_W_m2", Trigger::Kind::kHeatFluxBelow, "W/m^2");
   flag("apogee", Trigger::Kind::kApogee);
   value("apogee_altitude_m", Trigger::Kind::kApogeeAltitude, "m");
+  value("perigee_altitude_m", Trigger::Kind::kPerigeeAltitude, "m");
   t.finish();
   return out;
 }
@@ -625,6 +630,7 @@ void read_flight(Table t, FlightPlan& f) {
     ph.pitch_kick_rad = deg(p.number("pitch_kick_deg", 0.0, "deg"));
     ph.separate = p.boolean("separate", false);
     ph.jettison = p.strings("jettison");
+    ph.terminate = p.boolean("terminate", false);
     if (auto e = p.table("end", kTriggerKeys)) ph.end = read_triggers(*e);
     if (auto s = p.table("steering", kSteeringKeys)) ph.steering = read_steering(*s);
     else ph.steering = i == 0 ? SteeringConfig{VerticalRiseConfig{}} : SteeringConfig{GravityTurnConfig{}};

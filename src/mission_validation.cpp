@@ -50,6 +50,7 @@ void check_trigger(const Trigger& tr, const std::string& key) {
     case Trigger::Kind::kDynamicPressureBelow: positive(k, tr.value); break;
     case Trigger::Kind::kHeatFluxBelow: positive(k, tr.value); break;
     case Trigger::Kind::kApogeeAltitude: positive(k, tr.value); break;
+    case Trigger::Kind::kPerigeeAltitude: finite(k, tr.value); break;
     default: break;
   }
 }
@@ -74,7 +75,8 @@ void validate(const Mission& m) {
   positive("earth.g0_m_s2", m.earth.g0_mps2);
   in_range("launch.latitude_deg", m.launch.latitude_rad * kRadToDeg, -89.9, 89.9, " deg (poles excluded)");
   in_range("launch.longitude_deg", m.launch.longitude_rad * kRadToDeg, -360.0, 360.0, " deg");
-  in_range("launch.altitude_m", m.launch.altitude_m, -500.0, 1e5, " m");
+  // On the pad: a real site. In the air (speed > 0): anywhere up to lunar distance.
+  in_range("launch.altitude_m", m.launch.altitude_m, -500.0, m.launch.speed_mps > 0.0 ? 4e8 : 1e5, " m");
   finite("launch.azimuth_deg", m.launch.azimuth_rad * kRadToDeg);
   // Initial speed and flight-path angle (set in code; files always start at rest, pointing up).
   non_negative("launch.speed_m_s", m.launch.speed_mps);

@@ -56,6 +56,12 @@ Environment make_environment(const Mission& mission) {
   return {mission.earth, make_atmosphere(mission.atmosphere), make_gravity(mission.gravity, mission.earth)};
 }
 
+double keplerian_mu(const Mission& mission) {
+  if (const auto* g = std::get_if<InverseSquareGravityConfig>(&mission.gravity))
+    return g->g0_mps2 * g->radius_m * g->radius_m;
+  return mission.earth.mu_m3ps2;
+}
+
 std::shared_ptr<const Aerodynamics> make_aerodynamics(const AerodynamicsConfig& config) {
   LiftSlope lift(config.lift_slope_per_rad);
   return std::visit(Overloaded{

@@ -145,7 +145,9 @@ void write_summary_json(std::ostream& o, const Summary& s, const Mission& m) {
   o << "  \"delta_v_budget\": {\"ideal_m_s\": " << json_number(l.ideal_mps) << ", \"gravity_loss_m_s\": "
     << json_number(l.gravity_mps) << ", \"drag_loss_m_s\": " << json_number(l.drag_mps)
     << ", \"steering_loss_m_s\": " << json_number(l.steering_mps) << ", \"back_pressure_loss_m_s\": "
-    << json_number(l.back_pressure_mps) << ", \"inertial_speed_gain_m_s\": " << json_number(l.inertial_speed_gain_mps)
+    << json_number(l.back_pressure_mps) << ", \"frame_terms_m_s\": " << json_number(l.frame_mps)
+    << ", \"relative_speed_gain_m_s\": " << json_number(l.relative_speed_gain_mps)
+    << ", \"inertial_speed_gain_m_s\": " << json_number(l.inertial_speed_gain_mps)
     << ", \"residual_m_s\": " << json_number(l.residual_mps()) << "},\n";
   o << "  \"max_q_Pa\": " << ext(s.max_q_Pa) << ",\n";
   o << "  \"max_axial_accel_g\": " << ext(s.max_axial_accel_g) << ",\n";

@@ -30,6 +30,7 @@ int direction_of(Trigger::Kind k) {
     case Trigger::Kind::kAltitude:
     case Trigger::Kind::kSpeed:
     case Trigger::Kind::kApogeeAltitude:
+    case Trigger::Kind::kPerigeeAltitude:
       return +1;
     default:
       return -1;
@@ -48,6 +49,7 @@ struct Simulation::Impl final : OdeSystem {
   Mission mission;
   SteeringCallback external;
   Environment env;
+  double orbit_mu = 0.0;   // gravitational parameter of the Keplerian elements (model_factory.hpp)
   Vehicle vehicle;
   std::unique_ptr<Steering> steering;
   FlightSegment seg;
@@ -75,7 +77,8 @@ struct Simulation::Impl final : OdeSystem {
   Extremum max_q, max_g, max_heat;
   double q_hist_t[2] = {0, 0}, q_hist_v[2] = {0, 0};
   int q_hist_n = 0;
-  double t_step_start = 0.0;  // start of the integrator's last step (dense output valid after it)
+  double t_step_start = 0.0;
+  long steps_taken = 0;  // start of the integrator's last step (dense output valid after it)
   double first_alpha_limited_t = -1.0;
   long alpha_limited_rows = 0;
   double initial_inertial_speed = 0.0;
@@ -108,9 +111,13 @@ struct Simulation::Impl final : OdeSystem {
         return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * std::abs(v) * v * v - val;
       case Trigger::Kind::kApogee: return std::sin(y[kFlightPathAngle]);
       case Trigger::Kind::kApogeeAltitude: {
-        const OrbitElements o = orbit_elements(inertial(tt, y), env.earth.mu_m3ps2);
+        const OrbitElements o = orbit_elements(inertial(tt, y), orbit_mu);
         const double ra = std::isfinite(o.apoapsis_radius_m) ? o.apoapsis_radius_m : 1e15;
         return ra - env.earth.radius_m - val;
+      }
+      case Trigger::Kind::kPerigeeAltitude: {
+        const OrbitElements o = orbit_elements(inertial(tt, y), orbit_mu);
+        return o.periapsis_radius_m - env.earth.radius_m - val;
       }
       case Trigger::Kind::kImpact: return alt - val;
       case Trigger::Kind::kStall: return v - val;
@@ -131,6 +138,7 @@ struct Simulation::Impl final : OdeSystem {
         throw ConfigError("steering law 'external' needs a callback given to the Simulation", mission.source_file,
                           "flight.phase[" + std::to_string(i + 1) + "].steering.law");
     env = make_environment(mission);
+    orbit_mu = keplerian_mu(mission);
     vehicle = make_vehicle(mission.vehicle);
     const std::size_t ns = vehicle.stages.size();
     for (const auto& s : vehicle.stages) propellant_left_kg.push_back(s.propellant_mass_kg);
@@ -271,25 +279,24 @@ struct Simulation::Impl final : OdeSystem {
   void complete_record(EventRecord& e) const {
     e.mass_after_kg = x[kMass];
     e.stage_after = stage + 1;
-    if (status == Status::kRunning) {
-      const Snapshot after = snapshot();
-      e.phase_after = after.phase_name;
-      e.alpha_after_rad = after.fc.alpha_rad;
-      e.gamma_rate_after_radps = after.xdot[kFlightPathAngle];
-      e.thrust_after_N = after.fc.thrust_N;
-    } else {
-      e.phase_after = "";
-      e.alpha_after_rad = e.alpha_before_rad;
-      e.gamma_rate_after_radps = e.gamma_rate_before_radps;
-      e.thrust_after_N = e.thrust_before_N;
-    }
+    const Snapshot after = snapshot();
+    e.phase_after = status == Status::kRunning ? after.phase_name : "";
+    e.alpha_after_rad = after.fc.alpha_rad;
+    e.gamma_rate_after_radps = after.xdot[kFlightPathAngle];
+    e.thrust_after_N = after.fc.thrust_N;
   }
 
   void drop_item(std::size_t item) {
     if (!item_attached[item]) return;
     item_attached[item] = 0;
+    const double mu_before = 1.0 - x[kMass] / seg.stage_ignition_mass_kg;
     x[kMass] -= vehicle.jettison_items[item].mass_kg;
     seg.burnout_mass_kg -= vehicle.jettison_items[item].mass_kg;
+    // The mass fraction measures propellant burned: keep it continuous across the drop, so a
+    // gamma(mu) program does not jump.
+    seg.stage_ignition_mass_kg = x[kMass] / (1.0 - mu_before);
+    const auto s = static_cast<std::size_t>(stage);
+    if (ignited[s]) ignition_mass_kg[s] = seg.stage_ignition_mass_kg;
   }
 
   std::size_t item_index(const std::string& name) const {
@@ -311,22 +318,22 @@ struct Simulation::Impl final : OdeSystem {
       ++stage;
       rec.name = p.name + " end, " + vehicle.stages[s].name + " separation";
     }
-    ++phase;
     const std::size_t event_index = events.size();
-    if (static_cast<std::size_t>(phase) >= mission.flight.phases.size()) {
-      phase = static_cast<int>(mission.flight.phases.size()) - 1;
+    if (p.terminate || static_cast<std::size_t>(phase) + 1 >= mission.flight.phases.size()) {
       finish_plan();
       complete_record(rec);
       events.push_back(std::move(rec));
       return;
     }
+    ++phase;
     events.push_back(rec);
     begin_phase();  // may recurse through immediate endings, appending later events
     complete_record(events[event_index]);
   }
 
   void finish_plan() {
-    const OrbitElements o = orbit_elements(inertial(t, x.data()), env.earth.mu_m3ps2);
+    seg.thrusting = false;  // the flight plan is over: engine off in the final rows
+    const OrbitElements o = orbit_elements(inertial(t, x.data()), orbit_mu);
     const double hp = o.periapsis_radius_m - env.earth.radius_m;
     const bool closed = o.eccentricity < 1.0;
     status = closed && hp > mission.flight.min_perigee_altitude_m ? Status::kOrbit : Status::kSuborbital;
@@ -342,7 +349,7 @@ struct Simulation::Impl final : OdeSystem {
     const Snapshot before = snapshot();
     track_extrema_at(before.fc, before.xdot);
     const std::size_t first_event = events.size();
-    record_row(static_cast<int>(first_event) + 1, &before);
+    record_row(static_cast<int>(first_event) + 1, &before, -1);
     bool phase_ended = false;
     std::string phase_trigger;
     for (std::size_t i = 0; i < roots_spec.size(); ++i) {
@@ -362,7 +369,7 @@ struct Simulation::Impl final : OdeSystem {
         case RootSpec::Source::kStall:
           if (status == Status::kRunning) {
             status = Status::kStalled;
-            message = "speed fell to zero at t = " + std::to_string(t) + " s, altitude " +
+            message = "speed fell below 1 m/s at t = " + std::to_string(t) + " s, altitude " +
                       std::to_string(before.fc.alt_m / 1000.0) + " km, in phase '" + phase_cfg().name +
                       "': the vehicle falls back";
             EventRecord e = make_record("stall", "stall", before);
@@ -398,7 +405,7 @@ struct Simulation::Impl final : OdeSystem {
     }
     for (std::size_t e = first_event; e < events.size(); ++e)
       if (events[e].phase_after.empty() && status == Status::kRunning) complete_record(events[e]);
-    record_row(static_cast<int>(first_event) + 1);
+    record_row(static_cast<int>(first_event) + 1, nullptr, +1);
   }
 
   /// Re-initialises the integrator after a jettison (mass jump), keeping the phase.
@@ -463,7 +470,8 @@ struct Simulation::Impl final : OdeSystem {
     if (q_hist_n < 2) ++q_hist_n;
   }
 
-  void record_row(int event_id, const Snapshot* given = nullptr) {
+  /// `side`: -1 the row just before an event, +1 just after, 0 a grid row (sets the difference).
+  void record_row(int event_id, const Snapshot* given = nullptr, int side = 0) {
     Snapshot local;
     const Snapshot& sn = given ? *given : (local = snapshot(), local);
     TrajectoryRow row;
@@ -474,23 +482,27 @@ struct Simulation::Impl final : OdeSystem {
     row.stage = stage + 1;
     row.event = event_id;
     row.inertial_speed_mps = inertial(t, x.data()).v_I.norm();
-    row.pitch_rate_radps = sn.xdot[kFlightPathAngle] + alpha_rate(sn);
+    row.pitch_rate_radps = pitch_rate(sn, side);
     row.g0_mps2 = mission.earth.g0_mps2;
     trajectory.append(row);
     if (sn.fc.alpha_limited) ++alpha_limited_rows;
     track_extrema_at(sn.fc, sn.xdot);
   }
 
-  /// d(alpha)/dt along the trajectory by a central difference on the flow [rad/s].
-  double alpha_rate(const Snapshot& sn) const {
+  /// d(pitch)/dt along the trajectory by a finite difference on the flow [rad/s]: central on
+  /// grid rows, one-sided at events so it never straddles the discontinuity.
+  double pitch_rate(const Snapshot& sn, int side) const {
     if (sn.fc.hold()) return 0.0;
     const double h = 1e-3;
+    const double hp = side < 0 ? 0.0 : h, hm = side > 0 ? 0.0 : h;
     StateVector xp = x, xm = x;
     for (std::size_t i = 0; i < kStateSize; ++i) {
-      xp[i] += h * sn.xdot[i];
-      xm[i] -= h * sn.xdot[i];
+      xp[i] += hp * sn.xdot[i];
+      xm[i] -= hm * sn.xdot[i];
     }
-    return (conditions(t + h, xp).alpha_rad - conditions(t - h, xm).alpha_rad) / (2.0 * h);
+    const double thp = hp > 0 ? pitch_angle(conditions(t + hp, xp)) : pitch_angle(sn.fc);
+    const double thm = hm > 0 ? pitch_angle(conditions(t - hm, xm)) : pitch_angle(sn.fc);
+    return (thp - thm) / (hp + hm);
   }
 
   double grid_time(long k) const { return static_cast<double>(k) * mission.output.dt_s; }
@@ -525,6 +537,10 @@ struct Simulation::Impl final : OdeSystem {
       }
       if (t >= target) break;
       t_step_start = t_int;
+      if (++steps_taken > mission.integrator.max_steps)
+        throw IntegrationError("more than integrator.max_steps = " + std::to_string(mission.integrator.max_steps) +
+                                   " steps (tolerance too tight, or a stiff or singular flight; try method = \"bdf\")",
+                               t_int);
       const auto outcome = integrator->step(mission.flight.max_time_s, t_int, x_int.data(), roots_found);
       for (double v : x_int)
         if (!std::isfinite(v)) throw IntegrationError("state became non-finite", t_int);
@@ -552,7 +568,7 @@ struct Simulation::Impl final : OdeSystem {
     s.chi_rad = x[kHeading];
     s.mass_kg = x[kMass];
     s.downrange_m = x[kDownrange];
-    s.orbit = orbit_elements(is, env.earth.mu_m3ps2);
+    s.orbit = orbit_elements(is, orbit_mu);
     s.perigee_alt_m = s.orbit.periapsis_radius_m - env.earth.radius_m;
     s.apogee_alt_m = s.orbit.apoapsis_radius_m - env.earth.radius_m;
     s.losses.ideal_mps = x[kIdealDeltaV];
@@ -560,6 +576,8 @@ struct Simulation::Impl final : OdeSystem {
     s.losses.drag_mps = x[kLossDrag];
     s.losses.steering_mps = x[kLossSteering];
     s.losses.back_pressure_mps = x[kLossBackPressure];
+    s.losses.frame_mps = x[kFrameDeltaV];
+    s.losses.relative_speed_gain_mps = x[kSpeed] - mission.launch.speed_mps;
     s.losses.inertial_speed_gain_mps = s.inertial_speed_mps - initial_inertial_speed;
     s.max_q_Pa = max_q;
     s.max_axial_accel_g = max_g;

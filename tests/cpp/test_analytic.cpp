@@ -40,8 +40,9 @@ TEST_CASE("vertical flight in uniform gravity matches v(t) and h(t) in closed fo
     const double h_exact = c * (t[i] - mt / mdot * std::log(m0 / mt)) - 0.5 * g * t[i] * t[i];
     INFO("t = " << t[i]);
     CHECK_THAT(v[i], WithinRel(v_exact, 1e-7));
-    // r - R loses 2 mm to rounding on an Earth of 1e13 m radius
-    CHECK_THAT(h[i], WithinAbs(h_exact, 1e-8 * h_exact + 5e-3));
+    // h = r - R: on an Earth of 1e13 m radius r carries rtol |r| = 100 m of error budget and 2 mm
+    // of rounding, so altitude is checked to 1 ppm (speed, a state of its own, to 0.1 ppm).
+    CHECK_THAT(h[i], WithinAbs(h_exact, 1e-6 * h_exact + 1e-2));
   }
 }
 

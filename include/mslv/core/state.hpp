@@ -21,6 +21,7 @@ enum StateIndex : std::size_t {
   kLossSteering,        ///< integral of T (1 - cos(alpha) cos(beta)) / m [m/s]
   kLossBackPressure,    ///< integral of (T_vac - T) / m [m/s]
   kIdealDeltaV,         ///< integral of T_vac / m (Tsiolkovsky delta-v) [m/s]
+  kFrameDeltaV,         ///< integral of the rotating-frame and north-gravity terms of dV/dt [m/s]
   kStateSize
 };
 
@@ -28,6 +29,6 @@ using StateVector = std::array<double, kStateSize>;
 
 /// Typical magnitude of each component, used to scale absolute tolerances (atol = rtol * scale).
 inline constexpr StateVector kStateScale = {1.0e3, 1.0e-4, 1.0e-4, 1.0, 1.0e-4, 1.0e-4, 1.0,
-                                            1.0e3, 1.0,    1.0,    1.0, 1.0,    1.0};
+                                            1.0e3, 1.0,    1.0,    1.0, 1.0,    1.0, 1.0};
 
 }  // namespace mslv

@@ -37,6 +37,7 @@ inline void flight_path_derivatives(const FlightConditions& fc, const Environmen
   xdot[kLossSteering] = fc.thrust_N * (1.0 - std::cos(fc.alpha_rad) * std::cos(fc.beta_rad)) / m;
   xdot[kLossBackPressure] = (fc.thrust_vac_N - fc.thrust_N) / m;
   xdot[kIdealDeltaV] = fc.thrust_vac_N / m;
+  xdot[kFrameDeltaV] = fc.frame.along + fc.gravity.radial_mps2 * sg;  // dV/dt less thrust, drag, -g_r sin(gamma)
 }
 
 }  // namespace mslv

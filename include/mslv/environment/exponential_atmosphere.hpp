@@ -10,7 +10,7 @@
 
 namespace mslv {
 
-/// One layer: rho = density_kgpm3 * exp(-alt / scale_height_m) for alt >= base_alt_m.
+/// One layer: rho = density_kgpm3 * exp(-alt / scale_height_m) for alt > base_alt_m.
 /// The density is the layer's value extrapolated to alt = 0, as in Zarchan's fit.
 struct ExponentialLayer {
   double base_alt_m = 0.0;
@@ -44,7 +44,7 @@ class ExponentialAtmosphere final : public Atmosphere {
 
   AtmosphereSample sample(double alt_m) const override {
     std::size_t i = 0;
-    while (i + 1 < layers_.size() && alt_m >= layers_[i + 1].base_alt_m) ++i;
+    while (i + 1 < layers_.size() && alt_m > layers_[i + 1].base_alt_m) ++i;  // a base belongs below
     AtmosphereSample s = us76_.sample(alt_m);
     const double r_air = s.pressure_Pa / s.density_kgpm3;  // R T_M of US76
     s.density_kgpm3 = layers_[i].density_kgpm3 * std::exp(-alt_m / layers_[i].scale_height_m);

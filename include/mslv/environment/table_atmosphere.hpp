@@ -22,6 +22,8 @@ class TableAtmosphere final : public Atmosphere {
                   const std::string& what = "atmosphere table") {
     if (alt_m.size() < 2)
       throw ConfigError(what + ": needs at least two altitude rows");
+    if (density_kgpm3.size() != alt_m.size() || pressure_Pa.size() != alt_m.size() || temperature_K.size() != alt_m.size())
+      throw ConfigError(what + ": altitude, density, pressure and temperature need the same number of rows");
     std::vector<double> log_rho, log_p;
     for (std::size_t i = 0; i < alt_m.size(); ++i) {
       if (!(density_kgpm3[i] > 0.0) || !(pressure_Pa[i] > 0.0) || !(temperature_K[i] > 0.0))

@@ -83,6 +83,7 @@ struct Trigger {
     kHeatFluxBelow,        ///< free-molecular heat flux rho V^3/2 falls through value [W/m^2]
     kApogee,               ///< gamma falls through zero
     kApogeeAltitude,       ///< osculating apogee altitude rises through value [m] (cut-off)
+    kPerigeeAltitude,      ///< osculating perigee altitude rises through value [m] (cut-off)
     kImpact,               ///< altitude falls through value [m]
     kStall                 ///< speed falls through value [m/s] outside the vertical rise
   };
@@ -102,6 +103,7 @@ inline const char* trigger_name(Trigger::Kind k) {
     case Trigger::Kind::kHeatFluxBelow: return "heat_flux_below_W_m2";
     case Trigger::Kind::kApogee: return "apogee";
     case Trigger::Kind::kApogeeAltitude: return "apogee_altitude_m";
+    case Trigger::Kind::kPerigeeAltitude: return "perigee_altitude_m";
     case Trigger::Kind::kImpact: return "impact";
     case Trigger::Kind::kStall: return "stall";
   }
@@ -137,6 +139,7 @@ struct PhaseConfig {
   std::vector<Trigger> end;               ///< first to fire ends the phase (+ depletion if thrust)
   bool separate = false;                  ///< drop the current stage when the phase ends
   std::vector<std::string> jettison;      ///< items dropped when the phase ends
+  bool terminate = false;                 ///< the flight ends with this phase (later phases unused)
 };
 
 struct JettisonEventConfig {
@@ -182,7 +185,7 @@ struct Mission {
   EarthConstants earth;
   LaunchSite launch;
   AtmosphereConfig atmosphere = Us76AtmosphereConfig{};
-  GravityConfig gravity = Igf1980GravityConfig{};
+  GravityConfig gravity = J2GravityConfig{};  // IGF-1980 is normal gravity: it double-counts the centrifugal term on a rotating Earth
   VehicleConfig vehicle;
   FlightPlan flight;
   IntegratorSettings integrator;

@@ -13,6 +13,9 @@ namespace mslv {
 std::shared_ptr<const Atmosphere> make_atmosphere(const AtmosphereConfig& config);
 std::shared_ptr<const Gravity> make_gravity(const GravityConfig& config, const EarthConstants& earth);
 Environment make_environment(const Mission& mission);
+/// Gravitational parameter for Keplerian elements and apogee/perigee triggers [m^3/s^2]:
+/// g0 R^2 for inverse_square gravity (e.g. Curtis), the Earth's mu otherwise.
+double keplerian_mu(const Mission& mission);
 std::shared_ptr<const Aerodynamics> make_aerodynamics(const AerodynamicsConfig& config);
 Vehicle make_vehicle(const VehicleConfig& config);
 

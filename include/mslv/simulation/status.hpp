@@ -36,7 +36,7 @@ inline const char* status_name(Status s) {
 /// "before"/"after" values bracket the discontinuity (the paper's hidden jump at separation).
 struct EventRecord {
   std::string name;                 ///< e.g. "stage1 burn end", "jettison fairing"
-  std::string trigger;              ///< trigger that fired (trigger_name) or "sequence"
+  std::string trigger;              ///< trigger that fired (trigger_name)
   double t_s = 0.0;
   std::string phase_before, phase_after;
   int stage_before = 0, stage_after = 0;  ///< 1-based; 0 = none
@@ -47,12 +47,16 @@ struct EventRecord {
   double thrust_before_N = 0.0, thrust_after_N = 0.0;
 };
 
-/// Delta-v budget [m/s]: ideal = achieved + losses + (rotation and frame terms).
+/// Delta-v budget [m/s], closed in the Earth-relative frame:
+/// relative speed gain = ideal - gravity - drag - steering - back-pressure + frame terms.
 struct LossBudget {
   double ideal_mps = 0.0, gravity_mps = 0.0, drag_mps = 0.0, steering_mps = 0.0, back_pressure_mps = 0.0;
-  double inertial_speed_gain_mps = 0.0;  ///< |v_I| at the end minus at lift-off
+  double frame_mps = 0.0;                ///< rotating-frame (centrifugal) and north-gravity terms of dV/dt
+  double relative_speed_gain_mps = 0.0;  ///< V at the end minus V at the start
+  double inertial_speed_gain_mps = 0.0;  ///< |v_I| at the end minus at the start (for reference)
+  /// Integration error of the budget (zero up to the tolerance).
   double residual_mps() const {
-    return ideal_mps - gravity_mps - drag_mps - steering_mps - back_pressure_mps - inertial_speed_gain_mps;
+    return ideal_mps - gravity_mps - drag_mps - steering_mps - back_pressure_mps + frame_mps - relative_speed_gain_mps;
   }
 };
 

@@ -34,6 +34,16 @@ inline void body_accelerations(const FlightConditions& fc, double& axial, double
   normal = std::sqrt(nx * nx + ny * ny + nz * nz);
 }
 
+/// Elevation of the thrust axis above the local horizontal [rad]: gamma + alpha when beta = 0.
+inline double pitch_angle(const FlightConditions& fc) {
+  const double ca = std::cos(fc.alpha_rad), sa = std::sin(fc.alpha_rad);
+  const double sg = std::sin(fc.x.gamma_rad), cg = std::cos(fc.x.gamma_rad);
+  const double ux = ca * std::cos(fc.beta_rad), uz = ca * std::sin(fc.beta_rad);  // along V, side
+  const double up = ux * sg + sa * cg;
+  const double horiz_v = ux * cg - sa * sg;  // horizontal part in the velocity's vertical plane
+  return std::atan2(up, std::sqrt(horiz_v * horiz_v + uz * uz));
+}
+
 /// The single definition of the output columns: calls f(name, value) for each, in order.
 /// Documented in docs/outputs.md.
 template <class F>
@@ -69,7 +79,7 @@ void for_each_column(const TrajectoryRow& row, F&& f) {
   f("alpha_deg", fc.alpha_rad * kRadToDeg);
   f("beta_deg", fc.beta_rad * kRadToDeg);
   f("alpha_limited", fc.alpha_limited ? 1.0 : 0.0);
-  f("pitch_deg", (x[kFlightPathAngle] + fc.alpha_rad) * kRadToDeg);
+  f("pitch_deg", pitch_angle(fc) * kRadToDeg);
   f("pitch_rate_deg_s", row.pitch_rate_radps * kRadToDeg);
   f("mach", fc.mach);
   f("q_Pa", fc.q_Pa);
@@ -87,6 +97,7 @@ void for_each_column(const TrajectoryRow& row, F&& f) {
   f("loss_steering_m_s", x[kLossSteering]);
   f("loss_back_pressure_m_s", x[kLossBackPressure]);
   f("ideal_delta_v_m_s", x[kIdealDeltaV]);
+  f("frame_delta_v_m_s", x[kFrameDeltaV]);
 }
 
 /// The recorded time series, column by column.
