@@ -229,14 +229,7 @@ struct Simulation::Impl final : OdeSystem {
     roots_spec.push_back({RootSpec::Source::kImpact, {Trigger::Kind::kImpact, mission.flight.impact_altitude_m}, -1});
     if (!std::holds_alternative<VerticalRiseConfig>(p.steering))
       roots_spec.push_back({RootSpec::Source::kStall, {Trigger::Kind::kStall, 1.0}, -1});
-    root_dirs.clear();
-    for (const auto& rs : roots_spec) root_dirs.push_back(direction_of(rs.trigger.kind));
-    roots_found.assign(roots_spec.size(), 0);
-    integrator->reset(t, x.data(), root_dirs);
-    t_int = t;
-    x_int = x;
-    pending = Pending::kNone;
-    q_hist_n = 0;
+    restart_integrator();
     if (immediate) {
       const auto before = snapshot();
       end_phase(trigger_name(immediate_trigger.kind), before);
@@ -415,12 +408,19 @@ struct Simulation::Impl final : OdeSystem {
       if (rs.source != RootSpec::Source::kJettison || !jettison_fired[static_cast<std::size_t>(rs.jettison_event)])
         kept.push_back(rs);
     roots_spec = kept;
+    restart_integrator();
+  }
+
+  /// Restarts the integrator at (t, x) with the current root functions: every discontinuity
+  /// (phase change, separation, jettison) goes through here.
+  void restart_integrator() {
     root_dirs.clear();
     for (const auto& rs : roots_spec) root_dirs.push_back(direction_of(rs.trigger.kind));
     roots_found.assign(roots_spec.size(), 0);
     integrator->reset(t, x.data(), root_dirs);
     t_int = t;
     x_int = x;
+    pending = Pending::kNone;
     q_hist_n = 0;
   }
 
