@@ -290,7 +290,7 @@ const Keys kSteeringKeys = {"law", "mu1", "mu2", "gamma_start_deg", "gamma_end_d
                             "tracking_time_s", "alpha_m_deg", "a_per_s", "t1_s", "file", "time_s",
                             "pitch_deg", "yaw_deg"};
 const Keys kJettisonEventKeys = {"item", "when"};
-const Keys kIntegratorKeys = {"method", "rtol", "atol_scale", "max_step_s", "max_steps"};
+const Keys kIntegratorKeys = {"method", "formulation", "rtol", "atol_scale", "max_step_s", "max_steps"};
 const Keys kOutputKeys = {"dt_s"};
 
 // ---- checks on table columns, reported at the row's line -----------------------------------
@@ -658,6 +658,9 @@ void read_flight(Table t, FlightPlan& f) {
 void read_integrator(Table t, IntegratorSettings& s) {
   const std::string method = t.choice("method", "adams", {"adams", "bdf"});
   s.method = method == "bdf" ? IntegratorSettings::Method::kBdf : IntegratorSettings::Method::kAdams;
+  const std::string formulation = t.choice("formulation", "flight_path", {"flight_path", "inertial"});
+  s.formulation = formulation == "inertial" ? IntegratorSettings::Formulation::kInertial
+                                            : IntegratorSettings::Formulation::kFlightPath;
   s.rtol = t.number("rtol", s.rtol, "-");
   s.atol_scale = t.number("atol_scale", s.atol_scale, "-");
   s.max_step_s = t.number("max_step_s", s.max_step_s, "s");

@@ -131,9 +131,9 @@ void write_summary_json(std::ostream& o, const Summary& s, const Mission& m) {
   o << "  \"t_final_s\": " << json_number(s.t_final_s) << ",\n";
   o << "  \"final_phase\": " << json_string(s.final_phase) << ",\n";
   o << "  \"final_state\": {\"alt_m\": " << json_number(s.alt_m) << ", \"lat_deg\": " << json_number(s.lat_rad * kRadToDeg)
-    << ", \"lon_deg\": " << json_number(s.lon_rad * kRadToDeg) << ", \"speed_m_s\": " << json_number(s.speed_mps)
+    << ", \"lon_deg\": " << json_number(wrap_longitude_deg(s.lon_rad)) << ", \"speed_m_s\": " << json_number(s.speed_mps)
     << ", \"inertial_speed_m_s\": " << json_number(s.inertial_speed_mps) << ", \"gamma_deg\": "
-    << json_number(s.gamma_rad * kRadToDeg) << ", \"chi_deg\": " << json_number(s.chi_rad * kRadToDeg)
+    << json_number(s.gamma_rad * kRadToDeg) << ", \"chi_deg\": " << json_number(wrap_heading_deg(s.chi_rad))
     << ", \"mass_kg\": " << json_number(s.mass_kg) << ", \"downrange_m\": " << json_number(s.downrange_m) << "},\n";
   o << "  \"orbit\": {\"semi_major_axis_m\": " << json_number(ob.semi_major_axis_m) << ", \"eccentricity\": "
     << json_number(ob.eccentricity) << ", \"inclination_deg\": " << json_number(ob.inclination_rad * kRadToDeg)

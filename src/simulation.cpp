@@ -9,6 +9,7 @@
 #include "mslv/analysis/orbit.hpp"
 #include "mslv/core/frames.hpp"
 #include "mslv/dynamics/flight_path_eom.hpp"
+#include "mslv/dynamics/inertial_eom.hpp"
 #include "mslv/simulation/integrator.hpp"
 #include "mslv/simulation/model_factory.hpp"
 
@@ -61,7 +62,10 @@ struct Simulation::Impl final : OdeSystem {
   double t = 0.0;          // time of the published state
   StateVector x{};
   double t_int = 0.0;      // integrator's time (>= t)
-  StateVector x_int{};
+  StateVector x_int{};     // integrator's state, in the variables of the formulation
+  bool inertial_form = false;   // formulation: inertial Cartesian (else flight-path)
+  double hold_heading = 0.0;  // heading held by the current vertical-rise phase
+  bool holding = false;       // the current phase is a vertical rise
   enum class Pending { kNone, kRoot, kStop } pending = Pending::kNone;
 
   std::vector<RootSpec> roots_spec;
@@ -86,12 +90,52 @@ struct Simulation::Impl final : OdeSystem {
 
   // ---- OdeSystem ----------------------------------------------------------------------
   void rhs(double tt, const double* y, double* ydot) override {
-    const FlightConditions fc = compute_flight_conditions(kinematic_state(tt, y), seg, env);
-    flight_path_derivatives(fc, env, ydot);
+    if (!inertial_form) {
+      const FlightConditions fc = compute_flight_conditions(kinematic_state(tt, y), seg, env);
+      flight_path_derivatives(fc, env, ydot);
+      return;
+    }
+    StateVector yi;
+    std::copy(y, y + kStateSize, yi.begin());
+    const StateVector x_fp = flight_path(tt, yi);
+    const FlightConditions fc = compute_flight_conditions(kinematic_state(tt, x_fp.data()), seg, env);
+    inertial_derivatives(fc, env, yi, ydot);
   }
 
   void roots(double tt, const double* y, double* g) override {
-    for (std::size_t i = 0; i < roots_spec.size(); ++i) g[i] = root_value(roots_spec[i], tt, y);
+    if (!inertial_form) {
+      for (std::size_t i = 0; i < roots_spec.size(); ++i) g[i] = root_value(roots_spec[i], tt, y);
+      return;
+    }
+    StateVector yi;
+    std::copy(y, y + kStateSize, yi.begin());
+    const StateVector x_fp = flight_path(tt, yi);
+    for (std::size_t i = 0; i < roots_spec.size(); ++i) g[i] = root_value(roots_spec[i], tt, x_fp.data());
+  }
+
+  /// Flight-path view of an integrator state (identity for the flight-path formulation). In a
+  /// vertical rise the inertial form is constrained to the local vertical: gamma is 90 deg, the
+  /// heading the held one and the speed signed (negative when falling back), as in the
+  /// flight-path form.
+  StateVector flight_path(double tt, const StateVector& y) const {
+    if (!inertial_form) return y;
+    StateVector x_fp = flight_path_state_from_inertial(tt, y, env.earth.rotation_radps, hold_heading);
+    if (holding) {
+      x_fp[kSpeed] *= std::sin(x_fp[kFlightPathAngle]);
+      x_fp[kFlightPathAngle] = 0.5 * kPi;
+      x_fp[kHeading] = hold_heading;
+    }
+    return x_fp;
+  }
+  /// Integrator state of a flight-path state.
+  StateVector integrator_state(double tt, const StateVector& x_fp) const {
+    return inertial_form ? inertial_state_from_flight_path(tt, x_fp, env.earth.rotation_radps) : x_fp;
+  }
+  /// Dense output at `tt`, in flight-path variables.
+  StateVector interpolate_flight_path(double tt) const {
+    StateVector y{};
+    integrator->interpolate(tt, y.data());
+    return flight_path(tt, y);
   }
 
   double root_value(const RootSpec& rs, double tt, const double* y) const {
@@ -119,7 +163,7 @@ struct Simulation::Impl final : OdeSystem {
         const OrbitElements o = orbit_elements(inertial(tt, y), orbit_mu);
         return o.periapsis_radius_m - env.earth.radius_m - val;
       }
-      case Trigger::Kind::kImpact: return alt - val;
+      case Trigger::Kind::kImpact: return alt - (val - 1e-3);  // 1 mm margin: rounding on the pad
       case Trigger::Kind::kStall: return v - val;
     }
     return 1.0;
@@ -159,9 +203,11 @@ struct Simulation::Impl final : OdeSystem {
     x[kMass] = vehicle.liftoff_mass_kg();
     initial_inertial_speed = inertial(0.0, x.data()).v_I.norm();
 
+    inertial_form = mission.integrator.formulation == IntegratorSettings::Formulation::kInertial;
+    hold_heading = ls.azimuth_rad;
     std::vector<double> atol(kStateSize);
     for (std::size_t i = 0; i < kStateSize; ++i)
-      atol[i] = mission.integrator.rtol * mission.integrator.atol_scale * kStateScale[i];
+      atol[i] = mission.integrator.rtol * mission.integrator.atol_scale * (inertial_form ? kInertialStateScale[i] : kStateScale[i]);
     atol[kMass] *= std::max(1.0, 1e-3 * x[kMass]);
     integrator = std::make_unique<Integrator>(*this, kStateSize, mission.integrator, atol);
 
@@ -192,6 +238,8 @@ struct Simulation::Impl final : OdeSystem {
     const PhaseConfig& p = phase_cfg();
     const auto s = static_cast<std::size_t>(stage);
     x[kFlightPathAngle] -= p.pitch_kick_rad;
+    holding = std::holds_alternative<VerticalRiseConfig>(p.steering);
+    if (holding) hold_heading = x[kHeading];
     seg.phase_start_time_s = t;
     seg.thrusting = p.thrust;
     seg.stage = &vehicle.stages[s];
@@ -417,9 +465,9 @@ struct Simulation::Impl final : OdeSystem {
     root_dirs.clear();
     for (const auto& rs : roots_spec) root_dirs.push_back(direction_of(rs.trigger.kind));
     roots_found.assign(roots_spec.size(), 0);
-    integrator->reset(t, x.data(), root_dirs);
+    x_int = integrator_state(t, x);
+    integrator->reset(t, x_int.data(), root_dirs);
     t_int = t;
-    x_int = x;
     pending = Pending::kNone;
     q_hist_n = 0;
   }
@@ -436,8 +484,9 @@ struct Simulation::Impl final : OdeSystem {
 
   /// After each step: dynamic pressure maximum refined by a parabola through three step ends.
   void track_step_q() {
-    const double alt = x_int[kRadius] - env.earth.radius_m;
-    const double v = x_int[kSpeed];
+    const StateVector x_fp = flight_path(t_int, x_int);
+    const double alt = x_fp[kRadius] - env.earth.radius_m;
+    const double v = x_fp[kSpeed];
     const double rho = env.atmosphere->sample(alt).density_kgpm3;
     const double q = 0.5 * rho * v * v;
     if (q > max_q.value) max_q = {q, t_int, alt};
@@ -451,9 +500,8 @@ struct Simulation::Impl final : OdeSystem {
       if (curv < 0.0) {
         const double tv = 0.5 * (t0 + t1) - d0 / (2.0 * curv);
         if (tv > t0 && tv < t2) {
-          StateVector xs{};
           if (tv >= t_step_start) {
-            integrator->interpolate(tv, xs.data());  // within the last step
+            const StateVector xs = interpolate_flight_path(tv);  // within the last step
             const double a2 = xs[kRadius] - env.earth.radius_m;
             const double qv = 0.5 * env.atmosphere->sample(a2).density_kgpm3 * xs[kSpeed] * xs[kSpeed];
             if (qv > max_q.value) max_q = {qv, tv, a2};
@@ -517,11 +565,11 @@ struct Simulation::Impl final : OdeSystem {
           const double tg = grid_time(next_row++);
           if (tg <= t) continue;
           t = tg;
-          if (tg == t_int) x = x_int; else integrator->interpolate(tg, x.data());
+          x = tg == t_int ? flight_path(t_int, x_int) : interpolate_flight_path(tg);
           record_row(0);
         }
-        if (t_end == t_int) { t = t_int; x = x_int; }
-        else if (t != t_end) { t = t_end; integrator->interpolate(t_end, x.data()); }
+        if (t_end == t_int) { t = t_int; x = flight_path(t_int, x_int); }
+        else if (t != t_end) { t = t_end; x = interpolate_flight_path(t_end); }
         if (t == t_int && pending == Pending::kRoot) {
           pending = Pending::kNone;
           handle_root();

@@ -13,6 +13,22 @@ inline KinematicState kinematic_state(double t_s, const double* x) {
   return {t_s, x[kRadius], x[kLongitude], x[kLatitude], x[kSpeed], x[kFlightPathAngle], x[kHeading], x[kMass]};
 }
 
+/// Mass and the auxiliary integrals (downrange, losses, ideal and frame delta-v): the same in
+/// every formulation, from the flight conditions.
+inline void mass_and_auxiliary_derivatives(const FlightConditions& fc, const Environment& env, double* xdot) {
+  const KinematicState& k = fc.x;
+  const double m = k.mass_kg;
+  const double sg = std::sin(k.gamma_rad);
+  xdot[kMass] = -fc.mass_flow_kgps;
+  xdot[kDownrange] = env.earth.radius_m / k.r_m * k.speed_mps * std::cos(k.gamma_rad);
+  xdot[kLossGravity] = fc.gravity.radial_mps2 * sg;
+  xdot[kLossDrag] = fc.drag_N / m;
+  xdot[kLossSteering] = fc.thrust_N * (1.0 - std::cos(fc.alpha_rad) * std::cos(fc.beta_rad)) / m;
+  xdot[kLossBackPressure] = (fc.thrust_vac_N - fc.thrust_N) / m;
+  xdot[kIdealDeltaV] = fc.thrust_vac_N / m;
+  xdot[kFrameDeltaV] = fc.frame.along + fc.gravity.radial_mps2 * sg;  // dV/dt less thrust, drag, -g_r sin(gamma)
+}
+
 /// Time derivative of the flight-path state from its flight conditions. In the vertical rise
 /// (hold mode) gamma and chi are frozen. Loss integrals per DESIGN 4.9.
 inline void flight_path_derivatives(const FlightConditions& fc, const Environment& env, double* xdot) {
@@ -30,14 +46,7 @@ inline void flight_path_derivatives(const FlightConditions& fc, const Environmen
     xdot[kFlightPathAngle] = (fc.force_normal_N / m + fc.frame.normal) / v;
     xdot[kHeading] = (fc.force_side_N / m + fc.frame.side) / (v * cg);
   }
-  xdot[kMass] = -fc.mass_flow_kgps;
-  xdot[kDownrange] = env.earth.radius_m / k.r_m * v * cg;
-  xdot[kLossGravity] = fc.gravity.radial_mps2 * sg;
-  xdot[kLossDrag] = fc.drag_N / m;
-  xdot[kLossSteering] = fc.thrust_N * (1.0 - std::cos(fc.alpha_rad) * std::cos(fc.beta_rad)) / m;
-  xdot[kLossBackPressure] = (fc.thrust_vac_N - fc.thrust_N) / m;
-  xdot[kIdealDeltaV] = fc.thrust_vac_N / m;
-  xdot[kFrameDeltaV] = fc.frame.along + fc.gravity.radial_mps2 * sg;  // dV/dt less thrust, drag, -g_r sin(gamma)
+  mass_and_auxiliary_derivatives(fc, env, xdot);
 }
 
 }  // namespace mslv

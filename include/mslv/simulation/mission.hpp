@@ -158,7 +158,11 @@ struct FlightPlan {
 // ---- numerics and output -----------------------------------------------------------------
 struct IntegratorSettings {
   enum class Method { kAdams, kBdf };
+  /// Equations of motion integrated: flight-path (spherical, DESIGN 4.2) or inertial Cartesian
+  /// (4.3). Outputs are the same columns either way.
+  enum class Formulation { kFlightPath, kInertial };
   Method method = Method::kAdams;
+  Formulation formulation = Formulation::kFlightPath;
   double rtol = 1e-8;
   double atol_scale = 1.0;      ///< atol_i = rtol * atol_scale * typical size of component i
   double max_step_s = 0.0;      ///< 0 = unlimited

@@ -34,6 +34,14 @@ inline void body_accelerations(const FlightConditions& fc, double& axial, double
   normal = std::sqrt(nx * nx + ny * ny + nz * nz);
 }
 
+/// Longitude in degrees, wrapped to [-180, 180] (the state's longitude accumulates).
+inline double wrap_longitude_deg(double lon_rad) { return std::remainder(lon_rad, 2.0 * kPi) * kRadToDeg; }
+/// Heading in degrees, wrapped to [0, 360).
+inline double wrap_heading_deg(double chi_rad) {
+  const double d = std::fmod(chi_rad * kRadToDeg, 360.0);
+  return d < 0.0 ? d + 360.0 : d;
+}
+
 /// Elevation of the thrust axis above the local horizontal [rad]: gamma + alpha when beta = 0.
 inline double pitch_angle(const FlightConditions& fc) {
   const double ca = std::cos(fc.alpha_rad), sa = std::sin(fc.alpha_rad);
@@ -60,12 +68,12 @@ void for_each_column(const TrajectoryRow& row, F&& f) {
   f("alt_m", fc.alt_m);
   f("r_m", x[kRadius]);
   f("lat_deg", x[kLatitude] * kRadToDeg);
-  f("lon_deg", x[kLongitude] * kRadToDeg);
+  f("lon_deg", wrap_longitude_deg(x[kLongitude]));
   f("downrange_m", x[kDownrange]);
   f("speed_m_s", x[kSpeed]);
   f("inertial_speed_m_s", row.inertial_speed_mps);
   f("gamma_deg", x[kFlightPathAngle] * kRadToDeg);
-  f("chi_deg", x[kHeading] * kRadToDeg);
+  f("chi_deg", wrap_heading_deg(x[kHeading]));
   f("gamma_rate_deg_s", xd[kFlightPathAngle] * kRadToDeg);
   f("mass_kg", x[kMass]);
   f("mass_fraction", fc.mass_fraction);
