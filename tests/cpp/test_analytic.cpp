@@ -107,5 +107,6 @@ TEST_CASE("a vehicle that burns out during the vertical rise falls back and impa
   // is that the ending is a status with a message.
   CHECK_THAT(sim.summary().message, mslv_test::contains("impact"));
   CHECK(sim.state()[kSpeed] < -100.0);
-  CHECK_THAT(sim.state()[kRadius] - m.earth.radius_m, WithinAbs(0.0, 1e-3));
+  // impact fires 1 mm below the threshold (so rounding on the pad cannot fire it)
+  CHECK_THAT(sim.state()[kRadius] - m.earth.radius_m, WithinAbs(-1e-3, 1e-6));
 }
