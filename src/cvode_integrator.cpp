@@ -143,6 +143,7 @@ Integrator::Integrator(OdeSystem& system, std::size_t n, const IntegratorSetting
   double* a = N_VGetArrayPointer(s.abstol.get());
   for (std::size_t i = 0; i < n; ++i) a[i] = abs_tol.at(i);
   N_VConst(0.0, s.y.get());
+  N_VEnableFusedOps_Serial(s.y.get(), SUNTRUE);  // fewer vector calls: CVODE clones this vector
   const bool bdf = settings.method == IntegratorSettings::Method::kBdf;
   s.mem.reset(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, raw_ctx));
   if (!s.mem) throw IntegrationError("CVodeCreate failed", 0.0);
@@ -153,6 +154,8 @@ Integrator::Integrator(OdeSystem& system, std::size_t n, const IntegratorSetting
   s.check(CVodeSetUserData(s.mem.get(), &s), "CVodeSetUserData", 0.0);
   s.check(CVodeSVtolerances(s.mem.get(), settings.rtol, s.abstol.get()), "CVodeSVtolerances", 0.0);
   s.check(CVodeSetMaxNumSteps(s.mem.get(), settings.max_steps), "CVodeSetMaxNumSteps", 0.0);
+  if (settings.max_order > 0)
+    s.check(CVodeSetMaxOrd(s.mem.get(), settings.max_order), "CVodeSetMaxOrd", 0.0);
   if (settings.max_step_s > 0.0)
     s.check(CVodeSetMaxStep(s.mem.get(), settings.max_step_s), "CVodeSetMaxStep", 0.0);
   if (bdf) {

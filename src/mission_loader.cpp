@@ -290,7 +290,7 @@ const Keys kSteeringKeys = {"law", "mu1", "mu2", "gamma_start_deg", "gamma_end_d
                             "tracking_time_s", "alpha_m_deg", "a_per_s", "t1_s", "file", "time_s",
                             "pitch_deg", "yaw_deg"};
 const Keys kJettisonEventKeys = {"item", "when"};
-const Keys kIntegratorKeys = {"method", "formulation", "rtol", "atol_scale", "max_step_s", "max_steps"};
+const Keys kIntegratorKeys = {"method", "formulation", "rtol", "atol_scale", "max_step_s", "max_steps", "max_order"};
 const Keys kOutputKeys = {"dt_s"};
 
 // ---- checks on table columns, reported at the row's line -----------------------------------
@@ -668,6 +668,12 @@ void read_integrator(Table t, IntegratorSettings& s) {
   if (!(steps >= 1.0 && steps <= 1e9 && std::floor(steps) == steps))
     t.fail("max_steps", "invalid value " + fmt(steps) + ": must be a whole number between 1 and 1e9");
   s.max_steps = static_cast<long>(steps);
+  const double order = t.number("max_order", 0.0, "-");
+  const double order_cap = s.method == IntegratorSettings::Method::kBdf ? 5.0 : 12.0;
+  if (!(order >= 0.0 && order <= order_cap && std::floor(order) == order))
+    t.fail("max_order", "invalid value " + fmt(order) + ": must be a whole number from 1 to " + fmt(order_cap) +
+                            " for method = \"" + method + "\" (0 = that maximum)");
+  s.max_order = static_cast<int>(order);
   t.finish();
 }
 

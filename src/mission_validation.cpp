@@ -78,7 +78,7 @@ void validate(const Mission& m) {
   // On the pad: a real site. In the air (speed > 0): anywhere up to lunar distance.
   in_range("launch.altitude_m", m.launch.altitude_m, -500.0, m.launch.speed_mps > 0.0 ? 4e8 : 1e5, " m");
   finite("launch.azimuth_deg", m.launch.azimuth_rad * kRadToDeg);
-  // Initial speed and flight-path angle (set in code; files always start at rest, pointing up).
+  // Initial speed and flight-path angle ([launch] speed_m_s, flight_path_angle_deg; default: at rest, pointing up).
   non_negative("launch.speed_m_s", m.launch.speed_mps);
   in_range("launch.flight_path_angle_deg", m.launch.flight_path_angle_rad * kRadToDeg, -90.0, 90.0, " deg");
   const bool starts_vertical = std::abs(m.launch.flight_path_angle_rad - 0.5 * kPi) < 1e-12;

@@ -373,7 +373,12 @@ struct Simulation::Impl final : OdeSystem {
   }
 
   void finish_plan() {
-    seg.thrusting = false;  // the flight plan is over: engine off in the final rows
+    // The flight plan is over: engine off, no steering, the stack as it now is (final rows).
+    seg.thrusting = false;
+    seg.stage = &vehicle.stages[static_cast<std::size_t>(stage)];
+    steering = make_steering(GravityTurnConfig{}, {t, x[kFlightPathAngle], nullptr});
+    seg.steering = steering.get();
+    holding = false;
     const OrbitElements o = orbit_elements(inertial(t, x.data()), orbit_mu);
     const double hp = o.periapsis_radius_m - env.earth.radius_m;
     const bool closed = o.eccentricity < 1.0;

@@ -5,8 +5,8 @@
 
 namespace mslv {
 
-/// gamma = gamma_start for mu <= mu1; gamma_end + (gamma_start - gamma_end) ((mu - mu2)/(mu1 - mu2))^2
-/// for mu1 < mu <= mu2; gamma_end for mu > mu2. Commands the rate
+/// gamma = gamma_start for mu < mu1; gamma_end + (gamma_start - gamma_end) ((mu - mu2)/(mu1 - mu2))^2
+/// for mu1 <= mu < mu2 (the turn starts at mu1 at its full rate); gamma_end for mu >= mu2. Commands the rate
 /// d(gamma)/dt = dgamma/dmu * dmu/dt + (gamma_program - gamma) / tracking_time_s,
 /// which the dynamics realise by solving the angle of attack; with a consistent start the
 /// tracking term stays zero and the vehicle follows the program exactly.

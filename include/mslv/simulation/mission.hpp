@@ -166,7 +166,8 @@ struct IntegratorSettings {
   double rtol = 1e-8;
   double atol_scale = 1.0;      ///< atol_i = rtol * atol_scale * typical size of component i
   double max_step_s = 0.0;      ///< 0 = unlimited
-  long max_steps = 100000;      ///< per output interval
+  long max_steps = 100000;      ///< for the whole run
+  int max_order = 0;            ///< 0 = CVODE's default (12 for Adams, 5 for BDF)
 };
 
 struct OutputSettings {

@@ -14,7 +14,7 @@ enum class Status {
   kOrbit,       ///< flight plan completed, perigee above flight.min_perigee_altitude_m
   kSuborbital,  ///< flight plan completed, perigee below it
   kImpact,      ///< altitude fell through flight.impact_altitude_m
-  kStalled,     ///< speed fell to zero outside the vertical rise (fell back)
+  kStalled,     ///< speed fell below 1 m/s outside the vertical rise (falls back)
   kTimeLimit,   ///< flight.max_time_s reached
   kNoLiftoff    ///< thrust below weight on the pad
 };
