@@ -143,7 +143,6 @@ Integrator::Integrator(OdeSystem& system, std::size_t n, const IntegratorSetting
   double* a = N_VGetArrayPointer(s.abstol.get());
   for (std::size_t i = 0; i < n; ++i) a[i] = abs_tol.at(i);
   N_VConst(0.0, s.y.get());
-  N_VEnableFusedOps_Serial(s.y.get(), SUNTRUE);  // fewer vector calls: CVODE clones this vector
   const bool bdf = settings.method == IntegratorSettings::Method::kBdf;
   s.mem.reset(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, raw_ctx));
   if (!s.mem) throw IntegrationError("CVodeCreate failed", 0.0);

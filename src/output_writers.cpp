@@ -1,6 +1,7 @@
 #include "mslv/io/output_writers.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -17,15 +18,12 @@
 namespace mslv {
 namespace {
 
-/// Shortest text that reads back to the same double (17 significant digits at most).
+/// Shortest text that reads back to the same double.
 std::string number(double v) {
   if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-  char buf[40];
-  for (int prec = 6; prec <= 17; ++prec) {
-    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
 }
 
 std::string json_number(double v) { return std::isfinite(v) ? number(v) : "null"; }
