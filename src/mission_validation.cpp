@@ -235,6 +235,11 @@ void validate(const Mission& m) {
   non_negative("integrator.max_step_s", it.max_step_s);
   require(it.max_steps > 0, "integrator.max_steps", static_cast<double>(it.max_steps), "> 0");
   positive("output.dt_s", m.output.dt_s);
+  constexpr double kMaxGridRows = 2e6;  // 46 columns: about 0.7 GB of trajectory
+  if (f.max_time_s / m.output.dt_s > kMaxGridRows)
+    throw ConfigError("invalid value " + num(m.output.dt_s) + ": over flight.max_time_s = " + num(f.max_time_s) +
+                          " s it would record up to " + num(std::floor(f.max_time_s / m.output.dt_s)) +
+                          " rows; the limit is 2e6 rows (raise dt_s or lower flight.max_time_s)", "", "output.dt_s");
 }
 
 }  // namespace mslv

@@ -176,7 +176,12 @@ struct Simulation::Impl final : OdeSystem {
 
   // ---- set-up --------------------------------------------------------------------------
   Impl(Mission m, SteeringCallback ext) : mission(std::move(m)), external(std::move(ext)) {
-    validate(mission);
+    try {
+      validate(mission);
+    } catch (const ConfigError& e) {  // edited after loading (code, --dt): name the file, no line
+      if (mission.source_file.empty() || !e.file().empty()) throw;
+      throw ConfigError(e.detail(), mission.source_file, e.key(), 0);
+    }
     for (std::size_t i = 0; i < mission.flight.phases.size(); ++i)
       if (std::holds_alternative<ExternalSteeringConfig>(mission.flight.phases[i].steering) && !external)
         throw ConfigError("steering law 'external' needs a callback given to the Simulation", mission.source_file,

@@ -36,6 +36,10 @@ rc=$?; [ $rc -eq 2 ] || fail "bad mission exit $rc (want 2)"
 grep -q 'bad.toml:6: vehicle.stage\[1\].isp_vac_s' "$WORK/bad_err.txt" || fail "bad mission message: $(cat "$WORK/bad_err.txt")"
 [ -e "$WORK/bad.csv" ] && fail "output written for a bad mission"
 
+"$BIN" "$DATA/missions/mslv_default.toml" --dt 1e-5 -o "$WORK/tiny.csv" 2> "$WORK/tiny_err.txt"; rc=$?
+[ $rc -eq 2 ] || fail "--dt 1e-5 exit $rc (want 2)"
+grep -q 'mslv_default.toml: output.dt_s: invalid value 1e-05' "$WORK/tiny_err.txt" || fail "--dt message: $(cat "$WORK/tiny_err.txt")"
+[ -e "$WORK/tiny.csv" ] && fail "output written for a refused --dt"
 "$BIN" "$WORK/missing.toml" 2> /dev/null; rc=$?; [ $rc -eq 2 ] || fail "missing file exit $rc (want 2)"
 "$BIN" "$DATA/missions/mslv_default.toml" --dt -1 2> /dev/null; rc=$?; [ $rc -eq 2 ] || fail "--dt -1 exit $rc (want 2)"
 "$BIN" "$DATA/missions/mslv_default.toml" -o "$WORK/no/such/dir/t.csv" 2> "$WORK/io_err.txt"; rc=$?
