@@ -1,4 +1,6 @@
 cmake_minimum_required(VERSION 3.20)
+# The version is single-sourced here: pyproject.toml reads it from this line (scikit-build-core
+# regex provider), and the extension and mslv-run get it as MSLV_VERSION.
 project(mslv VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Trajectory simulation engine for multi-stage micro-satellite launch vehicles")
 
@@ -9,8 +11,17 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(MSLV_BUILD_TESTS "Build the C++ tests" ON)
+# A pip build (scikit-build-core sets SKBUILD) builds the Python extension and mslv-run only.
+if(SKBUILD)
+  set(MSLV_DEFAULT_TESTS OFF)
+  set(MSLV_DEFAULT_PYTHON ON)
+else()
+  set(MSLV_DEFAULT_TESTS ON)
+  set(MSLV_DEFAULT_PYTHON OFF)
+endif()
+option(MSLV_BUILD_TESTS "Build the C++ tests" ${MSLV_DEFAULT_TESTS})
 option(MSLV_BUILD_CLI "Build the mslv-run command" ON)
+option(MSLV_BUILD_PYTHON "Build the Python extension module (bindings/)" ${MSLV_DEFAULT_PYTHON})
 option(MSLV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 include(GNUInstallDirs)
@@ -49,32 +60,61 @@ if(MSLV_BUILD_CLI)
   target_link_libraries(mslv-run PRIVATE mslv::mslv CLI11::CLI11)
   target_compile_options(mslv-run PRIVATE ${MSLV_WARNINGS})
   target_compile_definitions(mslv-run PRIVATE MSLV_VERSION="${PROJECT_VERSION}")
-  install(TARGETS mslv-run RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  if(SKBUILD)
+    install(TARGETS mslv-run RUNTIME DESTINATION ${SKBUILD_SCRIPTS_DIR})
+  else()
+    install(TARGETS mslv-run RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
 endif()
 
-# ---- install + package config -------------------------------------------------------------
-install(TARGETS mslv EXPORT mslvTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/mslv DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT mslvTargets NAMESPACE mslv:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mslv)
-get_target_property(MSLV_LIBRARY_TYPE mslv TYPE)
-if(MSLV_LIBRARY_TYPE STREQUAL "STATIC_LIBRARY")
-  set(MSLV_STATIC_LIBRARY TRUE)
-else()
-  set(MSLV_STATIC_LIBRARY FALSE)
+# ---- Python extension (pip install . builds it through scikit-build-core) -------------------
+if(MSLV_BUILD_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(_core MODULE
+    bindings/module.cpp
+    bindings/bind_errors.cpp
+    bindings/bind_mission.cpp
+    bindings/bind_guidance.cpp
+    bindings/bind_simulation.cpp
+    bindings/bind_io.cpp)
+  target_link_libraries(_core PRIVATE mslv::mslv)
+  target_compile_options(_core PRIVATE ${MSLV_WARNINGS})
+  target_compile_definitions(_core PRIVATE MSLV_VERSION="${PROJECT_VERSION}")
+  if(SKBUILD)
+    install(TARGETS _core LIBRARY DESTINATION mslv)
+    install(DIRECTORY data/ DESTINATION mslv/data)
+  endif()
 endif()
-include(CMakePackageConfigHelpers)
-configure_package_config_file(cmake/mslvConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mslvConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mslv)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mslvConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mslvConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/mslvConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mslv)
-install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mslv)
+
+# ---- install + package config (the C++ library; not part of a wheel) -----------------------
+if(NOT SKBUILD)
+  install(TARGETS mslv EXPORT mslvTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY include/mslv DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT mslvTargets NAMESPACE mslv:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mslv)
+  get_target_property(MSLV_LIBRARY_TYPE mslv TYPE)
+  if(MSLV_LIBRARY_TYPE STREQUAL "STATIC_LIBRARY")
+    set(MSLV_STATIC_LIBRARY TRUE)
+  else()
+    set(MSLV_STATIC_LIBRARY FALSE)
+  endif()
+  include(CMakePackageConfigHelpers)
+  configure_package_config_file(cmake/mslvConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mslvConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mslv)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mslvConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mslvConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/mslvConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mslv)
+  install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mslv)
+endif()
 
 if(MSLV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+option(MSLV_BUILD_BENCH "Build the benchmark program bench_mslv (bench/, docs/performance.md)" ON)
+add_subdirectory(bench)

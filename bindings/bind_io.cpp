@@ -1,0 +1,51 @@
+// Mission files and output writers (include/mslv/io/). The writers are the C++ ones, so files
+// written from Python are byte-identical to mslv-run's.
+#include <sstream>
+
+#include "bindings.hpp"
+#include "mslv/io/mission_loader.hpp"
+#include "mslv/io/output_writers.hpp"
+
+namespace mslv_py {
+
+void bind_io(py::module_& m) {
+  m.def("load_mission", [](const std::string& path) { return mslv::load_mission(path); }, py::arg("path"),
+        "Loads and validates a mission file (TOML). Relative table paths resolve against the file's\n"
+        "folder. Raises ConfigError (file, line, key) naming the bad value and what is allowed.");
+  m.def("load_mission_string",
+        [](const std::string& text, const std::string& base_dir, const std::string& name) {
+          return mslv::load_mission_string(text, base_dir, name);
+        },
+        py::arg("text"), py::arg("base_dir") = ".", py::arg("name") = "<string>",
+        "Same as load_mission, from TOML text; base_dir resolves relative table paths, name labels messages.");
+  m.def("validate", [](const mslv::Mission& mission) { mslv::validate(mission); }, py::arg("mission"),
+        "Checks a mission as the loader does. Raises ConfigError with the mission-file key path.");
+
+  m.def("write_trajectory_csv",
+        [](const std::string& path, const PySimulation& s) { mslv::write_trajectory_csv(path, s.sim->trajectory()); },
+        py::arg("path"), py::arg("simulation"), "Writes the trajectory CSV atomically (as mslv-run -o).");
+  m.def("write_events_csv",
+        [](const std::string& path, const PySimulation& s) { mslv::write_events_csv(path, s.sim->events()); },
+        py::arg("path"), py::arg("simulation"), "Writes the event table CSV atomically (as mslv-run --events).");
+  m.def("write_summary_json",
+        [](const std::string& path, const PySimulation& s) {
+          mslv::write_summary_json(path, s.sim->summary(), s.sim->mission());
+        },
+        py::arg("path"), py::arg("simulation"), "Writes the summary JSON atomically (as mslv-run --summary).");
+  m.def("trajectory_csv",
+        [](const PySimulation& s) {
+          std::ostringstream os;
+          mslv::write_trajectory_csv(os, s.sim->trajectory());
+          return os.str();
+        },
+        py::arg("simulation"), "The trajectory CSV as text.");
+  m.def("events_csv",
+        [](const PySimulation& s) {
+          std::ostringstream os;
+          mslv::write_events_csv(os, s.sim->events());
+          return os.str();
+        },
+        py::arg("simulation"), "The event table CSV as text.");
+}
+
+}  // namespace mslv_py

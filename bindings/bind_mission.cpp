@@ -1,0 +1,365 @@
+// Mission configuration (include/mslv/simulation/mission.hpp) as editable Python objects.
+// Attributes of nested structs and list elements are returned by reference into the owning
+// Mission (pybind11 reference_internal), so `mission.vehicle.stages[0].isp_vac_s = 285.0` edits
+// the mission. SI units; angles are radians in the C++ members (`*_rad`), with `*_deg`
+// properties beside them where the mission file uses degrees.
+#include <sstream>
+#include <variant>
+
+#include "bindings.hpp"
+#include "mslv/core/errors.hpp"
+
+namespace mslv_py {
+namespace {
+
+using namespace mslv;
+
+/// Property over a std::variant member: the getter returns the held alternative by reference
+/// (edits stick), the setter takes any alternative.
+template <class C, class V>
+void def_variant(py::class_<C>& cls, const char* name, V C::*member, const char* doc) {
+  cls.def_property(
+      name,
+      [member](py::object self) -> py::object {
+        C& c = self.cast<C&>();
+        return std::visit(
+            [&](auto& alt) { return py::cast(&alt, py::return_value_policy::reference_internal, self); },
+            c.*member);
+      },
+      [member](C& c, const V& v) { c.*member = v; }, doc);
+}
+
+std::string trigger_repr(const Trigger& t) {
+  std::ostringstream os;
+  os << "Trigger('" << trigger_name(t.kind) << "', " << t.value << ")";
+  return os.str();
+}
+
+Trigger::Kind trigger_kind_from_name(const std::string& name) {
+  for (int k = 0; k <= static_cast<int>(Trigger::Kind::kStall); ++k) {
+    const auto kind = static_cast<Trigger::Kind>(k);
+    if (name == trigger_name(kind)) return kind;
+  }
+  std::string known;
+  for (int k = 0; k <= static_cast<int>(Trigger::Kind::kStall); ++k)
+    known += (known.empty() ? "" : ", ") + std::string(trigger_name(static_cast<Trigger::Kind>(k)));
+  throw ConfigError("unknown trigger '" + name + "' (allowed: " + known + ")");
+}
+
+template <class S, class = void>
+struct HasFormulation : std::false_type {};
+template <class S>
+struct HasFormulation<S, std::void_t<decltype(std::declval<S&>().formulation)>> : std::true_type {};
+
+/// IntegratorSettings::formulation appears with the inertial equations of motion; bind it when
+/// the core has it.
+template <class S>
+void bind_formulation(py::class_<S>& cls) {
+  if constexpr (HasFormulation<S>::value) {
+    using F = decltype(std::declval<S&>().formulation);
+    py::enum_<F>(cls, "Formulation", "Equations of motion integrated.")
+        .value("flight_path", F::kFlightPath, "spherical flight-path form")
+        .value("inertial", F::kInertial, "inertial Cartesian form");
+    cls.def_readwrite("formulation", &S::formulation, "Equations of motion: Formulation.flight_path or .inertial.");
+  }
+}
+
+}  // namespace
+
+void bind_mission(py::module_& m) {
+  // ---- tables ------------------------------------------------------------------------------
+  py::class_<Table1D> t1(m, "Table1D", "y(x) by linear interpolation, held constant beyond the end knots.");
+  t1.def(py::init<>())
+      .def(py::init<std::vector<double>, std::vector<double>, const std::string&>(), py::arg("x"), py::arg("y"),
+           py::arg("what") = "table",
+           "Knots `x` (strictly increasing) and values `y` (same length). Raises ConfigError naming `what`.")
+      .def_static("constant", [](double v) { return Table1D({0.0}, {v}); }, py::arg("value"),
+                  "A one-knot table: the same value everywhere.")
+      .def_property_readonly("x", &Table1D::x, "Knots (a copy).")
+      .def_property_readonly("y", &Table1D::y, "Values (a copy).")
+      .def("empty", &Table1D::empty, "True for a table with no knots (the default).")
+      .def("__len__", [](const Table1D& t) { return t.x().size(); })
+      .def("__call__", [](const Table1D& t, double x) { return t(x); }, py::arg("x"), "Interpolated value.")
+      .def("__repr__", [](const Table1D& t) {
+        std::ostringstream os;
+        os << "Table1D(" << t.x().size() << " knots";
+        if (t.x().size() == 1) os << ", value " << t.y().front();
+        os << ")";
+        return os.str();
+      });
+  py::class_<Table2D>(m, "Table2D", "z(x, y) by bilinear interpolation on a grid, clamped outside it.")
+      .def(py::init<>())
+      .def(py::init<std::vector<double>, std::vector<double>, std::vector<double>, const std::string&>(),
+           py::arg("x"), py::arg("y"), py::arg("z"), py::arg("what") = "table",
+           "Grid knots `x`, `y` and row-major values z[i * len(y) + j] = z(x_i, y_j).")
+      .def("__call__", [](const Table2D& t, double x, double y) { return t(x, y); }, py::arg("x"), py::arg("y"));
+
+  // ---- Earth and launch site -----------------------------------------------------------------
+  py::class_<EarthConstants> earth(m, "EarthConstants", "Spherical rotating Earth (file table [earth]).");
+  def_kwargs_init(earth);
+  earth.def_readwrite("radius_m", &EarthConstants::radius_m, "Radius of the spherical Earth [m].")
+      .def_readwrite("mu_m3ps2", &EarthConstants::mu_m3ps2, "Gravitational parameter [m^3/s^2].")
+      .def_readwrite("rotation_radps", &EarthConstants::rotation_radps, "Rotation rate [rad/s]; 0 = non-rotating.")
+      .def_readwrite("g0_mps2", &EarthConstants::g0_mps2, "Standard gravity converting Isp to exhaust speed [m/s^2].");
+
+  py::class_<LaunchSite> launch(m, "LaunchSite", "Where and how the flight starts (file table [launch]).");
+  def_kwargs_init(launch);
+  launch.def_readwrite("latitude_rad", &LaunchSite::latitude_rad, "Geocentric latitude of the pad [rad].")
+      .def_readwrite("longitude_rad", &LaunchSite::longitude_rad, "Longitude of the pad, positive east [rad].")
+      .def_readwrite("altitude_m", &LaunchSite::altitude_m, "Pad altitude above the sphere [m].")
+      .def_readwrite("azimuth_rad", &LaunchSite::azimuth_rad, "Launch heading from north towards east [rad].")
+      .def_readwrite("speed_mps", &LaunchSite::speed_mps, "Initial Earth-relative speed [m/s] (0: on the pad).")
+      .def_readwrite("flight_path_angle_rad", &LaunchSite::flight_path_angle_rad,
+                     "Initial flight-path angle [rad] (pi/2 when the speed is 0).");
+  def_degrees(launch, "latitude_deg", &LaunchSite::latitude_rad, "Geocentric latitude of the pad [deg].");
+  def_degrees(launch, "longitude_deg", &LaunchSite::longitude_rad, "Longitude of the pad, positive east [deg].");
+  def_degrees(launch, "azimuth_deg", &LaunchSite::azimuth_rad, "Launch heading from north towards east [deg].");
+  def_degrees(launch, "flight_path_angle_deg", &LaunchSite::flight_path_angle_rad, "Initial flight-path angle [deg].");
+
+  // ---- environment choices -------------------------------------------------------------------
+  py::class_<ExponentialLayer> layer(m, "ExponentialLayer",
+                                     "rho = density_kgpm3 * exp(-alt / scale_height_m) above base_alt_m.");
+  def_kwargs_init(layer);
+  layer.def_readwrite("base_alt_m", &ExponentialLayer::base_alt_m, "Lower edge of the layer [m].")
+      .def_readwrite("density_kgpm3", &ExponentialLayer::density_kgpm3, "Density extrapolated to alt = 0 [kg/m^3].")
+      .def_readwrite("scale_height_m", &ExponentialLayer::scale_height_m, "Scale height [m].");
+  py::bind_vector<std::vector<ExponentialLayer>>(m, "ExponentialLayerList");
+  py::implicitly_convertible<py::list, std::vector<ExponentialLayer>>();
+
+  py::class_<Us76AtmosphereConfig> us76(m, "Us76AtmosphereConfig", "US Standard Atmosphere 1976 (model = \"us76\").");
+  def_kwargs_init(us76);
+  py::class_<ExponentialAtmosphereConfig> expo(m, "ExponentialAtmosphereConfig",
+                                               "Piecewise exponential density (model = \"exponential\").");
+  def_kwargs_init(expo);
+  expo.def_readwrite("layers", &ExponentialAtmosphereConfig::layers, "Density layers (ExponentialLayerList).");
+  py::class_<TableAtmosphereConfig> tatm(m, "TableAtmosphereConfig", "Tabulated atmosphere (model = \"table\").");
+  def_kwargs_init(tatm);
+  tatm.def_readwrite("source", &TableAtmosphereConfig::source, "Where the rows came from (for messages).")
+      .def_readwrite("alt_m", &TableAtmosphereConfig::alt_m, "Altitudes [m] (assign a whole list).")
+      .def_readwrite("density_kgpm3", &TableAtmosphereConfig::density_kgpm3, "Densities [kg/m^3].")
+      .def_readwrite("pressure_Pa", &TableAtmosphereConfig::pressure_Pa, "Pressures [Pa].")
+      .def_readwrite("temperature_K", &TableAtmosphereConfig::temperature_K, "Temperatures [K].");
+
+  py::class_<Igf1980GravityConfig> igf(m, "Igf1980GravityConfig", "IGF-1980 g0(lat) (R/r)^2, radial (paper eq. 5).");
+  def_kwargs_init(igf);
+  py::class_<PointMassGravityConfig> pm(m, "PointMassGravityConfig", "mu / r^2.");
+  def_kwargs_init(pm);
+  py::class_<InverseSquareGravityConfig> isq(m, "InverseSquareGravityConfig", "g0 (R/r)^2 with a chosen g0 and R.");
+  def_kwargs_init(isq);
+  isq.def_readwrite("g0_mps2", &InverseSquareGravityConfig::g0_mps2, "Surface gravity [m/s^2].")
+      .def_readwrite("radius_m", &InverseSquareGravityConfig::radius_m, "Reference radius [m].");
+  py::class_<J2GravityConfig> j2(m, "J2GravityConfig", "Point mass plus J2 (radial and northward components).");
+  def_kwargs_init(j2);
+  j2.def_readwrite("j2", &J2GravityConfig::j2, "Second zonal harmonic [-].");
+
+  // ---- vehicle -----------------------------------------------------------------------------
+  py::class_<PaperDragConfig> pd(m, "PaperDragConfig", "The paper's C_D(M) correlation (drag = \"paper\").");
+  def_kwargs_init(pd);
+  py::class_<ConstantDragConfig> cd(m, "ConstantDragConfig", "Constant drag coefficient (drag = \"constant\").");
+  def_kwargs_init(cd);
+  cd.def_readwrite("cd", &ConstantDragConfig::cd, "Drag coefficient [-].");
+  py::class_<TableDragConfig> td(m, "TableDragConfig", "C_D(M) (Table1D) or C_D(M, alpha [rad]) (Table2D).");
+  def_kwargs_init(td);
+  td.def_readwrite("source", &TableDragConfig::source, "Table file (for messages).")
+      .def_readwrite("cd", &TableDragConfig::cd, "Table1D over Mach, or Table2D over (Mach, total alpha [rad]).");
+
+  py::class_<AerodynamicsConfig> aero(m, "AerodynamicsConfig", "Aerodynamics of the stack while a stage flies.");
+  def_kwargs_init(aero);
+  def_variant(aero, "drag", &AerodynamicsConfig::drag,
+              "PaperDragConfig, ConstantDragConfig or TableDragConfig (returned by reference: edits stick).");
+  aero.def_readwrite("lift_slope_per_rad", &AerodynamicsConfig::lift_slope_per_rad,
+                     "dC_L/dalpha against Mach [1/rad] (Table1D; empty = no lift).");
+
+  py::class_<StageConfig> stage(m, "StageConfig", "One stage ([[vehicle.stage]] in a mission file). SI units.");
+  def_kwargs_init(stage);
+  stage.def_readwrite("name", &StageConfig::name, "Label in events and outputs.")
+      .def_readwrite("inert_mass_kg", &StageConfig::inert_mass_kg, "Mass left when the propellant is gone [kg].")
+      .def_readwrite("propellant_mass_kg", &StageConfig::propellant_mass_kg, "Usable propellant [kg].")
+      .def_readwrite("isp_vac_s", &StageConfig::isp_vac_s, "Vacuum specific impulse [s].")
+      .def_property(
+          "thrust_vac_N",
+          [](const StageConfig& s) -> py::object {
+            if (s.thrust_vac_N.x().size() == 1) return py::float_(s.thrust_vac_N.y().front());
+            return py::none();
+          },
+          [](StageConfig& s, double v) {
+            s.thrust_vac_N = Table1D({0.0}, {v}, "thrust_vac_N");
+            s.thrust_source.clear();
+          },
+          "Constant vacuum thrust [N]; None when the stage has a thrust curve (see thrust_curve).")
+      .def_readwrite("thrust_curve", &StageConfig::thrust_vac_N,
+                     "Vacuum thrust [N] against burn time [s] (Table1D; one knot = constant thrust).")
+      .def_readwrite("thrust_source", &StageConfig::thrust_source, "Thrust-curve file, if any (for messages).")
+      .def_readwrite("nozzle_exit_area_m2", &StageConfig::nozzle_exit_area_m2, "Nozzle exit area A_e [m^2].")
+      .def_readwrite("exit_area_factor", &StageConfig::exit_area_factor,
+                     "eps_n, the nozzle-exit-area uncertainty factor [-] (file key nozzle_area_factor).")
+      .def_readwrite("nozzle_area_factor", &StageConfig::exit_area_factor, "Same as exit_area_factor (file name).")
+      .def_readwrite("reference_area_m2", &StageConfig::reference_area_m2, "Aerodynamic reference area S [m^2].")
+      .def_readwrite("aerodynamics", &StageConfig::aerodynamics, "AerodynamicsConfig (by reference).")
+      .def_property_readonly("mass_kg", [](const StageConfig& s) { return s.inert_mass_kg + s.propellant_mass_kg; },
+                             "Inert + propellant mass [kg].");
+  py::bind_vector<std::vector<StageConfig>>(m, "StageList", "Stages in burn order (list-like; elements by reference).");
+  py::implicitly_convertible<py::list, std::vector<StageConfig>>();
+
+  py::class_<JettisonItemConfig> item(m, "JettisonItemConfig", "An item that can be jettisoned (fairing, interstage).");
+  def_kwargs_init(item);
+  item.def_readwrite("name", &JettisonItemConfig::name, "Name used by phases and jettison events.")
+      .def_readwrite("mass_kg", &JettisonItemConfig::mass_kg, "Mass removed when dropped [kg].");
+  py::bind_vector<std::vector<JettisonItemConfig>>(m, "JettisonItemList");
+  py::implicitly_convertible<py::list, std::vector<JettisonItemConfig>>();
+
+  py::class_<VehicleConfig> veh(m, "VehicleConfig", "Stages, payload and jettisonable items.");
+  def_kwargs_init(veh);
+  veh.def_readwrite("stages", &VehicleConfig::stages, "StageList, burn order (stage 1 first).")
+      .def_readwrite("payload_mass_kg", &VehicleConfig::payload_mass_kg, "Payload above the last stage [kg].")
+      .def_readwrite("jettison_items", &VehicleConfig::jettison_items, "JettisonItemList.")
+      .def_property_readonly(
+          "liftoff_mass_kg",
+          [](const VehicleConfig& v) {
+            double mass = v.payload_mass_kg;
+            for (const auto& s : v.stages) mass += s.inert_mass_kg + s.propellant_mass_kg;
+            for (const auto& j : v.jettison_items) mass += j.mass_kg;
+            return mass;
+          },
+          "Payload + every stage + every jettison item [kg].");
+
+  // ---- flight plan ---------------------------------------------------------------------------
+  py::class_<Trigger> trig(m, "Trigger", "A condition found by root finding (file keys of end = {...}, when = {...}).");
+  py::enum_<Trigger::Kind> kind(trig, "Kind", "Trigger kinds, named as the mission-file keys.");
+  for (int k = 0; k <= static_cast<int>(Trigger::Kind::kStall); ++k)
+    kind.value(trigger_name(static_cast<Trigger::Kind>(k)), static_cast<Trigger::Kind>(k));
+  trig.def(py::init([](Trigger::Kind k, double v) { return Trigger{k, v}; }), py::arg("kind"), py::arg("value") = 0.0)
+      .def(py::init([](const std::string& name, double v) { return Trigger{trigger_kind_from_name(name), v}; }),
+           py::arg("kind"), py::arg("value") = 0.0,
+           "Trigger('altitude_m', 200.0): kind by its file name; value in the unit of the name.")
+      .def_readwrite("kind", &Trigger::kind, "Trigger.Kind.")
+      .def_readwrite("value", &Trigger::value, "Threshold in the unit of the kind's name (s, m, m/s, Pa, W/m^2).")
+      .def_property_readonly("name", [](const Trigger& t) { return std::string(trigger_name(t.kind)); },
+                             "File name of the kind.")
+      .def("__repr__", &trigger_repr);
+  py::bind_vector<std::vector<Trigger>>(m, "TriggerList");
+  py::implicitly_convertible<py::list, std::vector<Trigger>>();
+
+  py::class_<VerticalRiseConfig> vr(m, "VerticalRiseConfig", "law = \"vertical\": gamma and heading held.");
+  def_kwargs_init(vr);
+  py::class_<GravityTurnConfig> gt(m, "GravityTurnConfig", "law = \"gravity_turn\": alpha = beta = 0.");
+  def_kwargs_init(gt);
+  py::class_<GammaProgramConfig> gp(m, "GammaProgramConfig", "law = \"gamma_program\": the paper's gamma(mu), eq. 7.");
+  def_kwargs_init(gp);
+  gp.def_readwrite("mu1", &GammaProgramConfig::mu1, "Mass fraction where the turn starts [-].")
+      .def_readwrite("mu2", &GammaProgramConfig::mu2, "Mass fraction where it ends [-].")
+      .def_readwrite("gamma_start_rad", &GammaProgramConfig::gamma_start_rad,
+                     "Initial gamma [rad]; None = gamma at the start of the phase.")
+      .def_property(
+          "gamma_start_deg",
+          [](const GammaProgramConfig& g) -> py::object {
+            if (!g.gamma_start_rad) return py::none();
+            return py::float_(*g.gamma_start_rad * 180.0 / kPi);
+          },
+          [](GammaProgramConfig& g, std::optional<double> deg) {
+            g.gamma_start_rad = deg ? std::optional<double>(*deg * kPi / 180.0) : std::nullopt;
+          },
+          "Initial gamma [deg]; None = gamma at the start of the phase.")
+      .def_readwrite("gamma_end_rad", &GammaProgramConfig::gamma_end_rad, "Final gamma [rad].")
+      .def_readwrite("alpha_max_rad", &GammaProgramConfig::alpha_max_rad, "|alpha| limit [rad]; 0 = none.")
+      .def_readwrite("tracking_time_s", &GammaProgramConfig::tracking_time_s, "Deviation correction time [s].");
+  def_degrees(gp, "gamma_end_deg", &GammaProgramConfig::gamma_end_rad, "Final gamma [deg].");
+  def_degrees(gp, "alpha_max_deg", &GammaProgramConfig::alpha_max_rad, "|alpha| limit [deg]; 0 = none.");
+  py::class_<AlphaProgramConfig> ap(m, "AlphaProgramConfig", "law = \"alpha_program\": alpha = -4 alpha_m z (1 - z).");
+  def_kwargs_init(ap);
+  ap.def_readwrite("alpha_m_rad", &AlphaProgramConfig::alpha_m_rad, "Peak |alpha| [rad].")
+      .def_readwrite("a_ps", &AlphaProgramConfig::a_ps, "Decay constant a [1/s] (file key a_per_s).")
+      .def_readwrite("t1_s", &AlphaProgramConfig::t1_s, "Start time [s]; None = start of the phase.");
+  def_degrees(ap, "alpha_m_deg", &AlphaProgramConfig::alpha_m_rad, "Peak |alpha| [deg].");
+  py::class_<AttitudeTableConfig> at(m, "AttitudeTableConfig", "law = \"attitude_table\": pitch (yaw) against time.");
+  def_kwargs_init(at);
+  at.def_readwrite("pitch_rad", &AttitudeTableConfig::pitch_rad, "Thrust-axis pitch [rad] against mission time [s].")
+      .def_readwrite("yaw_rad", &AttitudeTableConfig::yaw_rad, "Thrust-axis azimuth [rad]; empty = velocity plane.");
+  py::class_<ExternalSteeringConfig> ex(m, "ExternalSteeringConfig",
+                                        "law = \"external\": the steering function given to Simulation/simulate.");
+  def_kwargs_init(ex);
+
+  py::class_<PhaseConfig> phase(m, "PhaseConfig", "One phase of the flight plan ([[flight.phase]]).");
+  def_kwargs_init(phase);
+  phase.def_readwrite("name", &PhaseConfig::name, "Label in events.")
+      .def_readwrite("thrust", &PhaseConfig::thrust, "The current stage's engine burns (else coast).");
+  def_variant(phase, "steering", &PhaseConfig::steering,
+              "Steering law config (VerticalRiseConfig, GravityTurnConfig, GammaProgramConfig, AlphaProgramConfig, "
+              "AttitudeTableConfig, ExternalSteeringConfig); returned by reference.");
+  phase.def_readwrite("pitch_kick_rad", &PhaseConfig::pitch_kick_rad, "Gamma decrement as the phase begins [rad].")
+      .def_readwrite("end", &PhaseConfig::end, "TriggerList: the first to fire ends the phase.")
+      .def_readwrite("separate", &PhaseConfig::separate, "Drop the current stage when the phase ends.")
+      .def_readwrite("jettison", &PhaseConfig::jettison, "Items dropped when the phase ends (assign a whole list).")
+      .def_readwrite("terminate", &PhaseConfig::terminate, "The flight ends with this phase.");
+  def_degrees(phase, "pitch_kick_deg", &PhaseConfig::pitch_kick_rad, "Gamma decrement as the phase begins [deg].");
+  py::bind_vector<std::vector<PhaseConfig>>(m, "PhaseList", "Phases in flight order (elements by reference).");
+  py::implicitly_convertible<py::list, std::vector<PhaseConfig>>();
+
+  py::class_<JettisonEventConfig> je(m, "JettisonEventConfig", "[[flight.jettison]]: drop an item when a trigger fires.");
+  def_kwargs_init(je);
+  je.def_readwrite("item", &JettisonEventConfig::item, "Name of the item.")
+      .def_readwrite("when", &JettisonEventConfig::when, "Trigger.");
+  py::bind_vector<std::vector<JettisonEventConfig>>(m, "JettisonEventList");
+  py::implicitly_convertible<py::list, std::vector<JettisonEventConfig>>();
+
+  py::class_<FlightPlan> fp(m, "FlightPlan", "Phases, jettison events and the flight's limits ([flight]).");
+  def_kwargs_init(fp);
+  fp.def_readwrite("phases", &FlightPlan::phases, "PhaseList.")
+      .def_readwrite("jettison_events", &FlightPlan::jettison_events, "JettisonEventList.")
+      .def_readwrite("max_time_s", &FlightPlan::max_time_s, "The run stops here [s] (status time_limit).")
+      .def_readwrite("impact_altitude_m", &FlightPlan::impact_altitude_m, "Impact altitude [m].")
+      .def_readwrite("min_perigee_altitude_m", &FlightPlan::min_perigee_altitude_m,
+                     "Perigee altitude above which the flight counts as orbit [m].");
+
+  // ---- numerics and output -----------------------------------------------------------------
+  py::class_<IntegratorSettings> integ(m, "IntegratorSettings", "CVODE settings ([integrator]).");
+  def_kwargs_init(integ);
+  py::enum_<IntegratorSettings::Method>(integ, "Method", "CVODE linear multistep method.")
+      .value("adams", IntegratorSettings::Method::kAdams)
+      .value("bdf", IntegratorSettings::Method::kBdf);
+  integ.def_readwrite("method", &IntegratorSettings::method, "IntegratorSettings.Method.adams or .bdf.")
+      .def_readwrite("rtol", &IntegratorSettings::rtol, "Relative tolerance [-].")
+      .def_readwrite("atol_scale", &IntegratorSettings::atol_scale, "atol_i = rtol * atol_scale * size_i [-].")
+      .def_readwrite("max_step_s", &IntegratorSettings::max_step_s, "Largest step [s]; 0 = unlimited.")
+      .def_readwrite("max_steps", &IntegratorSettings::max_steps, "Most internal steps [-].");
+  bind_formulation(integ);
+
+  py::class_<OutputSettings> out(m, "OutputSettings", "Output grid ([output]).");
+  def_kwargs_init(out);
+  out.def_readwrite("dt_s", &OutputSettings::dt_s, "Spacing of the fixed output grid [s].");
+
+  // ---- mission -----------------------------------------------------------------------------
+  py::class_<Mission> mis(m, "Mission",
+                          "A whole mission: vehicle, launch site, environment, flight plan, numerics, output.\n\n"
+                          "Nested attributes are references into this mission: edits stick. SI units, radians\n"
+                          "(with *_deg properties where the mission file uses degrees).");
+  def_kwargs_init(mis);
+  mis.def_readwrite("name", &Mission::name, "Mission label used in outputs.")
+      .def_readwrite("source_file", &Mission::source_file, "File it was loaded from ('' if built in code).")
+      .def_readwrite("earth", &Mission::earth, "EarthConstants.")
+      .def_readwrite("launch", &Mission::launch, "LaunchSite.");
+  def_variant(mis, "atmosphere", &Mission::atmosphere,
+              "Us76AtmosphereConfig, ExponentialAtmosphereConfig or TableAtmosphereConfig (by reference).");
+  def_variant(mis, "gravity", &Mission::gravity,
+              "Igf1980GravityConfig, PointMassGravityConfig, InverseSquareGravityConfig or J2GravityConfig.");
+  mis.def_readwrite("vehicle", &Mission::vehicle, "VehicleConfig.")
+      .def_readwrite("flight", &Mission::flight, "FlightPlan.")
+      .def_readwrite("integrator", &Mission::integrator, "IntegratorSettings.")
+      .def_readwrite("output", &Mission::output, "OutputSettings.")
+      .def_property(
+          "stages", [](Mission& mm) -> std::vector<StageConfig>& { return mm.vehicle.stages; },
+          [](Mission& mm, const std::vector<StageConfig>& v) { mm.vehicle.stages = v; },
+          "Shortcut for vehicle.stages.")
+      .def_property(
+          "phases", [](Mission& mm) -> std::vector<PhaseConfig>& { return mm.flight.phases; },
+          [](Mission& mm, const std::vector<PhaseConfig>& v) { mm.flight.phases = v; },
+          "Shortcut for flight.phases.")
+      .def("validate", [](const Mission& mm) { validate(mm); },
+           "Checks every value as the file loader does. Raises ConfigError whose key is the mission-file\n"
+           "key path of the bad value (e.g. 'vehicle.stage[2].isp_vac_s'), without file and line.")
+      .def("copy", [](const Mission& mm) { return Mission(mm); }, "An independent deep copy.")
+      .def("__copy__", [](const Mission& mm) { return Mission(mm); })
+      .def("__deepcopy__", [](const Mission& mm, py::dict) { return Mission(mm); }, py::arg("memo"));
+}
+
+}  // namespace mslv_py

@@ -1,0 +1,6 @@
+"""python -m mslv: the mslv command."""
+import sys
+
+from .cli import main
+
+sys.exit(main())

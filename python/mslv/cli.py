@@ -1,0 +1,146 @@
+"""The ``mslv`` command: run a mission (CSV, JSON, plots), plot a saved run, show a vehicle.
+
+Exit codes as mslv-run: 0 ok (any ending of the flight), 2 bad input, 3 the simulation failed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from typing import List, Optional
+
+EXIT_OK, EXIT_BAD_INPUT, EXIT_SIMULATION_FAILED = 0, 2, 3
+
+
+def _parser() -> argparse.ArgumentParser:
+    from . import __version__
+    p = argparse.ArgumentParser(
+        prog="mslv",
+        description="Launch-vehicle trajectory simulation (mslv). Exit codes: 0 ok, 2 bad input, "
+                    "3 the simulation failed numerically.")
+    p.add_argument("--version", action="version", version=f"mslv {__version__}")
+    sub = p.add_subparsers(dest="command", required=True, metavar="{run,plot,info}")
+
+    r = sub.add_parser("run", help="simulate a mission file: trajectory/events CSV, summary JSON, plots",
+                       description="Simulates MISSION and writes DIR/trajectory.csv, DIR/events.csv, "
+                                   "DIR/summary.json (the same bytes as mslv-run) and DIR/plots/.")
+    r.add_argument("mission", help="mission file (TOML, docs/mission-format.md)")
+    r.add_argument("-o", "--output", default="out", metavar="DIR", help="output folder (default: out)")
+    r.add_argument("--dt", type=float, default=None, metavar="SECONDS", help="output grid spacing (overrides output.dt_s)")
+    r.add_argument("--format", choices=("png", "svg", "pdf"), default="png", help="plot file format (default png)")
+    r.add_argument("--no-plots", action="store_true", help="write only the CSV and JSON files")
+    r.add_argument("-q", "--quiet", action="store_true", help="do not print the summary line")
+
+    pl = sub.add_parser("plot", help="plot a saved trajectory CSV",
+                        description="Plots TRAJ.csv (events from --events, or events.csv beside it).")
+    pl.add_argument("trajectory", help="trajectory CSV written by mslv-run or mslv run")
+    pl.add_argument("-o", "--output", default="plots", metavar="DIR", help="output folder (default: plots)")
+    pl.add_argument("--events", default=None, metavar="CSV", help="events CSV for the stage-event markers")
+    pl.add_argument("--format", choices=("png", "svg", "pdf"), default="png", help="file format (default png)")
+
+    i = sub.add_parser("info", help="print the validated vehicle without simulating",
+                       description="Validates MISSION and prints stage masses, T/W and ideal delta-v per stage.")
+    i.add_argument("mission", help="mission file (TOML)")
+    return p
+
+
+def _err(msg: str) -> None:
+    print(f"mslv: {msg}", file=sys.stderr)
+
+
+def _run(args: argparse.Namespace) -> int:
+    from . import ConfigError, Error, SimulationError, Simulation, load_mission
+    from .result import Result
+    if args.dt is not None and not args.dt > 0:
+        _err(f"error: --dt must be > 0 (got {args.dt})")
+        return EXIT_BAD_INPUT
+    if not os.path.isfile(args.mission):
+        _err(f"error: mission file not found: {args.mission}")
+        return EXIT_BAD_INPUT
+    try:
+        mission = load_mission(args.mission)
+        if args.dt is not None:
+            mission.output.dt_s = args.dt
+    except ConfigError as e:
+        _err(f"error: {e}")
+        return EXIT_BAD_INPUT
+    try:
+        sim = Simulation(mission)
+        sim.run()
+        result = Result(sim)
+    except ConfigError as e:
+        _err(f"error: {e}")
+        return EXIT_BAD_INPUT
+    except SimulationError as e:
+        _err(f"simulation failed: {e}")
+        return EXIT_SIMULATION_FAILED
+    try:
+        written = result.write(args.output)
+        if not args.no_plots:
+            t0 = time.perf_counter()
+            plots = result.plot(os.path.join(args.output, "plots"), fmt=args.format)
+            written["plots"] = f"{len(plots)} files in {os.path.join(args.output, 'plots')}"
+            plot_s = time.perf_counter() - t0
+    except (Error, OSError) as e:
+        _err(f"error: {e}")
+        return EXIT_BAD_INPUT
+    if not args.quiet:
+        s = result.summary
+        print(f"mslv: {mission.name}: {s['message']} (t = {s['t_final_s']:.3f} s, {s['integrator']['steps']} steps, "
+              f"{1e3 * s['integrator']['cpu_time_s']:.2f} ms CPU)", file=sys.stderr)
+        for k, v in written.items():
+            print(f"mslv: wrote {k}: {v}" + (f" ({plot_s:.1f} s)" if k == "plots" else ""), file=sys.stderr)
+    return EXIT_OK
+
+
+def _plot(args: argparse.Namespace) -> int:
+    from .plotting import load_events_csv, plot_all
+    from .result import Trajectory
+    try:
+        traj = Trajectory.from_csv(args.trajectory)
+        events = None
+        ev_path = args.events
+        if ev_path is None:
+            sibling = os.path.join(os.path.dirname(os.path.abspath(args.trajectory)), "events.csv")
+            ev_path = sibling if os.path.exists(sibling) else None
+        if ev_path is not None:
+            events = load_events_csv(ev_path)
+        missing = [c for c in ("t_s", "alt_m", "stage") if c not in traj]
+        if missing:
+            _err(f"error: {args.trajectory}: not an mslv trajectory CSV (missing columns {', '.join(missing)})")
+            return EXIT_BAD_INPUT
+        paths = plot_all(traj, args.output, fmt=args.format, events=events)
+    except (OSError, ValueError, KeyError) as e:
+        _err(f"error: {e}")
+        return EXIT_BAD_INPUT
+    print(f"mslv: wrote {len(paths)} plots into {args.output}", file=sys.stderr)
+    return EXIT_OK
+
+
+def _info(args: argparse.Namespace) -> int:
+    from . import ConfigError, format_vehicle_info, load_mission
+    if not os.path.isfile(args.mission):
+        _err(f"error: mission file not found: {args.mission}")
+        return EXIT_BAD_INPUT
+    try:
+        print(format_vehicle_info(load_mission(args.mission)))
+    except ConfigError as e:
+        _err(f"error: {e}")
+        return EXIT_BAD_INPUT
+    return EXIT_OK
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    """Entry point of the ``mslv`` console command; returns the exit code."""
+    args = _parser().parse_args(argv)
+    try:
+        return {"run": _run, "plot": _plot, "info": _info}[args.command](args)
+    except KeyboardInterrupt:
+        _err("interrupted")
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
