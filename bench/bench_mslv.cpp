@@ -1,0 +1,485 @@
+// bench_mslv: in-process benchmarks of the mslv engine. Every subcommand prints one JSON object
+// on standard output; bench/run_all.py drives them and builds the report. Nothing here asserts
+// anything about time.
+//
+//   bench_mslv single     MISSION [--reps N] [--warmup N] [--rtol R] [--dt S] [--method adams|bdf]
+//   bench_mslv ladder     MISSION --rtols R1,R2,... [--reps N] [--dt S]
+//   bench_mslv duration   MISSION --times T1,T2,...       [--reps N]  (advance_to(T): truncated ascent)
+//   bench_mslv coast      MISSION --durations D1,D2,...   [--reps N]  (an orbital coast appended)
+//   bench_mslv grid       MISSION --dts S1,S2,...         [--reps N]  (output.dt_s)
+//   bench_mslv throughput MISSION --threads 1,2 --runs N  [--trials K]
+//   bench_mslv rss        MISSION --runs N [--keep]      (peak and current RSS; use a fresh process)
+//   bench_mslv loop       MISSION --reps N                (just runs: the workload for a profiler)
+//
+// A "run" is what a user pays for one flight given a loaded Mission: constructing the Simulation
+// (validation, models, first phase) and run(). The TOML load is timed separately (load_cpu_s).
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "mslv/core/constants.hpp"
+#include "mslv/core/state.hpp"
+#include "mslv/io/mission_loader.hpp"
+#include "mslv/simulation/simulation.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+double wall_s() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
+
+long peak_rss_kb() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_maxrss;  // kB on Linux
+}
+long current_rss_kb() {
+  std::ifstream statm("/proc/self/statm");
+  long size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+// ---- a minimal JSON writer -------------------------------------------------------------
+class Json {
+ public:
+  Json& begin_object() { sep(); out_ << '{'; first_ = true; return *this; }
+  Json& end_object() { out_ << '}'; first_ = false; return *this; }
+  Json& begin_array() { sep(); out_ << '['; first_ = true; return *this; }
+  Json& end_array() { out_ << ']'; first_ = false; return *this; }
+  Json& key(const std::string& k) { sep(); string_literal(k); out_ << ':'; first_ = true; return *this; }
+  Json& value(double v) {
+    sep();
+    if (!std::isfinite(v)) { out_ << "null"; return *this; }
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    out_ << buf;
+    return *this;
+  }
+  Json& value(long v) { sep(); out_ << v; return *this; }
+  Json& value(int v) { return value(static_cast<long>(v)); }
+  Json& value(std::size_t v) { return value(static_cast<long>(v)); }
+  Json& value(bool v) { sep(); out_ << (v ? "true" : "false"); return *this; }
+  Json& value(const std::string& s) { sep(); string_literal(s); return *this; }
+  Json& value(const char* s) { return value(std::string(s)); }
+  template <class T> Json& field(const std::string& k, const T& v) { key(k); return value(v); }
+  std::string str() const { return out_.str(); }
+
+ private:
+  void sep() {
+    if (!first_) out_ << ',';
+    first_ = false;
+  }
+  void string_literal(const std::string& s) {
+    out_ << '"';
+    for (char c : s) {
+      if (c == '"' || c == '\\') out_ << '\\' << c;
+      else if (static_cast<unsigned char>(c) < 0x20) out_ << ' ';
+      else out_ << c;
+    }
+    out_ << '"';
+  }
+  std::ostringstream out_;
+  bool first_ = true;
+};
+
+// ---- command line --------------------------------------------------------------------------
+struct Args {
+  std::string command, mission;
+  std::vector<std::string> rest;
+  std::string get(const std::string& name, const std::string& fallback) const {
+    for (std::size_t i = 0; i + 1 < rest.size(); ++i)
+      if (rest[i] == name) return rest[i + 1];
+    return fallback;
+  }
+  bool flag(const std::string& name) const { return std::find(rest.begin(), rest.end(), name) != rest.end(); }
+  long get_long(const std::string& name, long fallback) const { return std::stol(get(name, std::to_string(fallback))); }
+  double get_double(const std::string& name, double fallback) const {
+    const std::string s = get(name, "");
+    return s.empty() ? fallback : std::stod(s);
+  }
+  std::vector<double> get_list(const std::string& name) const {
+    std::vector<double> v;
+    std::stringstream ss(get(name, ""));
+    std::string item;
+    while (std::getline(ss, item, ','))
+      if (!item.empty()) v.push_back(std::stod(item));
+    return v;
+  }
+};
+
+// ---- statistics ----------------------------------------------------------------------------
+struct Stats {
+  double median = 0, p10 = 0, p90 = 0, min = 0, max = 0, mean = 0;
+};
+Stats stats_of(std::vector<double> v) {
+  Stats s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  auto q = [&](double p) {
+    const double pos = p * static_cast<double>(v.size() - 1);
+    const auto i = static_cast<std::size_t>(pos);
+    const double w = pos - static_cast<double>(i);
+    return i + 1 < v.size() ? v[i] * (1 - w) + v[i + 1] * w : v[i];
+  };
+  s.median = q(0.5);
+  s.p10 = q(0.1);
+  s.p90 = q(0.9);
+  s.min = v.front();
+  s.max = v.back();
+  double sum = 0;
+  for (double x : v) sum += x;
+  s.mean = sum / static_cast<double>(v.size());
+  return s;
+}
+void write_stats(Json& j, const std::string& name, const std::vector<double>& v) {
+  const Stats s = stats_of(v);
+  j.key(name).begin_object();
+  j.field("median", s.median).field("p10", s.p10).field("p90", s.p90);
+  j.field("min", s.min).field("max", s.max).field("mean", s.mean).field("n", v.size());
+  j.end_object();
+}
+
+// ---- one run -----------------------------------------------------------------------------
+struct RunResult {
+  double cpu_s = 0, wall_s = 0, engine_cpu_s = 0;  // engine: Summary.cpu_time_s (advance_to only)
+  mslv::Summary summary;
+  mslv::StateVector x{};
+  std::vector<std::pair<std::string, double>> events;
+  std::size_t rows = 0;
+};
+
+/// Constructs and flies one Simulation; `until` < 0: run() to the end, else advance_to(until).
+RunResult run_once(const mslv::Mission& mission, double until = -1.0) {
+  RunResult r;
+  const double c0 = thread_cpu_s(), w0 = wall_s();
+  {
+    mslv::Simulation sim(mission);
+    if (until < 0) sim.run();
+    else sim.advance_to(until);
+    const double c1 = thread_cpu_s(), w1 = wall_s();
+    r.cpu_s = c1 - c0;
+    r.wall_s = w1 - w0;
+    r.summary = sim.summary();
+    r.engine_cpu_s = r.summary.cpu_time_s;
+    r.x = sim.state();
+    r.rows = sim.trajectory().rows();
+    for (const auto& e : sim.events()) r.events.emplace_back(e.name, e.t_s);
+  }
+  return r;
+}
+
+void write_run_detail(Json& j, const RunResult& r) {
+  const mslv::Summary& s = r.summary;
+  j.field("status", mslv::status_name(s.status));
+  j.field("t_final_s", s.t_final_s);
+  j.field("steps", s.integrator.steps);
+  j.field("rhs_evaluations", s.integrator.rhs_evaluations);
+  j.field("root_evaluations", s.integrator.root_evaluations);
+  j.field("error_test_failures", s.integrator.error_test_failures);
+  j.field("nonlinear_failures", s.integrator.nonlinear_failures);
+  j.field("reinitialisations", s.integrator.reinitialisations);
+  j.field("rows", r.rows);
+  j.key("final_state").begin_object();
+  j.field("t_s", s.t_final_s);
+  j.field("r_m", r.x[mslv::kRadius]).field("lon_rad", r.x[mslv::kLongitude]).field("lat_rad", r.x[mslv::kLatitude]);
+  j.field("speed_m_s", r.x[mslv::kSpeed]).field("gamma_rad", r.x[mslv::kFlightPathAngle]);
+  j.field("chi_rad", r.x[mslv::kHeading]).field("mass_kg", r.x[mslv::kMass]);
+  j.field("downrange_m", r.x[mslv::kDownrange]);
+  j.field("perigee_alt_m", s.perigee_alt_m).field("apogee_alt_m", s.apogee_alt_m);
+  j.end_object();
+  j.key("events").begin_array();
+  for (const auto& e : r.events) j.begin_object().field("name", e.first).field("t_s", e.second).end_object();
+  j.end_array();
+}
+
+/// Repeats a run and reports its cost distribution and the details of the last repetition.
+void measure(Json& j, const mslv::Mission& mission, long reps, long warmup, double until = -1.0) {
+  for (long i = 0; i < warmup; ++i) run_once(mission, until);
+  std::vector<double> cpu, wall, engine;
+  RunResult last;
+  for (long i = 0; i < reps; ++i) {
+    last = run_once(mission, until);
+    cpu.push_back(last.cpu_s);
+    wall.push_back(last.wall_s);
+    engine.push_back(last.engine_cpu_s);
+  }
+  j.field("reps", reps);
+  write_stats(j, "cpu_s", cpu);
+  write_stats(j, "wall_s", wall);
+  write_stats(j, "engine_cpu_s", engine);
+  write_run_detail(j, last);
+}
+
+mslv::Mission load(const Args& a, double& load_cpu) {
+  const double c0 = thread_cpu_s();
+  mslv::Mission m = mslv::load_mission(a.mission);
+  load_cpu = thread_cpu_s() - c0;
+  const std::string method = a.get("--method", "");
+  if (method == "bdf") m.integrator.method = mslv::IntegratorSettings::Method::kBdf;
+  if (method == "adams") m.integrator.method = mslv::IntegratorSettings::Method::kAdams;
+  if (!a.get("--rtol", "").empty()) m.integrator.rtol = a.get_double("--rtol", m.integrator.rtol);
+  if (!a.get("--dt", "").empty()) m.output.dt_s = a.get_double("--dt", m.output.dt_s);
+  m.integrator.max_steps = std::max<long>(m.integrator.max_steps, 10000000);
+  return m;
+}
+
+void header(Json& j, const Args& a, const mslv::Mission& m, double load_cpu) {
+  j.field("command", a.command).field("mission", m.name).field("mission_file", a.mission);
+  j.field("method", m.integrator.method == mslv::IntegratorSettings::Method::kBdf ? "bdf" : "adams");
+  j.field("rtol", m.integrator.rtol).field("dt_s", m.output.dt_s).field("load_cpu_s", load_cpu);
+}
+
+// ---- subcommands -------------------------------------------------------------------------
+int cmd_single(const Args& a) {
+  double load_cpu = 0;
+  const mslv::Mission m = load(a, load_cpu);
+  Json j;
+  j.begin_object();
+  header(j, a, m, load_cpu);
+  measure(j, m, a.get_long("--reps", 100), a.get_long("--warmup", 5));
+  j.field("peak_rss_kb", peak_rss_kb());
+  j.end_object();
+  std::cout << j.str() << '\n';
+  return 0;
+}
+
+int cmd_ladder(const Args& a) {
+  double load_cpu = 0;
+  const mslv::Mission base = load(a, load_cpu);
+  Json j;
+  j.begin_object();
+  header(j, a, base, load_cpu);
+  j.key("points").begin_array();
+  for (double rtol : a.get_list("--rtols")) {
+    mslv::Mission m = base;
+    m.integrator.rtol = rtol;
+    // fewer repetitions where a run is expensive; always at least 3
+    const RunResult probe = run_once(m);
+    const long reps = std::max<long>(3, std::min<long>(a.get_long("--reps", 30), static_cast<long>(0.3 / std::max(probe.cpu_s, 1e-6))));
+    j.begin_object().field("rtol", rtol);
+    measure(j, m, reps, 1);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+  std::cout << j.str() << '\n';
+  return 0;
+}
+
+int cmd_duration(const Args& a) {
+  double load_cpu = 0;
+  const mslv::Mission m = load(a, load_cpu);
+  Json j;
+  j.begin_object();
+  header(j, a, m, load_cpu);
+  j.key("points").begin_array();
+  for (double t : a.get_list("--times")) {
+    j.begin_object().field("until_s", t);
+    measure(j, m, a.get_long("--reps", 50), 2, t);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+  std::cout << j.str() << '\n';
+  return 0;
+}
+
+int cmd_coast(const Args& a) {
+  double load_cpu = 0;
+  const mslv::Mission base = load(a, load_cpu);
+  Json j;
+  j.begin_object();
+  header(j, a, base, load_cpu);
+  j.key("points").begin_array();
+  for (double d : a.get_list("--durations")) {
+    mslv::Mission m = base;
+    if (d > 0) {
+      mslv::PhaseConfig coast;
+      coast.name = "orbital coast";
+      coast.thrust = false;
+      coast.steering = mslv::GravityTurnConfig{};
+      coast.end.push_back({mslv::Trigger::Kind::kDuration, d});
+      m.flight.phases.push_back(coast);
+      m.flight.max_time_s = std::max(m.flight.max_time_s, 10.0 * d + 1e4);
+    }
+    j.begin_object().field("coast_s", d);
+    measure(j, m, a.get_long("--reps", 20), 1);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+  std::cout << j.str() << '\n';
+  return 0;
+}
+
+int cmd_grid(const Args& a) {
+  double load_cpu = 0;
+  const mslv::Mission base = load(a, load_cpu);
+  Json j;
+  j.begin_object();
+  header(j, a, base, load_cpu);
+  j.key("points").begin_array();
+  for (double dt : a.get_list("--dts")) {
+    mslv::Mission m = base;
+    m.output.dt_s = dt;
+    j.begin_object().field("output_dt_s", dt);
+    measure(j, m, a.get_long("--reps", 30), 2);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+  std::cout << j.str() << '\n';
+  return 0;
+}
+
+int cmd_throughput(const Args& a) {
+  double load_cpu = 0;
+  const mslv::Mission m = load(a, load_cpu);
+  const long runs = a.get_long("--runs", 400);
+  const long trials = a.get_long("--trials", 3);
+  Json j;
+  j.begin_object();
+  header(j, a, m, load_cpu);
+  j.field("runs_per_trial", runs).field("hardware_concurrency", static_cast<long>(std::thread::hardware_concurrency()));
+  j.key("points").begin_array();
+  for (double threads_d : a.get_list("--threads")) {
+    const long threads = static_cast<long>(threads_d);
+    std::vector<double> rate, cpu_per_run;
+    for (long trial = 0; trial < trials; ++trial) {
+      std::atomic<long> next{0};
+      std::atomic<long> failures{0};
+      const double c0 = process_cpu_s(), w0 = wall_s();
+      std::vector<std::thread> pool;
+      for (long k = 0; k < threads; ++k)
+        pool.emplace_back([&] {
+          for (long i = next++; i < runs; i = next++) {
+            mslv::Simulation sim(m);  // each run its own Simulation, on this thread
+            if (sim.run() != mslv::Status::kOrbit) ++failures;
+          }
+        });
+      for (auto& t : pool) t.join();
+      const double w = wall_s() - w0, c = process_cpu_s() - c0;
+      if (failures > 0) std::cerr << "bench_mslv: " << failures << " runs did not reach orbit\n";
+      rate.push_back(static_cast<double>(runs) / w);
+      cpu_per_run.push_back(c / static_cast<double>(runs));
+    }
+    j.begin_object().field("threads", threads);
+    write_stats(j, "runs_per_s", rate);
+    write_stats(j, "process_cpu_s_per_run", cpu_per_run);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+  std::cout << j.str() << '\n';
+  return 0;
+}
+
+int cmd_rss(const Args& a) {
+  const long start_kb = peak_rss_kb();
+  double load_cpu = 0;
+  const mslv::Mission m = load(a, load_cpu);
+  const long loaded_kb = peak_rss_kb();
+  const long runs = a.get_long("--runs", 1);
+  const bool keep = a.flag("--keep");
+  std::vector<mslv::Simulation> kept;
+  std::vector<mslv::Summary> summaries;
+  long after_first_kb = 0, current_after_first_kb = 0;
+  for (long i = 0; i < runs; ++i) {
+    mslv::Simulation sim(m);
+    sim.run();
+    summaries.push_back(sim.summary());
+    if (keep) kept.push_back(std::move(sim));
+    if (i == 0) {
+      after_first_kb = peak_rss_kb();
+      current_after_first_kb = current_rss_kb();
+    }
+  }
+  std::size_t rows = 0, cols = 0;
+  if (keep && !kept.empty()) {
+    rows = kept.front().trajectory().rows();
+    cols = kept.front().trajectory().names().size();
+  }
+  Json j;
+  j.begin_object();
+  header(j, a, m, load_cpu);
+  j.field("runs", runs).field("keep_simulations", keep);
+  j.field("peak_rss_kb_at_start", start_kb).field("peak_rss_kb_after_load", loaded_kb);
+  j.field("peak_rss_kb_after_first_run", after_first_kb).field("current_rss_kb_after_first_run", current_after_first_kb);
+  j.field("peak_rss_kb", peak_rss_kb()).field("current_rss_kb", current_rss_kb());
+  if (keep) j.field("rows_per_run", rows).field("columns", cols);
+  j.end_object();
+  std::cout << j.str() << '\n';
+  return 0;
+}
+
+int cmd_loop(const Args& a) {
+  double load_cpu = 0;
+  const mslv::Mission m = load(a, load_cpu);
+  const long reps = a.get_long("--reps", 20);
+  long steps = 0;
+  for (long i = 0; i < reps; ++i) {
+    mslv::Simulation sim(m);
+    sim.run();
+    steps += sim.summary().integrator.steps;
+  }
+  Json j;
+  j.begin_object();
+  header(j, a, m, load_cpu);
+  j.field("reps", reps).field("steps", steps);
+  j.end_object();
+  std::cout << j.str() << '\n';
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::cerr << "usage: bench_mslv {single|ladder|duration|coast|grid|throughput|rss|loop} MISSION [options]\n"
+                 "(see the comment at the top of bench/bench_mslv.cpp)\n";
+    return 2;
+  }
+  Args a;
+  a.command = argv[1];
+  a.mission = argv[2];
+  for (int i = 3; i < argc; ++i) a.rest.emplace_back(argv[i]);
+  try {
+    if (a.command == "single") return cmd_single(a);
+    if (a.command == "ladder") return cmd_ladder(a);
+    if (a.command == "duration") return cmd_duration(a);
+    if (a.command == "coast") return cmd_coast(a);
+    if (a.command == "grid") return cmd_grid(a);
+    if (a.command == "throughput") return cmd_throughput(a);
+    if (a.command == "rss") return cmd_rss(a);
+    if (a.command == "loop") return cmd_loop(a);
+    std::cerr << "bench_mslv: unknown command '" << a.command << "'\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "bench_mslv: " << e.what() << '\n';
+    return 1;
+  }
+}
