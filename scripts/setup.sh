@@ -1,11 +1,33 @@
 #!/usr/bin/env bash
 # Installs what the build needs (Debian 12 / Ubuntu packages) when it is missing, then
-# configures and builds into build/. Sourced by scripts/run-default.sh and scripts/test.sh.
+# configures and builds into build/. Called by scripts/run-default.sh and scripts/test.sh.
+#
+#   setup.sh [--packages-only] [--venv DIR [--extras EXTRAS]]
+#
+# --packages-only  install the Debian packages, skip the C++ build in build/
+# --venv DIR       also make DIR a Python venv with the mslv package pip-installed into it
+#                  (created if missing; reinstalled only when the sources changed). pip builds
+#                  in build-py/<name of DIR>, kept between runs.
+# --extras E       pip extras to install with it, e.g. "test,pandas"
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${MSLV_BUILD_DIR:-$ROOT/build}"
 
-PACKAGES=(g++ cmake ninja-build libeigen3-dev libsundials-dev libtomlplusplus-dev catch2 libcli11-dev)
+BUILD_CPP=1
+VENV=""
+EXTRAS=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --packages-only) BUILD_CPP=0 ;;
+    --venv) VENV="$2"; shift ;;
+    --extras) EXTRAS="$2"; shift ;;
+    *) echo "setup.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+
+PACKAGES=(g++ cmake ninja-build libeigen3-dev libsundials-dev libtomlplusplus-dev catch2 libcli11-dev
+          python3 python3-venv python3-dev)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -18,5 +40,26 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DMSLV_WARNINGS_AS_ERRORS=ON >/dev/null
-cmake --build "$BUILD_DIR"
+if [ "$BUILD_CPP" = 1 ]; then
+  cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DMSLV_WARNINGS_AS_ERRORS=ON >/dev/null
+  cmake --build "$BUILD_DIR"
+fi
+
+if [ -n "$VENV" ]; then
+  PY="${MSLV_PYTHON:-python3}"
+  if [ ! -x "$VENV/bin/python" ]; then
+    echo "mslv setup: creating the Python venv $VENV" >&2
+    "$PY" -m venv "$VENV"
+  fi
+  # Reinstall only when what the package is built from changed (or the extras did).
+  stamp="$( (cd "$ROOT" && { echo "extras=$EXTRAS"; find CMakeLists.txt pyproject.toml cmake bindings python src include data \
+             -type f ! -name '*.pyc' ! -path '*/__pycache__/*' -print0 | sort -z | xargs -0 sha1sum; }) | sha1sum | cut -d' ' -f1)"
+  if [ "$(cat "$VENV/.mslv-stamp" 2>/dev/null || true)" != "$stamp" ]; then
+    spec="$ROOT"
+    if [ -n "$EXTRAS" ]; then spec="$ROOT[$EXTRAS]"; fi
+    echo "mslv setup: pip install $spec into $VENV" >&2
+    "$VENV/bin/python" -m pip install -q --disable-pip-version-check \
+      --config-settings=build-dir="$ROOT/build-py/$(basename "$VENV")" "$spec"
+    echo "$stamp" > "$VENV/.mslv-stamp"
+  fi
+fi

@@ -1,0 +1,118 @@
+"""The mslv command in a subprocess: run / plot / info, exit codes, identical CSV to mslv-run."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+
+import pytest
+
+from conftest import DATA, DEFAULT_MISSION, G0
+
+
+def _run(cmd, **kw):
+    return subprocess.run([str(c) for c in cmd], capture_output=True, text=True, timeout=300, **kw)
+
+
+def _strip_cpu(summary):
+    s = json.loads(summary)
+    s["integrator"].pop("cpu_time_s")
+    return s
+
+
+@pytest.mark.parametrize("mission", ["mslv_default.toml", "vega.toml"])
+def test_run_writes_the_same_bytes_as_mslv_run(tmp_path, mslv_cmd, mslv_run_cmd, cpp_build_mslv_run, mission):
+    path = DATA / "missions" / mission
+    py_dir = tmp_path / "py"
+    r = _run([mslv_cmd, "run", path, "-o", py_dir, "--no-plots"])
+    assert r.returncode == 0, r.stderr
+    assert "orbit reached" in r.stderr
+    runners = [mslv_run_cmd] + ([cpp_build_mslv_run] if cpp_build_mslv_run else [])
+    for k, exe in enumerate(runners):
+        d = tmp_path / f"cpp{k}"
+        d.mkdir()
+        c = _run([exe, path, "-o", d / "trajectory.csv", "--events", d / "events.csv", "--summary", d / "summary.json"])
+        assert c.returncode == 0, c.stderr
+        py_traj = (py_dir / "trajectory.csv").read_bytes()
+        assert len(py_traj) > 100_000
+        assert py_traj == (d / "trajectory.csv").read_bytes(), exe
+        assert (py_dir / "events.csv").read_bytes() == (d / "events.csv").read_bytes(), exe
+        assert _strip_cpu((py_dir / "summary.json").read_text()) == _strip_cpu((d / "summary.json").read_text())
+
+
+def test_run_with_dt_and_plots(tmp_path, mslv_cmd, mslv_run_cmd):
+    r = _run([mslv_cmd, "run", DEFAULT_MISSION, "-o", tmp_path, "--dt", "5"])
+    assert r.returncode == 0, r.stderr
+    c = _run([mslv_run_cmd, DEFAULT_MISSION, "-o", tmp_path / "c.csv", "--dt", "5"])
+    assert c.returncode == 0
+    assert (tmp_path / "trajectory.csv").read_bytes() == (tmp_path / "c.csv").read_bytes()
+    pngs = sorted(p.name for p in (tmp_path / "plots").glob("*.png"))
+    assert "overview.png" in pngs and "ground_track.png" in pngs and "loss_budget.png" in pngs
+    assert len(pngs) == 15
+    s = json.loads((tmp_path / "summary.json").read_text())
+    assert s["status"] == "orbit" and s["orbit"]["perigee_alt_m"] > 100e3
+
+
+def test_plot_a_saved_run(tmp_path, mslv_cmd, mslv_run_cmd):
+    c = _run([mslv_run_cmd, DEFAULT_MISSION, "-o", tmp_path / "trajectory.csv", "--events", tmp_path / "events.csv"])
+    assert c.returncode == 0
+    r = _run([mslv_cmd, "plot", tmp_path / "trajectory.csv", "-o", tmp_path / "plots", "--format", "svg"])
+    assert r.returncode == 0, r.stderr
+    svgs = list((tmp_path / "plots").glob("*.svg"))
+    assert len(svgs) == 15
+    thrust = (tmp_path / "plots" / "thrust.svg").read_text()
+    assert "S1 separation" in thrust  # the event labels come from events.csv beside the trajectory
+    assert "thrust [kN]" in thrust or "thrust" in thrust
+
+
+def test_info_prints_stage_figures(mslv_cmd):
+    r = _run([mslv_cmd, "info", DEFAULT_MISSION])
+    assert r.returncode == 0, r.stderr
+    out = r.stdout
+    assert "lift-off mass 14240.0 kg" in out
+    m0 = [14240.0, 14240.0 - 10000.0, 14240.0 - 10000.0 - 3150.0]
+    mp = [9000.0, 2800.0, 700.0]
+    isp = [275.0, 290.0, 295.0]
+    dvs = [i * G0 * math.log(m / (m - p)) for i, m, p in zip(isp, m0, mp)]
+    lines = [l.split() for l in out.splitlines() if l[:1] in "123" and len(l.split()) == 11]
+    assert [l[1] for l in lines] == ["S1", "S2", "S3"]
+    for l, dv, m in zip(lines, dvs, m0):
+        assert float(l[4]) == pytest.approx(m, abs=0.05)
+        assert float(l[10]) == pytest.approx(dv, abs=0.05)
+    assert f"total ideal delta-v {sum(dvs):.1f} m/s" in out
+
+
+def test_exit_code_2_for_bad_input(tmp_path, mslv_cmd, mslv_run_cmd):
+    bad = tmp_path / "bad.toml"
+    bad.write_text(DEFAULT_MISSION.read_text().replace("isp_vac_s = 275.0", "isp_vac_s = -3", 1)
+                   .replace('"../aero/mv_cd.csv"', f'"{DATA}/aero/mv_cd.csv"'))
+    for cmd in ([mslv_cmd, "run", bad, "-o", tmp_path / "o"], [mslv_cmd, "info", bad], [mslv_run_cmd, bad, "-q"]):
+        r = _run(cmd)
+        assert r.returncode == 2, (cmd, r.stderr)
+        assert f"{bad}:" in r.stderr and "vehicle.stage[1].isp_vac_s: invalid value -3: must be > 0" in r.stderr
+    assert not (tmp_path / "o" / "trajectory.csv").exists()
+    assert _run([mslv_cmd, "run", tmp_path / "missing.toml"]).returncode == 2
+    assert _run([mslv_cmd, "run", DEFAULT_MISSION, "--dt", "-1"]).returncode == 2
+    assert _run([mslv_cmd, "frobnicate"]).returncode == 2
+    assert _run([mslv_cmd, "plot", bad, "-o", tmp_path / "p"]).returncode == 2
+
+
+def test_exit_code_3_when_the_simulation_fails(tmp_path, mslv_cmd, mslv_run_cmd):
+    text = DEFAULT_MISSION.read_text().replace('"../aero/mv_cd.csv"', f'"{DATA}/aero/mv_cd.csv"')
+    text = text.replace("rtol = 1e-8", "rtol = 1e-8\nmax_steps = 20")
+    m = tmp_path / "tight.toml"
+    m.write_text(text)
+    r = _run([mslv_cmd, "run", m, "-o", tmp_path / "o"])
+    c = _run([mslv_run_cmd, m, "-o", tmp_path / "c.csv"])
+    assert r.returncode == 3 == c.returncode, (r.stderr, c.stderr)
+    assert "simulation failed: more than integrator.max_steps = 20 steps" in r.stderr
+    assert not (tmp_path / "o" / "trajectory.csv").exists()
+
+
+def test_version(mslv_cmd):
+    import mslv
+    r = _run([mslv_cmd, "--version"])
+    assert r.returncode == 0 and r.stdout.strip() == f"mslv {mslv.__version__}" == "mslv 0.1.0"
+    from importlib.metadata import version
+    assert version("mslv") == mslv.__version__

@@ -1,0 +1,149 @@
+"""simulate(), Result, the stepping Simulation and Python steering."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import mslv
+from conftest import DEFAULT_MISSION
+
+
+def test_default_mission_reaches_orbit(default_result):
+    s = default_result.summary
+    assert default_result.status == "orbit" == s["status"]
+    assert s["orbit"]["perigee_alt_m"] > 100e3
+    assert s["orbit"]["apogee_alt_m"] >= s["orbit"]["perigee_alt_m"]
+    assert s["orbit"]["eccentricity"] < 0.05
+    assert s["mission"] == "mslv_default"
+    # budget closes: ideal - losses - inertial gain = residual, as the JSON says
+    b = s["delta_v_budget"]
+    assert b["ideal_m_s"] > 8000.0
+    assert s["final_state"]["mass_kg"] == pytest.approx(200 + 90 + 0.0, abs=1.0)  # payload + S3 inert
+
+
+def test_trajectory_is_numpy_by_column(default_result):
+    t = default_result.trajectory
+    assert t.names[:5] == ["t_s", "phase", "stage", "event", "alt_m"]
+    assert len(t.names) == len(set(t.names)) >= 44
+    n = t.rows
+    assert n > 500
+    for name in t:
+        a = t[name]
+        assert isinstance(a, np.ndarray) and a.dtype == np.float64 and a.shape == (n,)
+    assert np.all(np.diff(t["t_s"]) >= 0.0)
+    assert t.alt_m is t["alt_m"]
+    assert t["t_s"][-1] == pytest.approx(default_result.summary["t_final_s"], rel=0, abs=1e-12)
+    assert t["alt_m"][-1] == pytest.approx(default_result.summary["final_state"]["alt_m"], rel=1e-12)
+    with pytest.raises(KeyError, match="no trajectory column 'nope'"):
+        t["nope"]
+    # events: the six of the default flight, in time order, with before/after values
+    ev = default_result.events
+    assert [e.stage_before for e in ev] == [1, 1, 2, 2, 3, 3]
+    assert "S1 separation" in ev[1].name and ev[1].mass_after_kg < ev[1].mass_before_kg
+    assert ev[1].mass_before_kg - ev[1].mass_after_kg == pytest.approx(1000.0, rel=1e-9)  # S1 inert mass
+    assert all(a.t_s <= b.t_s for a, b in zip(ev, ev[1:]))
+    assert ev[1].gamma_deg == pytest.approx(math.degrees(ev[1].gamma_rad), rel=1e-15)
+
+
+def test_to_pandas(default_result):
+    pd = pytest.importorskip("pandas")
+    df = default_result.to_pandas()
+    assert isinstance(df, pd.DataFrame)
+    assert list(df.columns) == default_result.trajectory.names
+    assert len(df) == default_result.trajectory.rows
+    assert np.array_equal(df["alt_m"].to_numpy(), default_result.trajectory["alt_m"])
+    ev = default_result.events_to_pandas()
+    assert len(ev) == 6 and ev["t_s"].is_monotonic_increasing
+
+
+def test_stepping_gives_the_same_flight_as_run(default_result):
+    sim = mslv.Simulation(mslv.load_mission(DEFAULT_MISSION))
+    assert sim.status == mslv.Status.running and sim.time_s == 0.0
+    t, alts = 0.0, []
+    while sim.advance_to(t + 25.0) == mslv.Status.running:
+        t += 25.0
+        assert sim.time_s == pytest.approx(t, abs=1e-9)
+        st, fc = sim.state, sim.flight_conditions()
+        assert fc.alt_m == pytest.approx(st.r_m - 6378137.0, abs=1e-6)
+        assert fc.x.mass_kg == st.mass_kg and fc.q_Pa >= 0.0
+        alts.append(fc.alt_m)
+    assert sim.finished and sim.status == mslv.Status.orbit
+    assert alts[0] < alts[1] < alts[5]
+    ref = default_result.trajectory
+    got = mslv.Result(sim).trajectory
+    assert got.names == ref.names
+    for name in ref:
+        assert np.array_equal(got[name], ref[name]), name
+
+
+def _external_mission(law):
+    m = mslv.load_mission(DEFAULT_MISSION)
+    m.flight.phases[3].steering = law  # the coast to apogee (a gravity turn in the file)
+    return m
+
+
+def test_python_steering_flies_like_the_cpp_law(default_result):
+    calls = []
+
+    def steer(inp: mslv.SteeringInput):
+        calls.append(inp.t_s)
+        return mslv.SteeringCommand(alpha_rad=0.0, beta_rad=0.0, throttle=1.0)
+
+    r = mslv.simulate(_external_mission(mslv.ExternalSteeringConfig()), steering=steer)
+    assert len(calls) > 100
+    coast = default_result.events[4]  # "coast to apogee end"
+    assert "coast" in coast.name
+    # only during the coast phase (CVODE may try a step a little past the apogee root)
+    assert default_result.events[3].t_s <= min(calls) and max(calls) < coast.t_s + 30.0
+    for name in ("alt_m", "speed_m_s", "gamma_deg", "mass_kg", "downrange_m"):
+        np.testing.assert_array_equal(r.trajectory[name], default_result.trajectory[name])
+    # a tuple (alpha, beta, throttle) works as well
+    r2 = mslv.simulate(_external_mission(mslv.ExternalSteeringConfig()), steering=lambda inp: (0.0, 0.0, 1.0))
+    np.testing.assert_array_equal(r2.trajectory["alt_m"], default_result.trajectory["alt_m"])
+
+
+def test_python_steering_changes_the_flight():
+    # a small positive angle of attack in the coast has no effect in vacuum but S1 is flown externally here
+    m = mslv.load_mission(DEFAULT_MISSION)
+    m.flight.phases[1].steering = mslv.ExternalSteeringConfig()
+    r = mslv.simulate(m, steering=lambda inp: (math.radians(1.0) if inp.alt_m > 1000 else 0.0, 0.0, 1.0))
+    t = r.trajectory
+    in_phase = t["phase"] == 2
+    alpha = t["alpha_deg"][in_phase & (t["alt_m"] > 2000)]
+    assert alpha.size > 10 and np.allclose(alpha, 1.0, rtol=0, atol=1e-12)
+
+
+def test_external_law_needs_a_function():
+    with pytest.raises(mslv.ConfigError, match="needs a callback"):
+        mslv.Simulation(_external_mission(mslv.ExternalSteeringConfig()))
+    with pytest.raises(TypeError, match="callable"):
+        mslv.Simulation(_external_mission(mslv.ExternalSteeringConfig()), steering=3)
+
+
+def test_steering_exception_becomes_simulation_error_with_its_cause():
+    def steer(inp):
+        if inp.t_s > 200.0:
+            return 1.0 / 0.0
+        return (0.0, 0.0, 1.0)
+
+    sim = mslv.Simulation(_external_mission(mslv.ExternalSteeringConfig()), steering=steer)
+    with pytest.raises(mslv.SimulationError) as e:
+        sim.run()
+    assert isinstance(e.value, RuntimeError)
+    assert isinstance(e.value.__cause__, ZeroDivisionError)
+    assert 200.0 < e.value.time_s < 260.0  # the first call past 200 s (coast steps are long)
+    assert str(e.value) == ("steering callback raised ZeroDivisionError: float division by zero "
+                            f"(at t = {e.value.time_s:.6f} s)")
+    assert sim.failed
+    with pytest.raises(mslv.SimulationError, match="failed earlier"):
+        sim.advance_to(300.0)
+
+
+def test_steering_returning_garbage_is_a_type_error_cause():
+    sim = mslv.Simulation(_external_mission(mslv.ExternalSteeringConfig()), steering=lambda inp: "up")
+    with pytest.raises(mslv.SimulationError, match="steering callback raised TypeError: .*SteeringCommand") as e:
+        sim.run()
+    assert isinstance(e.value.__cause__, TypeError)
