@@ -643,12 +643,18 @@ def recommendation_text(conv, recommended, runs) -> list[str]:
             d = [(abs(float(x["t_s"]) - float(y["t_s"])), x["name"]) for x, y in zip(a["events"], b["events"])]
             dmax, name = max(d)
             worst.append(f"{NICE[mis]}: {name} ({dmax * 1e3:.2g} ms)")
+    coast = "n/a"
+    vr = runs.get(("vega", "flight_path", "adams", REF_RTOL))
+    if vr and vr["ok"]:
+        ev = {e["name"]: float(e["t_s"]) for e in vr["events"]}
+        if "coast to apogee end" in ev and "AVUM burn 1 end" in ev:
+            coast = f"{ev['coast to apogee end'] - ev['AVUM burn 1 end']:.0f} s"
     note = ("Part of the position error is along the track: the speed times the error of the final event's "
             f"time (at {rt(r0)}: " + ", ".join(along) + " of it). Largest event-time error at "
-            f"{rt(r0)}: " + "; ".join(worst) + ". In VEGA the end of the 1 900 s coast to apogee, a root of "
-            "sin gamma, which changes slowly there, carries the largest time error, which shifts the whole second "
-            "AVUM burn; it changes the orbit little (see the perigee), but it is an error of the state the run "
-            "reports.") if along else ""
+            f"{rt(r0)}: " + "; ".join(worst) + ". A coast to apogee ends on a root of sin gamma, which changes "
+            "slowly there, so after a long coast (VEGA: " + coast + ") its end time carries the largest error and "
+            "shifts the whole burn that follows; this changes the orbit little (see the perigee), but it is an "
+            "error of the state the run reports.") if along else ""
     if r1 == r0:
         out += [f"Keep rtol = {rt(r0)}: it is the loosest decade that meets the {crit}", ""]
     else:
@@ -872,18 +878,23 @@ def vega_section(run, norot, plots, checks) -> list[str]:
     checks.append(("vega.md", "VEGA orbit inclination", f"{o['inclination_deg']:.2f} deg vs {VEGA_INCL_REF_DEG} deg (SSO)",
                    f"±{VEGA_INCL_BOUND_DEG} deg", oki))
     nr = norot["summary"]["orbit"]["inclination_deg"] if norot["ok"] else float("nan")
-    md += [f"Orbit reached (status `{s['status']}`): perigee {o['perigee_alt_m'] / 1e3:.1f} km, apogee "
-           f"{o['apogee_alt_m'] / 1e3:.1f} km, inclination {o['inclination_deg']:.2f} deg, against the reference "
-           f"performance of 1500 kg to a 700 km circular sun-synchronous orbit ({VEGA_INCL_REF_DEG} deg). "
-           f"The second AVUM burn runs to depletion (no cut-off), hence the {o['apogee_alt_m'] / 1e3 - 700:.0f} km "
-           f"excess of the apogee. The inclination is {VEGA_INCL_REF_DEG - o['inclination_deg']:.2f} deg low: the "
-           "mission's launch azimuth (351.8 deg, commented \"towards a 98.2 deg inclination\") is the azimuth for "
-           f"98.2 deg on a non-rotating Earth (cos i = cos(lat) sin(azimuth) gives "
-           f"{math.degrees(math.acos(math.cos(math.radians(5.236)) * math.sin(math.radians(351.8)))):.2f} deg); "
-           f"the eastward rotation speed of the pad ({7.292115e-5 * 6378137.0 * math.cos(math.radians(5.236)):.0f} m/s) "
-           "turns the inertial velocity east. The same mission "
-           f"with `earth.rotation_rad_s = 0` reaches {nr:.2f} deg. This is the mission file's azimuth, not the "
-           "engine.", ""]
+    mis_toml = tomllib.loads(Path(run["mission"]).read_text())
+    lat, az = mis_toml["launch"]["latitude_deg"], mis_toml["launch"]["azimuth_deg"]
+    i_norot_formula = math.degrees(math.acos(math.cos(math.radians(lat)) * math.sin(math.radians(az))))
+    apo = o["apogee_alt_m"] / 1e3
+    text = (f"Orbit reached (status `{s['status']}`): perigee {o['perigee_alt_m'] / 1e3:.1f} km, apogee {apo:.1f} km, "
+            f"inclination {o['inclination_deg']:.2f} deg, against the reference performance of 1500 kg to a 700 km "
+            f"circular sun-synchronous orbit ({VEGA_INCL_REF_DEG} deg). The second AVUM burn runs to depletion (no "
+            f"cut-off), so the orbit is not circularised to a target (apogee {apo - 700:+.0f} km, perigee "
+            f"{o['perigee_alt_m'] / 1e3 - 700:+.0f} km from 700 km). Launch azimuth {az:g} deg: on a non-rotating "
+            f"Earth cos i = cos(lat) sin(azimuth) gives {i_norot_formula:.2f} deg, and the same mission with "
+            f"`earth.rotation_rad_s = 0` reaches {nr:.2f} deg; the pad's eastward rotation speed "
+            f"({7.292115e-5 * 6378137.0 * math.cos(math.radians(lat)):.0f} m/s) changes the inclination by "
+            f"{o['inclination_deg'] - nr:+.2f} deg.")
+    if not oki:
+        text += (" The inclination misses the sun-synchronous value: the mission's azimuth does not account for "
+                 "the Earth's rotation (a mission-file setting, not the engine).")
+    md += [text, ""]
     ref = dict(VEGA_EVENTS_REF)
     p80 = tomllib.loads(Path(run["mission"]).read_text())["vehicle"]["stage"][0]
     p80_burn = p80["propellant_mass_kg"] / (p80["thrust_vac_N"] / (p80["isp_vac_s"] * 9.80665))
