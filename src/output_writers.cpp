@@ -59,6 +59,19 @@ std::string csv_text(const std::string& s) {
 void atomic_write(const std::string& path, const std::function<void(std::ostream&)>& writer) {
   namespace fs = std::filesystem;
   const fs::path target(path);
+  // Only regular files are replaced by rename; a device, pipe or socket (/dev/null, /dev/stdout,
+  // a FIFO) is written in place, never renamed over.
+  std::error_code stat_error;
+  const fs::file_status st = fs::status(target, stat_error);
+  if (fs::exists(st) && !fs::is_regular_file(st)) {
+    if (fs::is_directory(st)) throw Error("cannot write " + path + ": it is a directory");
+    std::ofstream out(target, std::ios::binary);
+    if (!out) throw Error("cannot write " + path + ": " + std::strerror(errno));
+    writer(out);
+    out.flush();
+    if (!out) throw Error("error while writing " + path);
+    return;
+  }
   const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".part-" + std::to_string(::getpid()));
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

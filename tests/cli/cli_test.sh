@@ -44,4 +44,12 @@ grep -q 'mslv_default.toml: output.dt_s: invalid value 1e-05' "$WORK/tiny_err.tx
 "$BIN" "$DATA/missions/mslv_default.toml" --dt -1 2> /dev/null; rc=$?; [ $rc -eq 2 ] || fail "--dt -1 exit $rc (want 2)"
 "$BIN" "$DATA/missions/mslv_default.toml" -o "$WORK/no/such/dir/t.csv" 2> "$WORK/io_err.txt"; rc=$?
 [ $rc -ne 0 ] || fail "unwritable output accepted"
+# a pipe (like /dev/null or /dev/stdout) is written in place, never renamed over
+mkfifo "$WORK/pipe"
+cat "$WORK/pipe" > "$WORK/from_pipe.csv" &
+reader=$!
+"$BIN" "$DATA/missions/curtis_n7.toml" -o "$WORK/pipe" -q || fail "writing to a FIFO exit $?"
+wait $reader
+[ -p "$WORK/pipe" ] || fail "the FIFO was replaced by a file"
+head -1 "$WORK/from_pipe.csv" | grep -q '^t_s,' || fail "nothing arrived through the FIFO"
 echo "cli tests passed"
