@@ -63,6 +63,11 @@ struct Integrator::Impl {
     void* m = mem.get();
     CVodeGetNumSteps(m, &st.steps);
     CVodeGetNumRhsEvals(m, &st.rhs_evaluations);
+    if (linsol) {  // BDF: add the difference-quotient Jacobian's evaluations
+      long jacobian_rhs = 0;
+      CVodeGetNumLinRhsEvals(m, &jacobian_rhs);
+      st.rhs_evaluations += jacobian_rhs;
+    }
     CVodeGetNumGEvals(m, &st.root_evaluations);
     CVodeGetNumErrTestFails(m, &st.error_test_failures);
     CVodeGetNumNonlinSolvConvFails(m, &st.nonlinear_failures);

@@ -79,8 +79,8 @@ struct Simulation::Impl final : OdeSystem {
   std::string message;
 
   Extremum max_q, max_g, max_heat;
-  double q_hist_t[2] = {0, 0}, q_hist_v[2] = {0, 0};
-  int q_hist_n = 0;
+  double step_start_q = 0.0, step_start_heat = 0.0;  // loads at the start of the integrator's step
+  bool step_start_loads_valid = false;
   double t_step_start = 0.0;
   long steps_taken = 0;  // start of the integrator's last step (dense output valid after it)
   double first_alpha_limited_t = -1.0;
@@ -479,7 +479,7 @@ struct Simulation::Impl final : OdeSystem {
     integrator->reset(t, x_int.data(), root_dirs);
     t_int = t;
     pending = Pending::kNone;
-    q_hist_n = 0;
+    step_start_loads_valid = false;
   }
 
   void track_extrema_at(const FlightConditions& fc, const StateVector&) {
@@ -492,40 +492,59 @@ struct Simulation::Impl final : OdeSystem {
     if (fc.alpha_limited && first_alpha_limited_t < 0.0) first_alpha_limited_t = fc.x.t_s;
   }
 
-  /// After each step: dynamic pressure maximum refined by a parabola through three step ends.
-  void track_step_q() {
-    const StateVector x_fp = flight_path(t_int, x_int);
-    const double alt = x_fp[kRadius] - env.earth.radius_m;
-    const double v = x_fp[kSpeed];
-    const double rho = env.atmosphere->sample(alt).density_kgpm3;
-    const double q = 0.5 * rho * v * v;
-    if (q > max_q.value) max_q = {q, t_int, alt};
-    const double heat = q * std::abs(v);
-    if (heat > max_heat.value) max_heat = {heat, t_int, alt};
-    if (q_hist_n == 2 && q_hist_v[1] > q_hist_v[0] && q_hist_v[1] >= q) {
-      const double t0 = q_hist_t[0], t1 = q_hist_t[1], t2 = t_int;
-      const double y0 = q_hist_v[0], y1 = q_hist_v[1], y2 = q;
-      const double d0 = (y1 - y0) / (t1 - t0), d1 = (y2 - y1) / (t2 - t1);
-      const double curv = (d1 - d0) / (t2 - t0);
-      if (curv < 0.0) {
-        const double tv = 0.5 * (t0 + t1) - d0 / (2.0 * curv);
-        if (tv > t0 && tv < t2) {
-          if (tv >= t_step_start) {
-            const StateVector xs = interpolate_flight_path(tv);  // within the last step
-            const double a2 = xs[kRadius] - env.earth.radius_m;
-            const double qv = 0.5 * env.atmosphere->sample(a2).density_kgpm3 * xs[kSpeed] * xs[kSpeed];
-            if (qv > max_q.value) max_q = {qv, tv, a2};
-          }
-        }
+  /// Dynamic pressure and free-molecular heat flux [Pa, W/m^2] and altitude of a flight-path state.
+  void air_loads(const StateVector& xs, double& q, double& heat, double& alt) const {
+    alt = xs[kRadius] - env.earth.radius_m;
+    const double v = xs[kSpeed];
+    q = 0.5 * env.atmosphere->sample(alt).density_kgpm3 * v * v;
+    heat = q * std::abs(v);
+  }
+
+  /// After each step: maxima of q and heat flux over the step. Sampled at the step's end and
+  /// middle (dense output); when the middle beats both ends the peak is inside the step and is
+  /// located by golden-section search on the dense output (robust at kinks such as the
+  /// tropopause, where q has no smooth vertex).
+  void track_step_maxima() {
+    const double t0 = t_step_start, t1 = t_int;
+    double q1 = 0.0, h1 = 0.0, a1 = 0.0, qm = 0.0, hm = 0.0, am = 0.0;
+    air_loads(flight_path(t1, x_int), q1, h1, a1);
+    const double tm = 0.5 * (t0 + t1);
+    if (t1 > t0) air_loads(interpolate_flight_path(tm), qm, hm, am);
+    auto keep = [](Extremum& e, double v, double tt, double alt) {
+      if (v > e.value) e = {v, tt, alt};
+    };
+    keep(max_q, q1, t1, a1);
+    keep(max_heat, h1, t1, a1);
+    if (t1 <= t0 || !step_start_loads_valid) {
+      step_start_q = q1;
+      step_start_heat = h1;
+      step_start_loads_valid = true;
+      return;
+    }
+    auto refine = [&](Extremum& e, double v0, double vm, double v1, bool heat_flux) {
+      if (!(vm > v0 && vm > v1)) {
+        keep(e, vm, tm, am);
+        return;
       }
-    }
-    if (q_hist_n == 2) {
-      q_hist_t[0] = q_hist_t[1];
-      q_hist_v[0] = q_hist_v[1];
-    }
-    q_hist_t[std::min(q_hist_n, 1)] = t_int;
-    q_hist_v[std::min(q_hist_n, 1)] = q;
-    if (q_hist_n < 2) ++q_hist_n;
+      const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+      double a = t0, b = t1, c = b - g * (b - a), d = a + g * (b - a);
+      auto f = [&](double tt, double& alt) {
+        double q = 0.0, h = 0.0;
+        air_loads(interpolate_flight_path(tt), q, h, alt);
+        return heat_flux ? h : q;
+      };
+      double alt_c = 0.0, alt_d = 0.0;
+      double fc = f(c, alt_c), fd = f(d, alt_d);
+      for (int it = 0; it < 60 && (b - a) > 1e-9 * std::max(1.0, std::abs(b)); ++it) {
+        if (fc > fd) { b = d; d = c; fd = fc; alt_d = alt_c; c = b - g * (b - a); fc = f(c, alt_c); }
+        else { a = c; c = d; fc = fd; alt_c = alt_d; d = a + g * (b - a); fd = f(d, alt_d); }
+      }
+      if (fc > fd) keep(e, fc, c, alt_c); else keep(e, fd, d, alt_d);
+    };
+    refine(max_q, step_start_q, qm, q1, false);
+    refine(max_heat, step_start_heat, hm, h1, true);
+    step_start_q = q1;
+    step_start_heat = h1;
   }
 
   /// `side`: -1 the row just before an event, +1 just after, 0 a grid row (sets the difference).
@@ -602,7 +621,7 @@ struct Simulation::Impl final : OdeSystem {
       const auto outcome = integrator->step(mission.flight.max_time_s, t_int, x_int.data(), roots_found);
       for (double v : x_int)
         if (!std::isfinite(v)) throw IntegrationError("state became non-finite", t_int);
-      track_step_q();
+      track_step_maxima();
       pending = outcome == Integrator::Outcome::kRoot ? Pending::kRoot
                 : outcome == Integrator::Outcome::kStop ? Pending::kStop : Pending::kNone;
     }

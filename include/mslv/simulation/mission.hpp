@@ -163,7 +163,7 @@ struct IntegratorSettings {
   enum class Formulation { kFlightPath, kInertial };
   Method method = Method::kAdams;
   Formulation formulation = Formulation::kFlightPath;
-  double rtol = 1e-8;
+  double rtol = 1e-10;          ///< chosen from the convergence study in docs/validation.md
   double atol_scale = 1.0;      ///< atol_i = rtol * atol_scale * typical size of component i
   double max_step_s = 0.0;      ///< 0 = unlimited
   long max_steps = 100000;      ///< for the whole run
