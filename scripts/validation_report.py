@@ -41,7 +41,16 @@ import matplotlib.ticker  # noqa: E402
 RTOLS = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12]
 REF_RTOL = 1e-13          # reference: flight-path Adams at this rtol
 CHECK_RTOL = 1e-14        # second reference check: the same at the tightest allowed rtol
-DEFAULT_RTOL = 1e-8       # the engine's current default (docs/mission-format.md)
+def _default_rtol() -> float:
+    """The engine's default relative tolerance, read from the code (IntegratorSettings)."""
+    text = (Path(__file__).resolve().parent.parent / "include/mslv/simulation/mission.hpp").read_text()
+    m = re.search(r"double rtol = ([0-9.eE+-]+);", text)
+    if not m:
+        raise SystemExit("validation_report: cannot find the default rtol in include/mslv/simulation/mission.hpp")
+    return float(m.group(1))
+
+
+DEFAULT_RTOL = _default_rtol()  # the engine's current default
 CONV_MISSIONS = ["mslv_default", "vega", "curtis_n7"]
 GAP_MISSIONS = ["mslv_default", "vega", "curtis_n7", "curtis_n15"]
 COMBOS = [("flight_path", "adams"), ("flight_path", "bdf"), ("inertial", "adams"), ("inertial", "bdf")]
