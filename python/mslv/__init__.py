@@ -30,7 +30,7 @@ from ._core import (  # noqa: F401  (re-exported configuration and result types)
     TableAtmosphereConfig, TableDragConfig, Trigger, Us76AtmosphereConfig, VehicleConfig, VerticalRiseConfig,
     validate, write_events_csv, write_summary_json, write_trajectory_csv,
 )
-from . import _toml
+from . import _toml, plotting  # plotting imports matplotlib only when a plot is made
 from .errors import ConfigError, Error, SimulationError
 from .info import StageInfo, format_vehicle_info, vehicle_info
 from .result import Result, Trajectory

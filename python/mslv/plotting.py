@@ -96,14 +96,18 @@ def _mark_events_time(ax: Any, events: Sequence[Event], label: bool = True) -> N
     ax.set_ylim(ymin, ymax)
 
 
-def _mark_events_alt(ax: Any, events: Sequence[Event], x: np.ndarray, y: np.ndarray, alt: np.ndarray) -> None:
-    """Marks events on a plot against altitude at the event's (altitude, value)."""
-    for _, name, a in events:
-        if not np.isfinite(a):
-            continue
-        i = int(np.argmin(np.abs(alt - a)))
+def _mark_events_at(ax: Any, events: Sequence[Event], x: np.ndarray, y: np.ndarray, t: np.ndarray) -> None:
+    """Marks events as points on a plot that is not against time: at the row of the event's time."""
+    span = max(float(np.nanmax(x) - np.nanmin(x)), 1e-12) if len(x) else 1.0
+    last_x, level = None, 0
+    for t_ev, name, _ in events:
+        i = min(int(np.searchsorted(t, t_ev)), len(t) - 1)  # the first row at the event (before-row)
         ax.plot([x[i]], [y[i]], marker="o", markersize=4, color="C3", zorder=3)
-        ax.annotate(_short(name), (x[i], y[i]), textcoords="offset points", xytext=(4, 4), fontsize=7, color="0.3")
+        # stagger the labels of events close together so they do not print over each other
+        level = level + 1 if last_x is not None and abs(x[i] - last_x) < 0.08 * span else 0
+        last_x = x[i]
+        ax.annotate(_short(name), (x[i], y[i]), textcoords="offset points", xytext=(4, 4 + 11 * level),
+                    fontsize=7, color="0.3")
 
 
 def _time_plot(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event], series: Sequence[Tuple[str, float, str]],
@@ -146,7 +150,7 @@ def _drag_vs_alt(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event
     ax.set_title("Drag vs altitude")
     ax.grid(True, alpha=0.3)
     if label_events:
-        _mark_events_alt(ax, [e for e in events if e[2] < 150e3], alt, drag, alt * 1e3)
+        _mark_events_at(ax, [e for e in events if e[2] < 150e3], alt, drag, np.asarray(cols["t_s"]))
 
 
 def _gravity_vs_alt(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event], label_events: bool = True) -> None:
@@ -158,7 +162,7 @@ def _gravity_vs_alt(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Ev
     ax.set_title("Gravity vs altitude")
     ax.grid(True, alpha=0.3)
     if label_events:
-        _mark_events_alt(ax, events, alt, g, alt * 1e3)
+        _mark_events_at(ax, events, alt, g, np.asarray(cols["t_s"]))
 
 
 def _ground_track(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event], label_events: bool = True) -> None:
@@ -174,7 +178,7 @@ def _ground_track(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Even
     ax.plot([lon[0]], [lat[0]], marker="^", color="k", markersize=7, label="launch")
     ax.plot([lon[-1]], [lat[-1]], marker="o", color="C3", markersize=6, label="end")
     if label_events:
-        _mark_events_alt(ax, events, lon, lat, np.asarray(cols["alt_m"]))
+        _mark_events_at(ax, events, lon, lat, np.asarray(cols["t_s"]))
     ax.set_xlabel("longitude [deg]")
     ax.set_ylabel("latitude [deg]")
     ax.set_title("Ground track")

@@ -100,7 +100,8 @@ def test_exit_code_2_for_bad_input(tmp_path, mslv_cmd, mslv_run_cmd):
 
 def test_exit_code_3_when_the_simulation_fails(tmp_path, mslv_cmd, mslv_run_cmd):
     text = DEFAULT_MISSION.read_text().replace('"../aero/mv_cd.csv"', f'"{DATA}/aero/mv_cd.csv"')
-    text = text.replace("rtol = 1e-8", "rtol = 1e-8\nmax_steps = 20")
+    assert text.count("[integrator]\n") == 1
+    text = text.replace("[integrator]\n", "[integrator]\nmax_steps = 20\n")
     m = tmp_path / "tight.toml"
     m.write_text(text)
     r = _run([mslv_cmd, "run", m, "-o", tmp_path / "o"])

@@ -105,15 +105,19 @@ def test_python_steering_flies_like_the_cpp_law(default_result):
     np.testing.assert_array_equal(r2.trajectory["alt_m"], default_result.trajectory["alt_m"])
 
 
-def test_python_steering_changes_the_flight():
-    # a small positive angle of attack in the coast has no effect in vacuum but S1 is flown externally here
+def test_python_steering_changes_the_flight(default_result):
+    # stage 1's turn flown by a Python law: a constant -0.5 deg angle of attack, turning the
+    # velocity down (a positive one would turn it back up towards the singular gamma = 90 deg)
     m = mslv.load_mission(DEFAULT_MISSION)
     m.flight.phases[1].steering = mslv.ExternalSteeringConfig()
-    r = mslv.simulate(m, steering=lambda inp: (math.radians(1.0) if inp.alt_m > 1000 else 0.0, 0.0, 1.0))
+    r = mslv.simulate(m, steering=lambda inp: (math.radians(-0.5), 0.0, 1.0))
     t = r.trajectory
-    in_phase = t["phase"] == 2
-    alpha = t["alpha_deg"][in_phase & (t["alt_m"] > 2000)]
-    assert alpha.size > 10 and np.allclose(alpha, 1.0, rtol=0, atol=1e-12)
+    alpha = t["alpha_deg"][(t["phase"] == 2) & (t["event"] == 0)]
+    assert alpha.size > 50 and np.allclose(alpha, -0.5, rtol=0, atol=1e-12)
+    sep = next(e for e in r.events if "S1 separation" in e.name)
+    ref = next(e for e in default_result.events if "S1 separation" in e.name)
+    assert sep.t_s == pytest.approx(ref.t_s, rel=1e-6)  # same burn time (depletion)
+    assert abs(sep.gamma_deg - ref.gamma_deg) > 1.0      # but a different path
 
 
 def test_external_law_needs_a_function():
