@@ -36,6 +36,7 @@ endif()
 
 add_library(mslv
   src/cvode_integrator.cpp
+  src/nvector_kernels.cpp
   src/simulation.cpp
   src/model_factory.cpp
   src/mission_validation.cpp

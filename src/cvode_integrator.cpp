@@ -13,6 +13,7 @@
 
 #include "mslv/core/errors.hpp"
 #include "mslv/simulation/integrator.hpp"
+#include "nvector_kernels.hpp"
 
 namespace mslv {
 namespace {
@@ -145,6 +146,7 @@ Integrator::Integrator(OdeSystem& system, std::size_t n, const IntegratorSetting
   s.abstol.reset(N_VNew_Serial(len, raw_ctx));
   s.dky.reset(N_VNew_Serial(len, raw_ctx));
   if (!s.y || !s.abstol || !s.dky) throw IntegrationError("N_VNew_Serial failed", 0.0);
+  for (N_Vector v : {s.y.get(), s.abstol.get(), s.dky.get()}) detail::install_fast_serial_kernels(v);
   double* a = N_VGetArrayPointer(s.abstol.get());
   for (std::size_t i = 0; i < n; ++i) a[i] = abs_tol.at(i);
   N_VConst(0.0, s.y.get());

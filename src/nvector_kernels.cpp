@@ -1,0 +1,155 @@
+// Fast serial N_Vector kernels: plain loops the compiler optimises (see nvector_kernels.hpp).
+#include "nvector_kernels.hpp"
+
+#include <nvector/nvector_serial.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mslv::detail {
+namespace {
+
+using Real = sunrealtype;
+inline Real* data(N_Vector v) { return NV_DATA_S(v); }
+inline sunindextype size(N_Vector v) { return NV_LENGTH_S(v); }
+
+void linear_sum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
+  const Real *xd = data(x), *yd = data(y);
+  Real* zd = data(z);
+  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+}
+void constant(Real c, N_Vector z) {
+  Real* zd = data(z);
+  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = c;
+}
+void prod(N_Vector x, N_Vector y, N_Vector z) {
+  const Real *xd = data(x), *yd = data(y);
+  Real* zd = data(z);
+  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = xd[i] * yd[i];
+}
+void div(N_Vector x, N_Vector y, N_Vector z) {
+  const Real *xd = data(x), *yd = data(y);
+  Real* zd = data(z);
+  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = xd[i] / yd[i];
+}
+void scale(Real c, N_Vector x, N_Vector z) {
+  const Real* xd = data(x);
+  Real* zd = data(z);
+  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = c * xd[i];
+}
+void abs(N_Vector x, N_Vector z) {
+  const Real* xd = data(x);
+  Real* zd = data(z);
+  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = std::abs(xd[i]);
+}
+void inv(N_Vector x, N_Vector z) {
+  const Real* xd = data(x);
+  Real* zd = data(z);
+  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = Real(1) / xd[i];
+}
+void add_const(N_Vector x, Real b, N_Vector z) {
+  const Real* xd = data(x);
+  Real* zd = data(z);
+  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = xd[i] + b;
+}
+Real dot_prod(N_Vector x, N_Vector y) {
+  const Real *xd = data(x), *yd = data(y);
+  Real s = 0;
+  for (sunindextype i = 0, n = size(x); i < n; ++i) s += xd[i] * yd[i];
+  return s;
+}
+Real max_norm(N_Vector x) {
+  const Real* xd = data(x);
+  Real m = 0;
+  for (sunindextype i = 0, n = size(x); i < n; ++i) m = std::max(m, std::abs(xd[i]));
+  return m;
+}
+Real wsqr_sum(N_Vector x, N_Vector w) {
+  const Real *xd = data(x), *wd = data(w);
+  Real s = 0;
+  for (sunindextype i = 0, n = size(x); i < n; ++i) {
+    const Real p = xd[i] * wd[i];
+    s += p * p;
+  }
+  return s;
+}
+Real wrms_norm(N_Vector x, N_Vector w) { return std::sqrt(wsqr_sum(x, w) / static_cast<Real>(size(x))); }
+Real min_value(N_Vector x) {
+  const Real* xd = data(x);
+  Real m = xd[0];
+  for (sunindextype i = 1, n = size(x); i < n; ++i) m = std::min(m, xd[i]);
+  return m;
+}
+void compare(Real c, N_Vector x, N_Vector z) {
+  const Real* xd = data(x);
+  Real* zd = data(z);
+  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = std::abs(xd[i]) >= c ? Real(1) : Real(0);
+}
+booleantype inv_test(N_Vector x, N_Vector z) {
+  const Real* xd = data(x);
+  Real* zd = data(z);
+  booleantype ok = SUNTRUE;
+  for (sunindextype i = 0, n = size(z); i < n; ++i) {
+    if (xd[i] == Real(0)) ok = SUNFALSE;
+    else zd[i] = Real(1) / xd[i];
+  }
+  return ok;
+}
+int linear_combination(int nv, Real* c, N_Vector* xs, N_Vector z) {
+  Real* zd = data(z);
+  const sunindextype n = size(z);
+  // z may be xs[0] (CVODE uses that form): accumulate in place.
+  if (xs[0] == z) {
+    if (c[0] != Real(1))
+      for (sunindextype i = 0; i < n; ++i) zd[i] *= c[0];
+  } else {
+    const Real* x0 = data(xs[0]);
+    for (sunindextype i = 0; i < n; ++i) zd[i] = c[0] * x0[i];
+  }
+  for (int k = 1; k < nv; ++k) {
+    const Real* xk = data(xs[k]);
+    const Real ck = c[k];
+    for (sunindextype i = 0; i < n; ++i) zd[i] += ck * xk[i];
+  }
+  return 0;
+}
+int scale_add_multi(int nv, Real* a, N_Vector x, N_Vector* ys, N_Vector* zs) {
+  const Real* xd = data(x);
+  const sunindextype n = size(x);
+  for (int k = 0; k < nv; ++k) {
+    const Real* yk = data(ys[k]);
+    Real* zk = data(zs[k]);
+    const Real ak = a[k];
+    for (sunindextype i = 0; i < n; ++i) zk[i] = ak * xd[i] + yk[i];
+  }
+  return 0;
+}
+
+}  // namespace
+
+void install_fast_serial_kernels(N_Vector v) {
+  N_Vector_Ops ops = v->ops;
+  ops->nvlinearsum = linear_sum;
+  ops->nvconst = constant;
+  ops->nvprod = prod;
+  ops->nvdiv = div;
+  ops->nvscale = scale;
+  ops->nvabs = abs;
+  ops->nvinv = inv;
+  ops->nvaddconst = add_const;
+  ops->nvdotprod = dot_prod;
+  ops->nvmaxnorm = max_norm;
+  ops->nvwrmsnorm = wrms_norm;
+  ops->nvmin = min_value;
+  ops->nvcompare = compare;
+  ops->nvinvtest = inv_test;
+  ops->nvlinearcombination = linear_combination;
+  ops->nvscaleaddmulti = scale_add_multi;
+  ops->nvdotprodlocal = dot_prod;
+  ops->nvmaxnormlocal = max_norm;
+  ops->nvminlocal = min_value;
+  ops->nvinvtestlocal = inv_test;
+  ops->nvwsqrsumlocal = wsqr_sum;
+}
+
+}  // namespace mslv::detail
