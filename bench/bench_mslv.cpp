@@ -10,10 +10,12 @@
 //   bench_mslv throughput MISSION --threads 1,2 --runs N  [--trials K]
 //   bench_mslv rss        MISSION --runs N [--keep]      (peak and current RSS; use a fresh process)
 //   bench_mslv loop       MISSION --reps N                (just runs: the workload for a profiler)
+//   bench_mslv spawn      N -- PROGRAM ARGS...            (runs a program N times: CPU, wall, peak RSS)
 //
 // A "run" is what a user pays for one flight given a loaded Mission: constructing the Simulation
 // (validation, models, first phase) and run(). The TOML load is timed separately (load_cpu_s).
 #include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -51,10 +53,17 @@ double process_cpu_s() {
 }
 double wall_s() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
 
+/// Peak resident set of this process image [kB]: VmHWM. (getrusage's ru_maxrss also counts the
+/// image before exec, i.e. the parent's at fork: a benchmark started from Python would report
+/// Python's RSS.)
 long peak_rss_kb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
-  return ru.ru_maxrss;  // kB on Linux
+  return ru.ru_maxrss;
 }
 long current_rss_kb() {
   std::ifstream statm("/proc/self/statm");
@@ -356,43 +365,78 @@ int cmd_grid(const Args& a) {
   return 0;
 }
 
+/// A fixed amount of pure computation (no memory traffic, no allocation): the calibration
+/// workload that shows how many cores the machine actually gives right now.
+double spin_work(long n) {
+  double acc = 0.0;
+  for (long i = 0; i < n; ++i) acc += std::sin(1e-6 * static_cast<double>(i)) * 1e-9;
+  return acc;
+}
+
+struct PoolResult {
+  double wall_s = 0, cpu_s = 0;
+};
+/// Runs `jobs` jobs on `threads` threads (a shared counter hands them out).
+template <class Job> PoolResult run_pool(long threads, long jobs, Job job) {
+  std::atomic<long> next{0};
+  const double c0 = process_cpu_s(), w0 = wall_s();
+  std::vector<std::thread> pool;
+  for (long k = 0; k < threads; ++k)
+    pool.emplace_back([&] {
+      for (long i = next++; i < jobs; i = next++) job();
+    });
+  for (auto& t : pool) t.join();
+  return {wall_s() - w0, process_cpu_s() - c0};
+}
+
 int cmd_throughput(const Args& a) {
   double load_cpu = 0;
   const mslv::Mission m = load(a, load_cpu);
   const long runs = a.get_long("--runs", 400);
   const long trials = a.get_long("--trials", 3);
+  // the calibration job costs about one run
+  long spin_n = 200000;
+  volatile double sink = 0.0;
+  {
+    const double c0 = thread_cpu_s();
+    sink = sink + spin_work(spin_n);
+    const double per = thread_cpu_s() - c0;
+    const double c1 = thread_cpu_s();
+    mslv::Simulation(m).run();
+    spin_n = static_cast<long>(static_cast<double>(spin_n) * (thread_cpu_s() - c1) / std::max(per, 1e-9));
+  }
   Json j;
   j.begin_object();
   header(j, a, m, load_cpu);
   j.field("runs_per_trial", runs).field("hardware_concurrency", static_cast<long>(std::thread::hardware_concurrency()));
+  j.field("calibration_iterations_per_job", spin_n);
   j.key("points").begin_array();
+  std::atomic<long> failures{0};
   for (double threads_d : a.get_list("--threads")) {
     const long threads = static_cast<long>(threads_d);
-    std::vector<double> rate, cpu_per_run;
+    std::vector<double> rate, cpu_per_run, cores, cal_rate, cal_cores;
     for (long trial = 0; trial < trials; ++trial) {
-      std::atomic<long> next{0};
-      std::atomic<long> failures{0};
-      const double c0 = process_cpu_s(), w0 = wall_s();
-      std::vector<std::thread> pool;
-      for (long k = 0; k < threads; ++k)
-        pool.emplace_back([&] {
-          for (long i = next++; i < runs; i = next++) {
-            mslv::Simulation sim(m);  // each run its own Simulation, on this thread
-            if (sim.run() != mslv::Status::kOrbit) ++failures;
-          }
-        });
-      for (auto& t : pool) t.join();
-      const double w = wall_s() - w0, c = process_cpu_s() - c0;
-      if (failures > 0) std::cerr << "bench_mslv: " << failures << " runs did not reach orbit\n";
-      rate.push_back(static_cast<double>(runs) / w);
-      cpu_per_run.push_back(c / static_cast<double>(runs));
+      const PoolResult cal = run_pool(threads, runs, [&] { sink = sink + spin_work(spin_n); });
+      cal_rate.push_back(static_cast<double>(runs) / cal.wall_s);
+      cal_cores.push_back(cal.cpu_s / cal.wall_s);
+      const PoolResult r = run_pool(threads, runs, [&] {
+        mslv::Simulation sim(m);  // each run its own Simulation, on this thread
+        if (sim.run() != mslv::Status::kOrbit) ++failures;
+      });
+      rate.push_back(static_cast<double>(runs) / r.wall_s);
+      cpu_per_run.push_back(r.cpu_s / static_cast<double>(runs));
+      cores.push_back(r.cpu_s / r.wall_s);
     }
     j.begin_object().field("threads", threads);
     write_stats(j, "runs_per_s", rate);
     write_stats(j, "process_cpu_s_per_run", cpu_per_run);
+    write_stats(j, "cores_used", cores);
+    write_stats(j, "calibration_jobs_per_s", cal_rate);
+    write_stats(j, "calibration_cores_used", cal_cores);
     j.end_object();
   }
   j.end_array();
+  j.field("failures", static_cast<long>(failures));
   j.end_object();
   std::cout << j.str() << '\n';
   return 0;
@@ -455,6 +499,49 @@ int cmd_loop(const Args& a) {
   return 0;
 }
 
+/// Runs a program N times from this (small) process and reports each run's CPU time, wall time
+/// and peak RSS from wait4. Started from here rather than from Python, the child's ru_maxrss does
+/// not include the 80+ MB of a Python parent copied at fork.
+int cmd_spawn(int argc, char** argv) {
+  const long n = std::stol(argv[2]);
+  int first = 3;
+  while (first < argc && std::string(argv[first]) != "--") ++first;
+  ++first;
+  if (first >= argc) {
+    std::cerr << "usage: bench_mslv spawn N -- PROGRAM ARGS...\n";
+    return 2;
+  }
+  std::vector<double> cpu, wall, rss;
+  for (long i = 0; i < n; ++i) {
+    const double w0 = wall_s();
+    const pid_t pid = fork();
+    if (pid == 0) {
+      execv(argv[first], argv + first);
+      _exit(127);
+    }
+    int status = 0;
+    rusage ru{};
+    wait4(pid, &status, 0, &ru);
+    wall.push_back(wall_s() - w0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      std::cerr << "bench_mslv: " << argv[first] << " failed (status " << status << ")\n";
+      return 1;
+    }
+    cpu.push_back(static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                  1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec));
+    rss.push_back(static_cast<double>(ru.ru_maxrss));
+  }
+  Json j;
+  j.begin_object().field("command", "spawn").field("program", argv[first]).field("runs", n);
+  write_stats(j, "cpu_s", cpu);
+  write_stats(j, "wall_s", wall);
+  write_stats(j, "peak_rss_kb", rss);
+  j.field("spawner_peak_rss_kb", peak_rss_kb());
+  j.end_object();
+  std::cout << j.str() << '\n';
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -463,6 +550,7 @@ int main(int argc, char** argv) {
                  "(see the comment at the top of bench/bench_mslv.cpp)\n";
     return 2;
   }
+  if (std::string(argv[1]) == "spawn") return cmd_spawn(argc, argv);
   Args a;
   a.command = argv[1];
   a.mission = argv[2];

@@ -1,0 +1,604 @@
+"""Runs every mslv benchmark, prints the results table and writes bench/results.json.
+
+Called by bench/run.sh (which prepares the venv and builds bench_mslv); it can also be run by
+hand from the venv: python bench/run_all.py [--quick] [--build build] [--out bench/results.json].
+
+Nothing here asserts anything about time: it measures and reports, and says which targets
+(issue 5) the numbers meet. Timings are CPU time unless a name says wall.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+import math
+import os
+import platform
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+
+import numpy as np  # noqa: E402
+import scipy  # noqa: E402
+
+import scipy_baseline as sb  # noqa: E402
+
+MISSIONS = {"mslv_default": os.path.join(ROOT, "data", "missions", "mslv_default.toml"),
+            "vega": os.path.join(ROOT, "data", "missions", "vega.toml")}
+TARGET_ERRORS = [1e-6, 1e-9]
+REFERENCE = ("DOP853", 3e-14)  # the tightest computation: scipy DOP853 near its rtol floor
+
+TARGETS = {
+    "cpu_per_run_ms": 1.0,            # default mission, in-process, default tolerance, at most
+    "speedup_vs_dop853": 300.0,       # at equal accuracy, at least
+    "python_overhead_pct": 10.0,      # at most
+    "two_thread_speedup": 1.8,        # at least
+    "mslv_run_peak_rss_mb": 30.0,     # at most
+}
+
+
+def log(msg):
+    print(f"[bench] {msg}", file=sys.stderr, flush=True)
+
+
+# ---- helpers ------------------------------------------------------------------------------
+def bench_cpp(build, *args):
+    exe = os.path.join(build, "bench", "bench_mslv")
+    out = subprocess.run([exe, *map(str, args)], check=True, capture_output=True, text=True)
+    return json.loads(out.stdout)
+
+
+def injection_vectors(fs, omega):
+    """Inertial position and velocity of a final state (dict with r_m, lon_rad, ...)."""
+    rv, vv = sb.inertial(fs["t_s"], fs["r_m"], fs["lon_rad"], fs["lat_rad"], fs["speed_m_s"], fs["gamma_rad"],
+                         fs["chi_rad"], omega)
+    return np.array(rv), np.array(vv)
+
+
+def final_state_error(fs, ref, omega):
+    """Relative error of the injection state: max(|dr|/|r|, |dv|/|v|), inertial vectors."""
+    r, v = injection_vectors(fs, omega)
+    r0, v0 = injection_vectors(ref, omega)
+    er = float(np.linalg.norm(r - r0) / np.linalg.norm(r0))
+    ev = float(np.linalg.norm(v - v0) / np.linalg.norm(v0))
+    return max(er, ev), er, ev
+
+
+def pareto(points):
+    """(error, cost) points -> the front: sorted by cost, each more accurate than all cheaper ones."""
+    pts = sorted((c, e) for e, c in points if e > 0 and c > 0)
+    front, best = [], math.inf
+    for c, e in pts:
+        if e < best:
+            front.append((e, c))
+            best = e
+    return front
+
+
+def cost_at_error(points, target):
+    """Cost at `target` error by log-log interpolation on the work-precision front (None outside)."""
+    front = pareto(points)
+    for (e1, c1), (e2, c2) in zip(front, front[1:]):
+        if e2 <= target <= e1:
+            if e1 == e2:
+                return c1
+            w = (math.log(target) - math.log(e1)) / (math.log(e2) - math.log(e1))
+            return math.exp(math.log(c1) + w * (math.log(c2) - math.log(c1)))
+    return None
+
+
+def cheapest_below(points, target):
+    ok = [c for e, c in points if e <= target]
+    return min(ok) if ok else None
+
+
+def machine_info(build):
+    info = {"date_utc": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+            "hostname": platform.node(), "platform": platform.platform(), "nproc": os.cpu_count(),
+            "python": platform.python_version(), "numpy": np.__version__, "scipy": scipy.__version__,
+            "loadavg_start": list(os.getloadavg())}
+    try:
+        lscpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
+        for key in ("Model name", "CPU(s)", "Thread(s) per core", "Hypervisor vendor", "L2 cache", "L3 cache"):
+            m = re.search(rf"^{re.escape(key)}:\s*(.+)$", lscpu, re.M)
+            if m:
+                info[key.lower().replace(" ", "_").replace("(s)", "s")] = m.group(1).strip()
+    except OSError:
+        pass
+    try:
+        info["compiler"] = subprocess.run(["c++", "--version"], capture_output=True, text=True).stdout.splitlines()[0]
+    except (OSError, IndexError):
+        pass
+    cache = os.path.join(build, "CMakeCache.txt")
+    if os.path.exists(cache):
+        text = open(cache).read()
+        for key in ("CMAKE_BUILD_TYPE", "CMAKE_CXX_FLAGS_RELEASE", "CMAKE_CXX_COMPILER"):
+            m = re.search(rf"^{key}:[A-Z]+=(.*)$", text, re.M)
+            if m:
+                info[key.lower()] = m.group(1)
+    for hdr in ("/usr/include/sundials/sundials_config.h", "/usr/local/include/sundials/sundials_config.h"):
+        if os.path.exists(hdr):
+            m = re.search(r'SUNDIALS_VERSION "([^"]+)"', open(hdr).read())
+            if m:
+                info["sundials"] = m.group(1)
+            break
+    try:
+        info["git_commit"] = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True,
+                                            text=True).stdout.strip()
+        # uncommitted engine changes in the tree that was built (the numbers are for that tree)
+        info["engine_changes_not_committed"] = subprocess.run(
+            ["git", "-C", ROOT, "status", "--porcelain", "--", "include", "src", "bindings", "python",
+             "CMakeLists.txt"], capture_output=True, text=True).stdout.splitlines()
+    except OSError:
+        pass
+    return info
+
+
+# ---- 1. single-run cost ---------------------------------------------------------------------
+def single_run(build, quick):
+    out = {}
+    for name, path in MISSIONS.items():
+        reps = 50 if quick else (300 if name == "mslv_default" else 100)
+        out[name] = bench_cpp(build, "single", path, "--reps", reps, "--warmup", 5)
+        c = out[name]
+        log(f"C++ in-process {name}: {1e3 * c['cpu_s']['median']:.3f} ms CPU/run, {c['steps']} steps, "
+            f"{c['rhs_evaluations']} RHS")
+    # no output grid (dt beyond the flight): what the rows cost
+    d = bench_cpp(build, "single", MISSIONS["mslv_default"], "--reps", 100 if not quick else 30, "--dt", 1e6)
+    out["mslv_default_no_grid"] = d
+    return out
+
+
+def python_mslv(single_cpp, quick):
+    try:
+        import mslv
+    except Exception as e:  # noqa: BLE001 - report why
+        return {"available": False, "reason": f"import mslv failed: {type(e).__name__}: {e}"}
+    out = {"available": True, "module": getattr(mslv, "__file__", "?"), "version": getattr(mslv, "__version__", "?")}
+    for name, path in MISSIONS.items():
+        mission = mslv.load_mission(path)
+        reps = 50 if quick else (300 if name == "mslv_default" else 100)
+        for _ in range(5):
+            mslv.simulate(mission)
+        cpu, engine = [], []
+        for _ in range(reps):
+            c0 = time.process_time()
+            r = mslv.simulate(mission)
+            cpu.append(time.process_time() - c0)
+            engine.append(r.summary["integrator"]["cpu_time_s"])
+        cpp = single_cpp[name]["cpu_s"]["median"]
+        med = statistics.median(cpu)
+        out[name] = {"reps": reps, "cpu_median_s": med, "cpu_p10_s": float(np.percentile(cpu, 10)),
+                     "cpu_p90_s": float(np.percentile(cpu, 90)), "engine_cpu_median_s": statistics.median(engine),
+                     "status": r.status, "rows": r.trajectory.rows, "cpp_in_process_cpu_median_s": cpp,
+                     "overhead_pct": 100.0 * (med - cpp) / cpp, "overhead_s": med - cpp}
+        log(f"Python mslv.simulate {name}: {1e3 * med:.3f} ms CPU/run, overhead {out[name]['overhead_pct']:+.1f} % "
+            f"over C++ in-process")
+    return out
+
+
+def mslv_run_process(build, quick):
+    """The mslv-run process, started by bench_mslv spawn (a small parent: see cmd_spawn)."""
+    exe = os.path.join(build, "mslv-run")
+    out = {}
+    tmp = tempfile.mkdtemp(prefix="mslv-bench-")
+    n = 5 if quick else 20
+    try:
+        for name, path in MISSIONS.items():
+            d = bench_cpp(build, "spawn", n, "--", exe, path, "-o", os.path.join(tmp, "t.csv"), "--events",
+                          os.path.join(tmp, "e.csv"), "--summary", os.path.join(tmp, "s.json"), "-q")
+            s = json.load(open(os.path.join(tmp, "s.json")))
+            out[name] = {"runs": n, "cpu_median_s": d["cpu_s"]["median"], "cpu_min_s": d["cpu_s"]["min"],
+                         "wall_median_s": d["wall_s"]["median"], "peak_rss_kb_max": d["peak_rss_kb"]["max"],
+                         "peak_rss_kb_median": d["peak_rss_kb"]["median"], "spawner_peak_rss_kb": d["spawner_peak_rss_kb"],
+                         "engine_cpu_s": s["integrator"]["cpu_time_s"],
+                         "csv_bytes": os.path.getsize(os.path.join(tmp, "t.csv"))}
+            log(f"mslv-run {name}: {1e3 * out[name]['cpu_median_s']:.2f} ms CPU/process, "
+                f"peak RSS {out[name]['peak_rss_kb_max'] / 1024:.1f} MB")
+        # the same process with the trajectory going to stdout (/dev/null), no files
+        with open(os.devnull, "w") as devnull:
+            r = subprocess.run([os.path.join(build, "bench", "bench_mslv"), "spawn", str(n), "--", exe,
+                                MISSIONS["mslv_default"], "-q"], check=True, capture_output=True, text=True)
+        d = json.loads(r.stdout.splitlines()[-1])
+        out["mslv_default_stdout_cpu_median_s"] = d["cpu_s"]["median"]
+        # and a process that does nothing but start: --version
+        r = subprocess.run([os.path.join(build, "bench", "bench_mslv"), "spawn", str(n), "--", exe, "--version"],
+                           check=True, capture_output=True, text=True)
+        d = json.loads(r.stdout.splitlines()[-1])
+        out["startup_only_cpu_median_s"] = d["cpu_s"]["median"]
+        out["startup_only_peak_rss_kb"] = d["peak_rss_kb"]["max"]
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return out
+
+
+def callgrind_profile(build, quick):
+    """Instruction shares (callgrind) of one default-mission run: where the time goes."""
+    if not shutil.which("valgrind"):
+        return {"available": False, "reason": "valgrind not installed"}
+    tmp = tempfile.mkdtemp(prefix="mslv-cg-")
+    try:
+        cg = os.path.join(tmp, "callgrind.out")
+        reps = 3 if quick else 10
+        subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}",
+                        os.path.join(build, "bench", "bench_mslv"), "loop", MISSIONS["mslv_default"], "--reps",
+                        str(reps)], check=True, capture_output=True)
+        text = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", cg], check=True,
+                              capture_output=True, text=True).stdout
+        self_text = subprocess.run(["callgrind_annotate", "--threshold=100", cg], check=True, capture_output=True,
+                                   text=True).stdout
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+    def table(txt):
+        rows = []
+        for line in txt.splitlines():
+            m = re.match(r"^\s*([\d,]+)\s+\(\s*[\d.]+%\)\s+(.*)$", line)
+            if m:
+                rows.append((int(m.group(1).replace(",", "")), m.group(2)))
+        return rows
+
+    incl, selfc = table(text), table(self_text)
+
+    def inclusive(pattern):
+        return max((n for n, f in incl if re.search(pattern, f)), default=0)
+
+    total = inclusive(r"cmd_loop")
+    parts = {
+        "simulation_construct": inclusive(r"Simulation::Impl::Impl\("),
+        "simulation_run": inclusive(r"Simulation::run\(\)"),
+        "integrator_step (CVode, incl. RHS and roots)": inclusive(r"Integrator::step\("),
+        "rhs (Integrator::Impl::rhs_cb)": inclusive(r"Integrator::Impl::rhs_cb"),
+        "roots (Integrator::Impl::root_cb)": inclusive(r"Integrator::Impl::root_cb"),
+        "output rows (record_row)": inclusive(r"Simulation::Impl::record_row"),
+        "dense output for rows (Integrator::interpolate)": inclusive(r"Integrator::interpolate"),
+        "flight conditions for rows (snapshot + pitch rate)": inclusive(r"Simulation::Impl::snapshot\(\)")
+        + inclusive(r"Simulation::Impl::pitch_rate"),
+        "columns appended (for_each_column into Trajectory)": inclusive(r"for_each_column<mslv::Trajectory::append"),
+        "compute_flight_conditions (all callers)": inclusive(r"mslv::compute_flight_conditions\("),
+        "US76 sample (all callers)": inclusive(r"Us76Atmosphere::sample"),
+        "libm sin/cos (all callers)": sum(n for n, f in selfc if re.search(r"__(sincos|sin|cos)_fma", f)),
+        "restarts (Integrator::reset)": inclusive(r"Integrator::reset\("),
+    }
+    parts["CVODE internals (step less RHS and roots)"] = (parts["integrator_step (CVode, incl. RHS and roots)"]
+                                                         - parts["rhs (Integrator::Impl::rhs_cb)"]
+                                                         - parts["roots (Integrator::Impl::root_cb)"])
+    program = next((n for n, f in selfc if "PROGRAM TOTALS" in f), total)
+    by_object = {}
+    for n, f in selfc:
+        if "PROGRAM TOTALS" in f:
+            continue
+        m = re.search(r"\[(.*?)\]\s*$", f)
+        obj = os.path.basename(m.group(1)) if m else "?"
+        obj = re.sub(r"\.so[\d.]*$", ".so", obj)
+        by_object[obj] = by_object.get(obj, 0) + n
+    hot_self = [{"function": re.sub(r"\s*\[.*\]$", "", f)[:140], "self_pct": 100.0 * n / total}
+                for n, f in selfc if "PROGRAM TOTALS" not in f][:15]
+    return {"available": True, "tool": "callgrind (instructions, Ir)", "workload": f"{reps} default-mission runs",
+            "total_ir_per_run": total / reps,
+            "inclusive_pct": {k: 100.0 * v / total for k, v in parts.items()},
+            "self_pct_by_object (of the whole process)": {
+                k: 100.0 * v / program for k, v in sorted(by_object.items(), key=lambda kv: -kv[1])
+                if 100.0 * v / program >= 0.5},
+            "hot_functions_self": hot_self}
+
+
+def perf_profile(build, quick):
+    """Time-based cross-check of the callgrind shares: perf samples per shared object."""
+    if not shutil.which("perf"):
+        return {"available": False, "reason": "perf not installed"}
+    tmp = tempfile.mkdtemp(prefix="mslv-perf-")
+    try:
+        data = os.path.join(tmp, "perf.data")
+        r = subprocess.run(["perf", "record", "-e", "cpu-clock", "-F", "4000", "-o", data,
+                            os.path.join(build, "bench", "bench_mslv"), "loop", MISSIONS["mslv_default"], "--reps",
+                            "100" if quick else "400"], capture_output=True, text=True)
+        if r.returncode != 0:
+            return {"available": False, "reason": r.stderr.strip()[-300:]}
+        rep = subprocess.run(["perf", "report", "-i", data, "--stdio", "--sort", "dso", "--no-children"],
+                             capture_output=True, text=True).stdout
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    shares = {}
+    for line in rep.splitlines():
+        m = re.match(r"^\s*([\d.]+)%\s+(\S+)", line)
+        if m and float(m.group(1)) >= 0.5:
+            shares[re.sub(r"\.so[\d.]*$", ".so", m.group(2))] = float(m.group(1))
+    return {"available": True, "tool": "perf record -e cpu-clock (time samples)", "pct_by_object": shares}
+
+
+# ---- 2. accuracy-matched comparison -------------------------------------------------------
+def ladder(build, quick):
+    rtols = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13] if quick else \
+        [1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8, 3e-9, 1e-9, 3e-10, 1e-10, 3e-11, 1e-11, 3e-12, 1e-12,
+         3e-13, 1e-13]
+    out = {}
+    for name, path in MISSIONS.items():
+        base = sb.Baseline(sb.load_mission(path))
+        omega = base.m.earth["omega"]
+        log(f"{name}: reference {REFERENCE[0]} rtol={REFERENCE[1]:g}")
+        ref = sb.timed_runs(base, REFERENCE[0], REFERENCE[1], reps=1)
+        refs = {"reference": ref}
+        # cross-checks of the reference: mslv and LSODA at their tightest
+        m_tight = bench_cpp(build, "single", path, "--reps", 1, "--warmup", 0, "--rtol", 1e-14)
+        refs["mslv_rtol_1e-14_error"] = final_state_error(m_tight["final_state"], ref["final_state"], omega)[0]
+        ls_tight = sb.timed_runs(base, "LSODA", 1e-13, reps=1)
+        refs["lsoda_rtol_1e-13_error"] = final_state_error(ls_tight["final_state"], ref["final_state"], omega)[0]
+        dop_2 = sb.timed_runs(base, "DOP853", 1e-13, reps=1)
+        refs["dop853_rtol_1e-13_error"] = final_state_error(dop_2["final_state"], ref["final_state"], omega)[0]
+        tools = {}
+        cpp = bench_cpp(build, "ladder", path, "--rtols", ",".join(f"{r:g}" for r in rtols), "--reps",
+                        10 if quick else 30)
+        tools["mslv"] = [dict(rtol=p["rtol"], cpu_s=p["cpu_s"]["median"], steps=p["steps"], rhs=p["rhs_evaluations"],
+                              status=p["status"], error=final_state_error(p["final_state"], ref["final_state"], omega)[0])
+                         for p in cpp["points"]]
+        for method in ("DOP853", "LSODA"):
+            pts = []
+            for rtol in rtols:
+                reps = 1 if quick else (3 if rtol >= 1e-10 else 2)
+                r = sb.timed_runs(base, method, rtol, reps=reps)
+                pts.append(dict(rtol=rtol, cpu_s=r["cpu_median_s"], steps=r["steps"], rhs=r["nfev"],
+                                status=r["status"],
+                                error=final_state_error(r["final_state"], ref["final_state"], omega)[0]))
+            tools["scipy_" + method] = pts
+            log(f"{name}: scipy {method} ladder done")
+        summary = {}
+        for target in TARGET_ERRORS:
+            row = {}
+            for tool, pts in tools.items():
+                xy = [(p["error"], p["cpu_s"]) for p in pts if p["status"] == "orbit"]
+                row[tool] = {"cpu_s_interpolated": cost_at_error(xy, target),
+                             "cpu_s_cheapest_measured": cheapest_below(xy, target)}
+            for method in ("DOP853", "LSODA"):
+                a, b = row["mslv"]["cpu_s_interpolated"], row["scipy_" + method]["cpu_s_interpolated"]
+                row["speedup_vs_" + method] = b / a if a and b else None
+                row["ratio_mslv_over_" + method] = a / b if a and b else None
+                a2, b2 = row["mslv"]["cpu_s_cheapest_measured"], row["scipy_" + method]["cpu_s_cheapest_measured"]
+                row["speedup_vs_" + method + "_cheapest_measured"] = b2 / a2 if a2 and b2 else None
+            summary[f"{target:g}"] = row
+        # same tolerance, no output grid: the cost of the rows on either side
+        nogrid = {"scipy_DOP853_rtol_1e-8_no_grid_cpu_s":
+                  sb.timed_runs(base, "DOP853", 1e-8, reps=1 if quick else 3, grid=False)["cpu_median_s"],
+                  "scipy_DOP853_rtol_1e-8_grid_cpu_s": next(p["cpu_s"] for p in tools["scipy_DOP853"]
+                                                            if p["rtol"] == 1e-8)}
+        out[name] = {"rtols": rtols, "reference": {"tool": REFERENCE[0], "rtol": REFERENCE[1],
+                                                    "final_state": ref["final_state"], "cpu_s": ref["cpu_median_s"],
+                                                    "cross_check_errors": {k: v for k, v in refs.items()
+                                                                           if k != "reference"}},
+                     "tools": tools, "at_error": summary, "output_grid_cost": nogrid}
+    return out
+
+
+def scipy_profile(quick):
+    """Where the scipy baseline's time goes: the right-hand side timed inside a run."""
+    base = sb.Baseline(sb.load_mission(MISSIONS["mslv_default"]))
+    base.run()
+    out = {}
+    for method in ("DOP853", "LSODA"):
+        timer = [0.0]
+        c0 = time.perf_counter()
+        res = base.run(method=method, rhs_timer=timer)
+        total = time.perf_counter() - c0
+        out[method] = {"rtol": base.m.rtol, "wall_s": total, "rhs_s": timer[0], "nfev": res.nfev,
+                       "rhs_pct": 100.0 * timer[0] / total, "s_per_rhs": timer[0] / res.nfev}
+    return out
+
+
+# ---- 3. scaling -------------------------------------------------------------------------
+def scaling(build, quick):
+    path = MISSIONS["mslv_default"]
+    out = {}
+    out["duration_truncated"] = bench_cpp(build, "duration", path, "--times", "25,50,100,200,300,400,500,600",
+                                          "--reps", 10 if quick else 50)
+    out["orbital_coast"] = bench_cpp(build, "coast", path, "--durations", "0,1000,3000,10000,30000" if not quick
+                                     else "0,3000", "--reps", 5 if quick else 20)
+    out["output_grid"] = bench_cpp(build, "grid", path, "--dts", "100,10,1,0.1,0.01" if not quick else "10,1,0.1",
+                                   "--reps", 5 if quick else 20)
+    runs = 100 if quick else 400
+    # The machine may be shared: a calibration workload (pure computation, one job = one run's CPU
+    # time) runs on the same threads just before each trial and shows how many cores there are.
+    # Retry while the machine does not give 2 cores to the calibration; keep the best attempt.
+    attempts = []
+    for attempt in range(1 if quick else 4):
+        th = bench_cpp(build, "throughput", path, "--threads", "1,2", "--runs", runs, "--trials", 2 if quick else 3)
+        pts = {p["threads"]: p for p in th["points"]}
+        r1, r2 = pts[1]["runs_per_s"]["median"], pts[2]["runs_per_s"]["median"]
+        c1, c2 = pts[1]["calibration_jobs_per_s"]["median"], pts[2]["calibration_jobs_per_s"]["median"]
+        th.update(speedup_2_threads=r2 / r1, parallel_efficiency_2_threads=r2 / (2 * r1),
+                  calibration_speedup_2_threads=c2 / c1, speedup_relative_to_calibration=(r2 / r1) / (c2 / c1),
+                  loadavg_after=list(os.getloadavg()), attempt=attempt + 1)
+        attempts.append(th)
+        log(f"throughput attempt {attempt + 1}: {r1:.0f} runs/s on 1 thread, {r2:.0f} on 2 ({r2 / r1:.2f}x); "
+            f"calibration {c2 / c1:.2f}x; load {os.getloadavg()[0]:.2f}")
+        if c2 / c1 >= 1.8:
+            break
+        time.sleep(20)
+    out["throughput"] = max(attempts, key=lambda a: a["calibration_speedup_2_threads"])
+    out["throughput"]["attempts"] = [{k: a[k] for k in ("speedup_2_threads", "calibration_speedup_2_threads",
+                                                        "loadavg_after")} for a in attempts]
+    out["rss"] = {
+        "one_run": bench_cpp(build, "rss", path, "--runs", 1),
+        "1000_runs_discarded": bench_cpp(build, "rss", path, "--runs", 100 if quick else 1000),
+        "1000_runs_kept": bench_cpp(build, "rss", path, "--runs", 100 if quick else 1000, "--keep"),
+    }
+    return out
+
+
+# ---- report ---------------------------------------------------------------------------------
+def fmt_ms(s):
+    return "n/a" if s is None else (f"{1e3 * s:.3f} ms" if s < 1 else f"{s:.3f} s")
+
+
+def fmt_x(v):
+    return "n/a" if v is None else f"{v:.0f}x" if v >= 10 else f"{v:.2f}x"
+
+
+def make_table(R):
+    L = []
+    s = R["single_run"]
+    L.append("## Single run (CPU time per run, median [p10-p90])")
+    L.append("| mission | C++ in-process | steps | RHS evals | root evals | rows | Python mslv.simulate | "
+             "Python overhead | mslv-run process | mslv-run peak RSS |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|")
+    for name in MISSIONS:
+        c = s[name]
+        py = R["python"].get(name) if R["python"].get("available") else None
+        pr = R["mslv_run"][name]
+        L.append(f"| {name} | {fmt_ms(c['cpu_s']['median'])} [{fmt_ms(c['cpu_s']['p10'])}-{fmt_ms(c['cpu_s']['p90'])}]"
+                 f" | {c['steps']} | {c['rhs_evaluations']} | {c['root_evaluations']} | {c['rows']} | "
+                 f"{fmt_ms(py['cpu_median_s']) if py else 'n/a'} | "
+                 f"{(format(py['overhead_pct'], '+.1f') + ' %') if py else 'n/a'} | {fmt_ms(pr['cpu_median_s'])} | "
+                 f"{pr['peak_rss_kb_max'] / 1024:.1f} MB |")
+    ng = s["mslv_default_no_grid"]
+    L.append(f"\nmslv_default without output rows (dt = 1e6 s): {fmt_ms(ng['cpu_s']['median'])} "
+             f"({ng['rows']} rows); engine only (Summary.cpu_time_s, no construction): "
+             f"{fmt_ms(s['mslv_default']['engine_cpu_s']['median'])}")
+    p = R["profile"]
+    if p.get("available"):
+        L.append("\n## Where the time goes (callgrind, default mission, share of instructions)")
+        for k, v in p["inclusive_pct"].items():
+            L.append(f"- {k}: {v:.1f} %")
+        L.append("- by object (self, whole process): " + ", ".join(
+            f"{k} {v:.1f} %" for k, v in p["self_pct_by_object (of the whole process)"].items()))
+    if R.get("perf", {}).get("available"):
+        L.append("- perf time samples by object: " + ", ".join(f"{k} {v:.1f} %"
+                                                               for k, v in R["perf"]["pct_by_object"].items()))
+    L.append("\n## Accuracy-matched: CPU time at equal injection-state error (reference: scipy "
+             f"{REFERENCE[0]} rtol={REFERENCE[1]:g})")
+    L.append("| mission | error | mslv | scipy DOP853 | scipy LSODA | DOP853/mslv | LSODA/mslv | mslv/DOP853 |")
+    L.append("|---|---|---|---|---|---|---|---|")
+    for name in MISSIONS:
+        for t, row in R["ladder"][name]["at_error"].items():
+            L.append(f"| {name} | {t} | {fmt_ms(row['mslv']['cpu_s_interpolated'])} | "
+                     f"{fmt_ms(row['scipy_DOP853']['cpu_s_interpolated'])} | "
+                     f"{fmt_ms(row['scipy_LSODA']['cpu_s_interpolated'])} | {fmt_x(row['speedup_vs_DOP853'])} | "
+                     f"{fmt_x(row['speedup_vs_LSODA'])} | "
+                     f"{'n/a' if row['ratio_mslv_over_DOP853'] is None else format(row['ratio_mslv_over_DOP853'], '.4f')} |")
+    L.append("\n### Work-precision points (rtol: error, CPU)")
+    for name in MISSIONS:
+        for tool, pts in R["ladder"][name]["tools"].items():
+            L.append(f"- {name} {tool}: " + "; ".join(f"{p['rtol']:g}: {p['error']:.1e}, {fmt_ms(p['cpu_s'])}"
+                                                       for p in pts))
+    sc = R["scaling"]
+    L.append("\n## Scaling (default mission, C++ in-process)")
+    L.append("| case | value | CPU/run | steps | RHS | rows |")
+    L.append("|---|---|---|---|---|---|")
+    for key, label, field in (("duration_truncated", "advance_to(t) [s]", "until_s"),
+                              ("orbital_coast", "orbital coast appended [s]", "coast_s"),
+                              ("output_grid", "output.dt_s [s]", "output_dt_s")):
+        for pt in sc[key]["points"]:
+            L.append(f"| {label} | {pt[field]:g} | {fmt_ms(pt['cpu_s']['median'])} | {pt['steps']} | "
+                     f"{pt['rhs_evaluations']} | {pt['rows']} |")
+    th = sc["throughput"]
+    pts = {p["threads"]: p for p in th["points"]}
+    L.append(f"\nThroughput: {pts[1]['runs_per_s']['median']:.0f} runs/s on 1 thread, "
+             f"{pts[2]['runs_per_s']['median']:.0f} runs/s on 2 threads: {th['speedup_2_threads']:.2f}x, parallel "
+             f"efficiency {100 * th['parallel_efficiency_2_threads']:.0f} %; cores obtained "
+             f"{pts[1]['cores_used']['median']:.2f} and {pts[2]['cores_used']['median']:.2f}; the calibration "
+             f"workload scaled {th['calibration_speedup_2_threads']:.2f}x at the same time, so mslv scaled "
+             f"{100 * th['speedup_relative_to_calibration']:.0f} % as well as pure computation "
+             f"(load average {th['loadavg_after'][0]:.2f})")
+    rss = sc["rss"]
+    L.append(f"Peak RSS (VmHWM of a bench_mslv process): after load {rss['one_run']['peak_rss_kb_after_load'] / 1024:.1f} MB, "
+             f"one run {rss['one_run']['peak_rss_kb'] / 1024:.1f} MB, {rss['1000_runs_discarded']['runs']} runs "
+             f"(each discarded) {rss['1000_runs_discarded']['peak_rss_kb'] / 1024:.1f} MB (current "
+             f"{rss['1000_runs_discarded']['current_rss_kb'] / 1024:.1f} MB), "
+             f"{rss['1000_runs_kept']['runs']} runs kept {rss['1000_runs_kept']['peak_rss_kb'] / 1024:.1f} MB "
+             f"({rss['1000_runs_kept'].get('rows_per_run', 0)} rows x {rss['1000_runs_kept'].get('columns', 0)} "
+             f"columns each)")
+    mr = R["mslv_run"]
+    L.append(f"mslv-run process (default mission): {fmt_ms(mr['mslv_default']['cpu_median_s'])} CPU writing the three "
+             f"files, {fmt_ms(mr['mslv_default_stdout_cpu_median_s'])} with the trajectory on stdout, "
+             f"{fmt_ms(mr['startup_only_cpu_median_s'])} for --version (start-up alone, "
+             f"{mr['startup_only_peak_rss_kb'] / 1024:.1f} MB)")
+    cost = R.get("rhs_cost", {})
+    if cost:
+        L.append(f"Right-hand side: C++ {1e6 * cost['cpp_s_per_rhs']:.2f} us per evaluation "
+                 f"({cost['cpp_rhs_pct']:.1f} % of a run, callgrind share x CPU time); Python baseline "
+                 f"{1e6 * cost['python_s_per_rhs']:.1f} us per evaluation ({cost['python_rhs_pct']:.0f} % of a "
+                 f"DOP853 run at 1e-8): {cost['python_s_per_rhs'] / cost['cpp_s_per_rhs']:.0f}x")
+    L.append("\n## Targets")
+    for t in R["targets"]:
+        L.append(f"- {t['name']}: {t['value_text']} (target {t['target_text']}): {'MET' if t['met'] else 'MISSED'}")
+    return "\n".join(L)
+
+
+def evaluate_targets(R):
+    out = []
+    cpu = R["single_run"]["mslv_default"]["cpu_s"]["median"] * 1e3
+    out.append(dict(name="default mission CPU per run, in-process, default tolerance", value=cpu,
+                    value_text=f"{cpu:.3f} ms", target_text=f"<= {TARGETS['cpu_per_run_ms']} ms",
+                    met=cpu <= TARGETS["cpu_per_run_ms"]))
+    for name in MISSIONS:
+        for t, row in R["ladder"][name]["at_error"].items():
+            v = row["speedup_vs_DOP853"]
+            out.append(dict(name=f"speed-up over scipy DOP853 at equal accuracy ({name}, error {t})", value=v,
+                            value_text=fmt_x(v), target_text=f">= {TARGETS['speedup_vs_dop853']:.0f}x",
+                            met=v is not None and v >= TARGETS["speedup_vs_dop853"]))
+    if R["python"].get("available"):
+        for name in MISSIONS:
+            v = R["python"][name]["overhead_pct"]
+            out.append(dict(name=f"Python overhead over C++ in-process ({name})", value=v, value_text=f"{v:+.1f} %",
+                            target_text=f"<= {TARGETS['python_overhead_pct']:.0f} %",
+                            met=v <= TARGETS["python_overhead_pct"]))
+    else:
+        out.append(dict(name="Python overhead", value=None, value_text="not measured: " + R["python"]["reason"],
+                        target_text=f"<= {TARGETS['python_overhead_pct']:.0f} %", met=False))
+    v = R["scaling"]["throughput"]["speedup_2_threads"]
+    out.append(dict(name="throughput on 2 threads over 1", value=v, value_text=f"{v:.2f}x",
+                    target_text=f">= {TARGETS['two_thread_speedup']}x", met=v >= TARGETS["two_thread_speedup"]))
+    v = max(R["mslv_run"][n]["peak_rss_kb_max"] for n in MISSIONS) / 1024
+    out.append(dict(name="peak RSS of one mslv-run process (largest of the two missions)", value=v,
+                    value_text=f"{v:.1f} MB", target_text=f"<= {TARGETS['mslv_run_peak_rss_mb']:.0f} MB",
+                    met=v <= TARGETS["mslv_run_peak_rss_mb"]))
+    return out
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--out", default=os.path.join(HERE, "results.json"))
+    ap.add_argument("--quick", action="store_true", help="fewer repetitions and ladder points (a smoke run)")
+    a = ap.parse_args(argv)
+    t0 = time.time()
+    R = {"machine": machine_info(a.build), "quick": a.quick}
+    log("single-run cost (C++ in-process)")
+    R["single_run"] = single_run(a.build, a.quick)
+    log("Python mslv.simulate")
+    R["python"] = python_mslv(R["single_run"], a.quick)
+    log("mslv-run processes")
+    R["mslv_run"] = mslv_run_process(a.build, a.quick)
+    log("profiles (callgrind, perf, cProfile)")
+    R["profile"] = callgrind_profile(a.build, a.quick)
+    R["perf"] = perf_profile(a.build, a.quick)
+    R["scipy_profile"] = scipy_profile(a.quick)
+    if R["profile"].get("available"):
+        c = R["single_run"]["mslv_default"]
+        share = R["profile"]["inclusive_pct"]["rhs (Integrator::Impl::rhs_cb)"] / 100.0
+        R["rhs_cost"] = {"cpp_rhs_pct": 100 * share, "cpp_s_per_rhs": share * c["cpu_s"]["median"] / c["rhs_evaluations"],
+                         "python_rhs_pct": R["scipy_profile"]["DOP853"]["rhs_pct"],
+                         "python_s_per_rhs": R["scipy_profile"]["DOP853"]["s_per_rhs"]}
+    log("scaling")
+    R["scaling"] = scaling(a.build, a.quick)
+    log("accuracy ladders (this is the long part)")
+    R["ladder"] = ladder(a.build, a.quick)
+    R["targets"] = evaluate_targets(R)
+    R["machine"]["loadavg_end"] = list(os.getloadavg())
+    R["elapsed_s"] = time.time() - t0
+    with open(a.out, "w") as f:
+        json.dump(R, f, indent=1)
+    print(make_table(R))
+    print(f"\nwrote {os.path.relpath(a.out, os.getcwd())} ({R['elapsed_s']:.0f} s)")
+
+
+if __name__ == "__main__":
+    main()
