@@ -584,7 +584,9 @@ class Baseline:
         return f
 
     # -- the executive (src/simulation.cpp) --
-    def run(self, method="DOP853", rtol=None, dt=None, grid=True, count_steps=False):
+    def run(self, method="DOP853", rtol=None, dt=None, grid=True, count_steps=False, rhs_timer=None):
+        """Flies the mission. `rhs_timer`: a one-element list that accumulates the time spent in
+        the right-hand side (perf_counter around each call; for the profile, not for timing)."""
         m_ = self.m
         rtol = m_.rtol if rtol is None else rtol
         dt = m_.dt if dt is None else dt
@@ -706,8 +708,16 @@ class Baseline:
                 t_eval = t_eval[t_eval <= m_.max_time]
                 if t_eval.size == 0:
                     t_eval = None
-            sol = solve_ivp(self.make_rhs(seg), (t0, m_.max_time), np.array(x0), events=events, t_eval=t_eval,
-                            **opts)
+            fun = self.make_rhs(seg)
+            if rhs_timer is not None:
+                inner, clock = fun, time.perf_counter
+
+                def fun(t, y):
+                    c0 = clock()
+                    out = inner(t, y)
+                    rhs_timer[0] += clock() - c0
+                    return out
+            sol = solve_ivp(fun, (t0, m_.max_time), np.array(x0), events=events, t_eval=t_eval, **opts)
             if sol.status < 0:
                 raise RuntimeError(f"solve_ivp failed at t = {sol.t[-1] if sol.t.size else t0}: {sol.message}")
             res.nfev += int(sol.nfev)
