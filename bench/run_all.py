@@ -85,8 +85,14 @@ def pareto(points):
 
 
 def cost_at_error(points, target):
-    """Cost at `target` error by log-log interpolation on the work-precision front (None outside)."""
+    """Cost at `target` error by log-log interpolation on the work-precision front. A target above
+    the front's least accurate point gets that point's cost (an upper bound); below its most
+    accurate point, None (not reached)."""
     front = pareto(points)
+    if not front or target < front[-1][0]:
+        return None
+    if target >= front[0][0]:
+        return front[0][1]
     for (e1, c1), (e2, c2) in zip(front, front[1:]):
         if e2 <= target <= e1:
             if e1 == e2:
@@ -180,7 +186,10 @@ def python_mslv(single_cpp, quick):
         out[name] = {"reps": reps, "cpu_median_s": med, "cpu_p10_s": float(np.percentile(cpu, 10)),
                      "cpu_p90_s": float(np.percentile(cpu, 90)), "engine_cpu_median_s": statistics.median(engine),
                      "status": r.status, "rows": r.trajectory.rows, "cpp_in_process_cpu_median_s": cpp,
-                     "overhead_pct": 100.0 * (med - cpp) / cpp, "overhead_s": med - cpp}
+                     "overhead_pct": 100.0 * (med - cpp) / cpp, "overhead_s": med - cpp,
+                     "cpu_min_s": min(cpu), "cpp_in_process_cpu_min_s": single_cpp[name]["cpu_s"]["min"],
+                     "overhead_min_pct": 100.0 * (min(cpu) - single_cpp[name]["cpu_s"]["min"]) /
+                     single_cpp[name]["cpu_s"]["min"]}
         log(f"Python mslv.simulate {name}: {1e3 * med:.3f} ms CPU/run, overhead {out[name]['overhead_pct']:+.1f} % "
             f"over C++ in-process")
     return out
@@ -317,7 +326,8 @@ def perf_profile(build, quick):
 
 
 # ---- 2. accuracy-matched comparison -------------------------------------------------------
-def ladder(build, quick):
+def ladder(build, quick, rhs_cost=None):
+    """`rhs_cost`: C++ CPU seconds per right-hand side (for the bound an ideal engine would reach)."""
     rtols = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13] if quick else \
         [1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8, 3e-9, 1e-9, 3e-10, 1e-10, 3e-11, 1e-11, 3e-12, 1e-12,
          3e-13, 1e-13]
@@ -338,7 +348,8 @@ def ladder(build, quick):
         tools = {}
         cpp = bench_cpp(build, "ladder", path, "--rtols", ",".join(f"{r:g}" for r in rtols), "--reps",
                         10 if quick else 30)
-        tools["mslv"] = [dict(rtol=p["rtol"], cpu_s=p["cpu_s"]["median"], steps=p["steps"], rhs=p["rhs_evaluations"],
+        tools["mslv"] = [dict(rtol=p["rtol"], cpu_s=p["cpu_s"]["min"], cpu_median_s=p["cpu_s"]["median"], reps=p["reps"],
+                              steps=p["steps"], rhs=p["rhs_evaluations"],
                               status=p["status"], error=final_state_error(p["final_state"], ref["final_state"], omega)[0])
                          for p in cpp["points"]]
         for method in ("DOP853", "LSODA"):
@@ -346,7 +357,8 @@ def ladder(build, quick):
             for rtol in rtols:
                 reps = 1 if quick else (3 if rtol >= 1e-10 else 2)
                 r = sb.timed_runs(base, method, rtol, reps=reps)
-                pts.append(dict(rtol=rtol, cpu_s=r["cpu_median_s"], steps=r["steps"], rhs=r["nfev"],
+                pts.append(dict(rtol=rtol, cpu_s=r["cpu_s"][0], cpu_median_s=r["cpu_median_s"], reps=reps,
+                                steps=r["steps"], rhs=r["nfev"],
                                 status=r["status"],
                                 error=final_state_error(r["final_state"], ref["final_state"], omega)[0]))
             tools["scipy_" + method] = pts
@@ -358,6 +370,12 @@ def ladder(build, quick):
                 xy = [(p["error"], p["cpu_s"]) for p in pts if p["status"] == "orbit"]
                 row[tool] = {"cpu_s_interpolated": cost_at_error(xy, target),
                              "cpu_s_cheapest_measured": cheapest_below(xy, target)}
+            if rhs_cost:
+                xy = [(p["error"], p["rhs"] * rhs_cost) for p in tools["mslv"] if p["status"] == "orbit"]
+                row["mslv_rhs_only_cpu_s"] = cost_at_error(xy, target)
+                b = row["scipy_DOP853"]["cpu_s_interpolated"]
+                row["speedup_vs_DOP853_if_mslv_were_only_its_rhs"] = (b / row["mslv_rhs_only_cpu_s"]
+                                                                      if b and row["mslv_rhs_only_cpu_s"] else None)
             for method in ("DOP853", "LSODA"):
                 a, b = row["mslv"]["cpu_s_interpolated"], row["scipy_" + method]["cpu_s_interpolated"]
                 row["speedup_vs_" + method] = b / a if a and b else None
@@ -379,17 +397,32 @@ def ladder(build, quick):
 
 
 def scipy_profile(quick):
-    """Where the scipy baseline's time goes: the right-hand side timed inside a run."""
+    """Where the scipy baseline's time goes: its right-hand side costs (CPU time of a tight loop of
+    calls at each segment's start state) times its evaluations, against the run's CPU time."""
     base = sb.Baseline(sb.load_mission(MISSIONS["mslv_default"]))
     base.run()
-    out = {}
+    segs = []
+    base.run(segment_log=segs)
+    per = []
+    for seg, t0, x0 in segs:
+        fun = base.make_rhs(seg)
+        y = np.array(x0)
+        if seg["law"] != "vertical" or x0[sb.V] > 0:
+            n = 2000 if quick else 10000
+            c0 = time.process_time()
+            for _ in range(n):
+                fun(t0, y)
+            per.append((time.process_time() - c0) / n)
+    s_per_rhs = statistics.median(per)
+    out = {"s_per_rhs": s_per_rhs, "per_segment_s_per_rhs": per}
     for method in ("DOP853", "LSODA"):
-        timer = [0.0]
-        c0 = time.perf_counter()
-        res = base.run(method=method, rhs_timer=timer)
-        total = time.perf_counter() - c0
-        out[method] = {"rtol": base.m.rtol, "wall_s": total, "rhs_s": timer[0], "nfev": res.nfev,
-                       "rhs_pct": 100.0 * timer[0] / total, "s_per_rhs": timer[0] / res.nfev}
+        cpu = []
+        for _ in range(1 if quick else 3):
+            c0 = time.process_time()
+            res = base.run(method=method)
+            cpu.append(time.process_time() - c0)
+        out[method] = {"rtol": base.m.rtol, "cpu_s": min(cpu), "nfev": res.nfev,
+                       "rhs_pct": 100.0 * s_per_rhs * res.nfev / min(cpu)}
     return out
 
 
@@ -445,7 +478,7 @@ def fmt_x(v):
 def make_table(R):
     L = []
     s = R["single_run"]
-    L.append("## Single run (CPU time per run, median [p10-p90])")
+    L.append("## Single run (CPU time per run, median [p10-p90], min)")
     L.append("| mission | C++ in-process | steps | RHS evals | root evals | rows | Python mslv.simulate | "
              "Python overhead | mslv-run process | mslv-run peak RSS |")
     L.append("|---|---|---|---|---|---|---|---|---|---|")
@@ -453,7 +486,8 @@ def make_table(R):
         c = s[name]
         py = R["python"].get(name) if R["python"].get("available") else None
         pr = R["mslv_run"][name]
-        L.append(f"| {name} | {fmt_ms(c['cpu_s']['median'])} [{fmt_ms(c['cpu_s']['p10'])}-{fmt_ms(c['cpu_s']['p90'])}]"
+        L.append(f"| {name} | {fmt_ms(c['cpu_s']['median'])} [{fmt_ms(c['cpu_s']['p10'])}-{fmt_ms(c['cpu_s']['p90'])}], "
+                 f"{fmt_ms(c['cpu_s']['min'])}"
                  f" | {c['steps']} | {c['rhs_evaluations']} | {c['root_evaluations']} | {c['rows']} | "
                  f"{fmt_ms(py['cpu_median_s']) if py else 'n/a'} | "
                  f"{(format(py['overhead_pct'], '+.1f') + ' %') if py else 'n/a'} | {fmt_ms(pr['cpu_median_s'])} | "
@@ -472,17 +506,19 @@ def make_table(R):
     if R.get("perf", {}).get("available"):
         L.append("- perf time samples by object: " + ", ".join(f"{k} {v:.1f} %"
                                                                for k, v in R["perf"]["pct_by_object"].items()))
-    L.append("\n## Accuracy-matched: CPU time at equal injection-state error (reference: scipy "
+    L.append("\n## Accuracy-matched: CPU time (best of N) at equal injection-state error (reference: scipy "
              f"{REFERENCE[0]} rtol={REFERENCE[1]:g})")
-    L.append("| mission | error | mslv | scipy DOP853 | scipy LSODA | DOP853/mslv | LSODA/mslv | mslv/DOP853 |")
-    L.append("|---|---|---|---|---|---|---|---|")
+    L.append("| mission | error | mslv | scipy DOP853 | scipy LSODA | DOP853/mslv | LSODA/mslv | mslv/DOP853 | "
+             "DOP853/(mslv RHS only) |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
     for name in MISSIONS:
         for t, row in R["ladder"][name]["at_error"].items():
             L.append(f"| {name} | {t} | {fmt_ms(row['mslv']['cpu_s_interpolated'])} | "
                      f"{fmt_ms(row['scipy_DOP853']['cpu_s_interpolated'])} | "
                      f"{fmt_ms(row['scipy_LSODA']['cpu_s_interpolated'])} | {fmt_x(row['speedup_vs_DOP853'])} | "
                      f"{fmt_x(row['speedup_vs_LSODA'])} | "
-                     f"{'n/a' if row['ratio_mslv_over_DOP853'] is None else format(row['ratio_mslv_over_DOP853'], '.4f')} |")
+                     f"{'n/a' if row['ratio_mslv_over_DOP853'] is None else format(row['ratio_mslv_over_DOP853'], '.4f')} | "
+                     f"{fmt_x(row.get('speedup_vs_DOP853_if_mslv_were_only_its_rhs'))} |")
     L.append("\n### Work-precision points (rtol: error, CPU)")
     for name in MISSIONS:
         for tool, pts in R["ladder"][name]["tools"].items():
@@ -525,7 +561,7 @@ def make_table(R):
         L.append(f"Right-hand side: C++ {1e6 * cost['cpp_s_per_rhs']:.2f} us per evaluation "
                  f"({cost['cpp_rhs_pct']:.1f} % of a run, callgrind share x CPU time); Python baseline "
                  f"{1e6 * cost['python_s_per_rhs']:.1f} us per evaluation ({cost['python_rhs_pct']:.0f} % of a "
-                 f"DOP853 run at 1e-8): {cost['python_s_per_rhs'] / cost['cpp_s_per_rhs']:.0f}x")
+                 f"DOP853 run at the mission's rtol): {cost['python_s_per_rhs'] / cost['cpp_s_per_rhs']:.0f}x")
     L.append("\n## Targets")
     for t in R["targets"]:
         L.append(f"- {t['name']}: {t['value_text']} (target {t['target_text']}): {'MET' if t['met'] else 'MISSED'}")
@@ -586,11 +622,11 @@ def main(argv=None):
         share = R["profile"]["inclusive_pct"]["rhs (Integrator::Impl::rhs_cb)"] / 100.0
         R["rhs_cost"] = {"cpp_rhs_pct": 100 * share, "cpp_s_per_rhs": share * c["cpu_s"]["median"] / c["rhs_evaluations"],
                          "python_rhs_pct": R["scipy_profile"]["DOP853"]["rhs_pct"],
-                         "python_s_per_rhs": R["scipy_profile"]["DOP853"]["s_per_rhs"]}
+                         "python_s_per_rhs": R["scipy_profile"]["s_per_rhs"]}
     log("scaling")
     R["scaling"] = scaling(a.build, a.quick)
     log("accuracy ladders (this is the long part)")
-    R["ladder"] = ladder(a.build, a.quick)
+    R["ladder"] = ladder(a.build, a.quick, R.get("rhs_cost", {}).get("cpp_s_per_rhs"))
     R["targets"] = evaluate_targets(R)
     R["machine"]["loadavg_end"] = list(os.getloadavg())
     R["elapsed_s"] = time.time() - t0

@@ -584,9 +584,11 @@ class Baseline:
         return f
 
     # -- the executive (src/simulation.cpp) --
-    def run(self, method="DOP853", rtol=None, dt=None, grid=True, count_steps=False, rhs_timer=None):
+    def run(self, method="DOP853", rtol=None, dt=None, grid=True, count_steps=False, rhs_timer=None,
+            segment_log=None):
         """Flies the mission. `rhs_timer`: a one-element list that accumulates the time spent in
-        the right-hand side (perf_counter around each call; for the profile, not for timing)."""
+        the right-hand side (perf_counter around each call; for the profile, not for timing).
+        `segment_log`: a list that gets (segment, t0, x0) of every solve_ivp call."""
         m_ = self.m
         rtol = m_.rtol if rtol is None else rtol
         dt = m_.dt if dt is None else dt
@@ -709,6 +711,8 @@ class Baseline:
                 if t_eval.size == 0:
                     t_eval = None
             fun = self.make_rhs(seg)
+            if segment_log is not None:
+                segment_log.append((dict(seg), t0, list(x0)))
             if rhs_timer is not None:
                 inner, clock = fun, time.perf_counter
 
