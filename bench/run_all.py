@@ -269,7 +269,7 @@ def callgrind_profile(build, quick):
         "rhs (Integrator::Impl::rhs_cb)": inclusive(r"Integrator::Impl::rhs_cb"),
         "roots (Integrator::Impl::root_cb)": inclusive(r"Integrator::Impl::root_cb"),
         "output rows (record_row)": inclusive(r"Simulation::Impl::record_row"),
-        "dense output for rows (Integrator::interpolate)": inclusive(r"Integrator::interpolate"),
+        "dense output (Integrator::interpolate: grid rows and the per-step q/heat midpoints)": inclusive(r"Integrator::interpolate"),
         "flight conditions for rows (snapshot + pitch rate)": inclusive(r"Simulation::Impl::snapshot\(\)")
         + inclusive(r"Simulation::Impl::pitch_rate"),
         "columns appended (for_each_column into Trajectory)": inclusive(r"for_each_column<mslv::Trajectory::append"),
