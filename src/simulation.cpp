@@ -66,6 +66,7 @@ struct Simulation::Impl final : OdeSystem {
   bool inertial_form = false;   // formulation: inertial Cartesian (else flight-path)
   double hold_heading = 0.0;  // heading held by the current vertical-rise phase
   bool holding = false;       // the current phase is a vertical rise
+  bool zero_attitude = false; // the current law flies alpha = beta = 0 (gravity turn, or the plan is over)
   enum class Pending { kNone, kRoot, kStop } pending = Pending::kNone;
 
   std::vector<RootSpec> roots_spec;
@@ -244,6 +245,7 @@ struct Simulation::Impl final : OdeSystem {
     const auto s = static_cast<std::size_t>(stage);
     x[kFlightPathAngle] -= p.pitch_kick_rad;
     holding = std::holds_alternative<VerticalRiseConfig>(p.steering);
+    zero_attitude = std::holds_alternative<GravityTurnConfig>(p.steering);
     if (holding) hold_heading = x[kHeading];
     seg.phase_start_time_s = t;
     seg.thrusting = p.thrust;
@@ -292,14 +294,14 @@ struct Simulation::Impl final : OdeSystem {
   struct Snapshot {
     FlightConditions fc;
     StateVector xdot{};
-    std::string phase_name;
+    const std::string* phase_name = nullptr;
     int stage = 0;
   };
   Snapshot snapshot() const {
     Snapshot sn;
     sn.fc = conditions(t, x);
     flight_path_derivatives(sn.fc, env, sn.xdot.data());
-    sn.phase_name = phase_cfg().name;
+    sn.phase_name = &phase_cfg().name;
     sn.stage = stage + 1;
     return sn;
   }
@@ -309,7 +311,7 @@ struct Simulation::Impl final : OdeSystem {
     e.name = name;
     e.trigger = trigger;
     e.t_s = t;
-    e.phase_before = before.phase_name;
+    e.phase_before = *before.phase_name;
     e.stage_before = before.stage;
     e.alt_m = before.fc.alt_m;
     e.speed_mps = x[kSpeed];
@@ -326,7 +328,7 @@ struct Simulation::Impl final : OdeSystem {
     e.mass_after_kg = x[kMass];
     e.stage_after = stage + 1;
     const Snapshot after = snapshot();
-    e.phase_after = status == Status::kRunning ? after.phase_name : "";
+    e.phase_after = status == Status::kRunning ? *after.phase_name : "";
     e.alpha_after_rad = after.fc.alpha_rad;
     e.gamma_rate_after_radps = after.xdot[kFlightPathAngle];
     e.thrust_after_N = after.fc.thrust_N;
@@ -384,6 +386,7 @@ struct Simulation::Impl final : OdeSystem {
     steering = make_steering(GravityTurnConfig{}, {t, x[kFlightPathAngle], nullptr});
     seg.steering = steering.get();
     holding = false;
+    zero_attitude = true;
     const OrbitElements o = orbit_elements(inertial(t, x.data()), orbit_mu);
     const double hp = o.periapsis_radius_m - env.earth.radius_m;
     const bool closed = o.eccentricity < 1.0;
@@ -509,6 +512,14 @@ struct Simulation::Impl final : OdeSystem {
     double q1 = 0.0, h1 = 0.0, a1 = 0.0, qm = 0.0, hm = 0.0, am = 0.0;
     air_loads(flight_path(t1, x_int), q1, h1, a1);
     const double tm = 0.5 * (t0 + t1);
+    // Out of the air (both ends below 1e-6 of the maxima so far) there is no peak worth finding.
+    const bool negligible = std::max(q1, step_start_q) < 1e-6 * max_q.value &&
+                            std::max(h1, step_start_heat) < 1e-6 * max_heat.value;
+    if (negligible && step_start_loads_valid) {
+      step_start_q = q1;
+      step_start_heat = h1;
+      return;
+    }
     if (t1 > t0) air_loads(interpolate_flight_path(tm), qm, hm, am);
     auto keep = [](Extremum& e, double v, double tt, double alt) {
       if (v > e.value) e = {v, tt, alt};
@@ -570,6 +581,7 @@ struct Simulation::Impl final : OdeSystem {
   /// grid rows, one-sided at events so it never straddles the discontinuity.
   double pitch_rate(const Snapshot& sn, int side) const {
     if (sn.fc.hold()) return 0.0;
+    if (zero_attitude) return sn.xdot[kFlightPathAngle];  // alpha = beta = 0: pitch = gamma
     const double h = 1e-3;
     const double hp = side < 0 ? 0.0 : h, hm = side > 0 ? 0.0 : h;
     StateVector xp = x, xm = x;
