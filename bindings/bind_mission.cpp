@@ -46,24 +46,6 @@ Trigger::Kind trigger_kind_from_name(const std::string& name) {
   throw ConfigError("unknown trigger '" + name + "' (allowed: " + known + ")");
 }
 
-template <class S, class = void>
-struct HasFormulation : std::false_type {};
-template <class S>
-struct HasFormulation<S, std::void_t<decltype(std::declval<S&>().formulation)>> : std::true_type {};
-
-/// IntegratorSettings::formulation appears with the inertial equations of motion; bind it when
-/// the core has it.
-template <class S>
-void bind_formulation(py::class_<S>& cls) {
-  if constexpr (HasFormulation<S>::value) {
-    using F = decltype(std::declval<S&>().formulation);
-    py::enum_<F>(cls, "Formulation", "Equations of motion integrated.")
-        .value("flight_path", F::kFlightPath, "spherical flight-path form")
-        .value("inertial", F::kInertial, "inertial Cartesian form");
-    cls.def_readwrite("formulation", &S::formulation, "Equations of motion: Formulation.flight_path or .inertial.");
-  }
-}
-
 }  // namespace
 
 void bind_mission(py::module_& m) {
@@ -321,8 +303,13 @@ void bind_mission(py::module_& m) {
       .def_readwrite("rtol", &IntegratorSettings::rtol, "Relative tolerance [-].")
       .def_readwrite("atol_scale", &IntegratorSettings::atol_scale, "atol_i = rtol * atol_scale * size_i [-].")
       .def_readwrite("max_step_s", &IntegratorSettings::max_step_s, "Largest step [s]; 0 = unlimited.")
-      .def_readwrite("max_steps", &IntegratorSettings::max_steps, "Most internal steps [-].");
-  bind_formulation(integ);
+      .def_readwrite("max_steps", &IntegratorSettings::max_steps, "Most internal steps of the whole run [-].")
+      .def_readwrite("max_order", &IntegratorSettings::max_order, "Highest method order; 0 = the method's maximum [-].");
+  py::enum_<IntegratorSettings::Formulation>(integ, "Formulation", "Equations of motion integrated.")
+      .value("flight_path", IntegratorSettings::Formulation::kFlightPath, "spherical flight-path form")
+      .value("inertial", IntegratorSettings::Formulation::kInertial, "inertial Cartesian form");
+  integ.def_readwrite("formulation", &IntegratorSettings::formulation,
+                      "Equations of motion: IntegratorSettings.Formulation.flight_path or .inertial.");
 
   py::class_<OutputSettings> out(m, "OutputSettings", "Output grid ([output]).");
   def_kwargs_init(out);

@@ -1663,10 +1663,18 @@ class IntegratorSettings:
     @property
     def formulation(self) -> IntegratorSettings.Formulation:
         """
-        Equations of motion: Formulation.flight_path or .inertial.
+        Equations of motion: IntegratorSettings.Formulation.flight_path or .inertial.
         """
     @formulation.setter
     def formulation(self, arg0: IntegratorSettings.Formulation) -> None:
+        ...
+    @property
+    def max_order(self) -> int:
+        """
+        Highest method order; 0 = the method's maximum [-].
+        """
+    @max_order.setter
+    def max_order(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def max_step_s(self) -> float:
@@ -1679,7 +1687,7 @@ class IntegratorSettings:
     @property
     def max_steps(self) -> int:
         """
-        Most internal steps [-].
+        Most internal steps of the whole run [-].
         """
     @max_steps.setter
     def max_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
