@@ -106,9 +106,18 @@ void write_trajectory_csv(std::ostream& out, const Trajectory& tr) {
   for (std::size_t i = 0; i < names.size(); ++i) out << (i ? "," : "") << names[i];
   out << '\n';
   const auto& cols = tr.columns();
+  std::string line;  // one row formatted in place, written at once
+  char cell[32];
   for (std::size_t r = 0; r < tr.rows(); ++r) {
-    for (std::size_t c = 0; c < cols.size(); ++c) out << (c ? "," : "") << number(cols[c][r]);
-    out << '\n';
+    line.clear();
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      if (c) line += ',';
+      const double v = cols[c][r];
+      if (std::isfinite(v)) line.append(cell, std::to_chars(cell, cell + sizeof cell, v).ptr);
+      else line += number(v);
+    }
+    line += '\n';
+    out.write(line.data(), static_cast<std::streamsize>(line.size()));
   }
 }
 

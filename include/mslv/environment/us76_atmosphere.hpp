@@ -33,6 +33,10 @@ class Us76Atmosphere final : public Atmosphere {
     const AtmosphereSample top = lower(86000.0);
     upper_rho_[0] = top.density_kgpm3;
     upper_p_[0] = top.pressure_Pa;
+    for (std::size_t i = 0; i < kUpperZ.size(); ++i) {
+      log_rho_[i] = std::log(upper_rho_[i]);
+      log_p_[i] = std::log(upper_p_[i]);
+    }
   }
 
   AtmosphereSample sample(double alt_m) const override {
@@ -44,8 +48,8 @@ class Us76Atmosphere final : public Atmosphere {
     std::size_t i = 0;
     while (i + 2 < kUpperZ.size() && zk >= kUpperZ[i + 1]) ++i;
     const double w = (zk - kUpperZ[i]) / (kUpperZ[i + 1] - kUpperZ[i]);  // > 1 above 1000 km
-    s.density_kgpm3 = std::exp(std::log(upper_rho_[i]) + w * std::log(upper_rho_[i + 1] / upper_rho_[i]));
-    s.pressure_Pa = std::exp(std::log(upper_p_[i]) + w * std::log(upper_p_[i + 1] / upper_p_[i]));
+    s.density_kgpm3 = std::exp(log_rho_[i] + w * (log_rho_[i + 1] - log_rho_[i]));
+    s.pressure_Pa = std::exp(log_p_[i] + w * (log_p_[i + 1] - log_p_[i]));
     s.speed_of_sound_mps = std::sqrt(kGammaAir * s.pressure_Pa / s.density_kgpm3);
     return s;
   }
@@ -114,7 +118,7 @@ class Us76Atmosphere final : public Atmosphere {
       1.4518e-6, 3.0236e-7, 8.2130e-8, 3.1908e-8, 1.7036e-8, 1.0873e-8, 7.5138e-9};
 
   std::array<double, 8> base_p_{};
-  std::array<double, 21> upper_rho_{}, upper_p_{};
+  std::array<double, 21> upper_rho_{}, upper_p_{}, log_rho_{}, log_p_{};
 };
 
 }  // namespace mslv
