@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <limits>
 
@@ -36,6 +37,13 @@ int direction_of(Trigger::Kind k) {
     default:
       return -1;
   }
+}
+
+/// A number for messages, with `digits` decimals.
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
 }
 
 double thread_cpu_seconds() {
@@ -229,8 +237,8 @@ struct Simulation::Impl final : OdeSystem {
     if (xd[kSpeed] > 0.0) return;
     const double weight = x[kMass] * fc.gravity.radial_mps2;
     status = Status::kNoLiftoff;
-    message = "cannot lift off: thrust " + std::to_string(fc.thrust_N) + " N against weight " +
-              std::to_string(weight) + " N (T/W = " + std::to_string(fc.thrust_N / weight) +
+    message = "cannot lift off: thrust " + fixed(fc.thrust_N, 0) + " N against weight " +
+              fixed(weight, 0) + " N (T/W = " + fixed(fc.thrust_N / weight, 3) +
               ") in phase '" + phase_cfg().name + "'";
   }
 
@@ -392,10 +400,10 @@ struct Simulation::Impl final : OdeSystem {
     const bool closed = o.eccentricity < 1.0;
     status = closed && hp > mission.flight.min_perigee_altitude_m ? Status::kOrbit : Status::kSuborbital;
     message = status == Status::kOrbit
-                  ? "orbit reached: perigee " + std::to_string(hp / 1000.0) + " km, apogee " +
-                        std::to_string((o.apoapsis_radius_m - env.earth.radius_m) / 1000.0) + " km"
-                  : "flight plan completed without orbit: perigee altitude " + std::to_string(hp / 1000.0) +
-                        " km (orbit needs > " + std::to_string(mission.flight.min_perigee_altitude_m / 1000.0) + " km)";
+                  ? "orbit reached: perigee " + fixed(hp / 1000.0, 3) + " km, apogee " +
+                        fixed((o.apoapsis_radius_m - env.earth.radius_m) / 1000.0, 3) + " km"
+                  : "flight plan completed without orbit: perigee altitude " + fixed(hp / 1000.0, 1) +
+                        " km (orbit needs > " + fixed(mission.flight.min_perigee_altitude_m / 1000.0, 1) + " km)";
   }
 
   // ---- stepping ------------------------------------------------------------------------
@@ -413,8 +421,8 @@ struct Simulation::Impl final : OdeSystem {
         case RootSpec::Source::kImpact:
           if (status == Status::kRunning) {
             status = Status::kImpact;
-            message = "ground impact at t = " + std::to_string(t) + " s, downrange " +
-                      std::to_string(x[kDownrange] / 1000.0) + " km, in phase '" + phase_cfg().name + "'";
+            message = "ground impact at t = " + fixed(t, 3) + " s, downrange " +
+                      fixed(x[kDownrange] / 1000.0, 3) + " km, in phase '" + phase_cfg().name + "'";
             EventRecord e = make_record("impact", "impact", before);
             complete_record(e);
             events.push_back(e);
@@ -423,8 +431,8 @@ struct Simulation::Impl final : OdeSystem {
         case RootSpec::Source::kStall:
           if (status == Status::kRunning) {
             status = Status::kStalled;
-            message = "speed fell below 1 m/s at t = " + std::to_string(t) + " s, altitude " +
-                      std::to_string(before.fc.alt_m / 1000.0) + " km, in phase '" + phase_cfg().name +
+            message = "speed fell below 1 m/s at t = " + fixed(t, 3) + " s, altitude " +
+                      fixed(before.fc.alt_m / 1000.0, 3) + " km, in phase '" + phase_cfg().name +
                       "': the vehicle falls back";
             EventRecord e = make_record("stall", "stall", before);
             complete_record(e);
@@ -617,7 +625,7 @@ struct Simulation::Impl final : OdeSystem {
         } else if (t == t_int && pending == Pending::kStop) {
           pending = Pending::kNone;
           status = Status::kTimeLimit;
-          message = "time limit flight.max_time_s = " + std::to_string(mission.flight.max_time_s) +
+          message = "time limit flight.max_time_s = " + fixed(mission.flight.max_time_s, 1) +
                     " s reached in phase '" + phase_cfg().name + "'";
           if (trajectory.column("t_s").back() != t) record_row(0);
         }

@@ -1,7 +1,9 @@
 // mslv-run: run a mission file, write trajectory CSV, events CSV and summary JSON.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "mslv/io/mission_loader.hpp"
@@ -25,7 +27,16 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", traj_path, "Trajectory CSV (default: standard output)");
   app.add_option("--events", events_path, "Event table CSV");
   app.add_option("--summary", summary_path, "Summary JSON");
-  app.add_option("--dt", dt, "Output grid spacing in seconds (overrides output.dt_s)")->check(CLI::PositiveNumber);
+  const CLI::Validator positive_seconds(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !(v > 0.0) || !std::isfinite(v))
+          return "must be a positive number of seconds, got '" + text + "'";
+        return {};
+      },
+      "SECONDS > 0");
+  app.add_option("--dt", dt, "Output grid spacing in seconds (overrides output.dt_s)")->check(positive_seconds);
   app.add_flag("-q,--quiet", quiet, "Do not print the summary line on standard error");
   app.set_version_flag("--version", std::string("mslv-run ") + MSLV_VERSION);
   try {
