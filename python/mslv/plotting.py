@@ -141,28 +141,20 @@ def _q(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event], label_e
     _time_plot(ax, cols, events, [("q_Pa", 1e-3, "q")], "dynamic pressure [kPa]", "Dynamic pressure", label_events)
 
 
-def _drag_vs_alt(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event], label_events: bool = True) -> None:
-    alt = np.asarray(cols["alt_m"]) * 1e-3
-    drag = np.asarray(cols["drag_N"]) * 1e-3
-    ax.plot(alt, drag, linewidth=1.4, color="C1")
-    ax.set_xlabel("altitude [km]")
-    ax.set_ylabel("drag [kN]")
-    ax.set_title("Drag vs altitude")
-    ax.grid(True, alpha=0.3)
-    if label_events:
-        _mark_events_at(ax, [e for e in events if e[2] < 150e3], alt, drag, np.asarray(cols["t_s"]))
-
-
-def _gravity_vs_alt(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event], label_events: bool = True) -> None:
-    alt = np.asarray(cols["alt_m"]) * 1e-3
-    g = np.asarray(cols["gravity_m_s2"])
-    ax.plot(alt, g, linewidth=1.4, color="C2")
-    ax.set_xlabel("altitude [km]")
-    ax.set_ylabel("radial gravity [m/s$^2$]")
-    ax.set_title("Gravity vs altitude")
-    ax.grid(True, alpha=0.3)
-    if label_events:
-        _mark_events_at(ax, events, alt, g, np.asarray(cols["t_s"]))
+def _against_altitude(column: str, scale: float, ylabel: str, title: str, color: str,
+                      events_below_m: float = float("inf")) -> Callable[..., None]:
+    """A quantity plotted against altitude [km], events marked as points (the paper's figs. 14-15)."""
+    def draw(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event], label_events: bool = True) -> None:
+        alt = np.asarray(cols["alt_m"]) * 1e-3
+        y = np.asarray(cols[column]) * scale
+        ax.plot(alt, y, linewidth=1.4, color=color)
+        ax.set_xlabel("altitude [km]")
+        ax.set_ylabel(ylabel)
+        ax.set_title(title)
+        ax.grid(True, alpha=0.3)
+        if label_events:
+            _mark_events_at(ax, [e for e in events if e[2] < events_below_m], alt, y, np.asarray(cols["t_s"]))
+    return draw
 
 
 def _ground_track(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event], label_events: bool = True) -> None:
@@ -241,8 +233,8 @@ PLOTS: Dict[str, Callable[..., Any]] = {
     "flight_path_angle": _simple("gamma_deg", 1.0, "flight-path angle [deg]", "Flight-path angle vs time"),
     "mach": _simple("mach", 1.0, "Mach number [-]", "Mach number vs time"),
     "dynamic_pressure": _q,
-    "drag_vs_altitude": _drag_vs_alt,
-    "gravity_vs_altitude": _gravity_vs_alt,
+    "drag_vs_altitude": _against_altitude("drag_N", 1e-3, "drag [kN]", "Drag vs altitude", "C1", events_below_m=150e3),
+    "gravity_vs_altitude": _against_altitude("gravity_m_s2", 1.0, "radial gravity [m/s$^2$]", "Gravity vs altitude", "C2"),
     "mass": _simple("mass_kg", 1.0, "mass [kg]", "Mass vs time"),
     "angle_of_attack": _simple("alpha_deg", 1.0, "angle of attack [deg]", "Angle of attack vs time"),
     "axial_load": _simple("axial_accel_g", 1.0, "axial load factor [g$_0$]", "Axial g-load vs time"),
