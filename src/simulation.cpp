@@ -148,7 +148,6 @@ struct Simulation::Impl final : OdeSystem {
   }
 
   double root_value(const RootSpec& rs, double tt, const double* y) const {
-    if (rs.source == RootSpec::Source::kDepletion) return y[kMass] - seg.burnout_mass_kg;
     const double alt = y[kRadius] - env.earth.radius_m;
     const double v = y[kSpeed];
     const double val = rs.trigger.value;
