@@ -1,6 +1,8 @@
 // Mission configuration -> model objects.
 #include "mslv/simulation/model_factory.hpp"
 
+#include <type_traits>
+
 #include "mslv/environment/exponential_atmosphere.hpp"
 #include "mslv/environment/igf1980_gravity.hpp"
 #include "mslv/environment/j2_gravity.hpp"
@@ -78,51 +80,84 @@ std::shared_ptr<const Aerodynamics> make_aerodynamics(const AerodynamicsConfig& 
       }}, config.drag);
 }
 
-Vehicle make_vehicle(const VehicleConfig& config) {
-  Vehicle v;
-  v.payload_mass_kg = config.payload_mass_kg;
+namespace {
+
+/// A configuration number as the scalar T: itself for double, seeded for AutoDiff.
+struct PlainNumbers {
+  double operator()(const double& field) const { return field; }
+};
+
+template <class T, class Numbers>
+VehicleT<T> build_vehicle(const VehicleConfig& config, const Numbers& number) {
+  VehicleT<T> v;
+  v.payload_mass_kg = number(config.payload_mass_kg);
   for (const auto& s : config.stages) {
-    Stage st;
+    StageT<T> st;
     st.name = s.name;
-    st.inert_mass_kg = s.inert_mass_kg;
-    st.propellant_mass_kg = s.propellant_mass_kg;
-    st.reference_area_m2 = s.reference_area_m2;
-    st.engine.isp_vac_s = s.isp_vac_s;
-    st.engine.nozzle_exit_area_m2 = s.nozzle_exit_area_m2;
-    st.engine.exit_area_factor = s.exit_area_factor;
+    st.inert_mass_kg = number(s.inert_mass_kg);
+    st.propellant_mass_kg = number(s.propellant_mass_kg);
+    st.reference_area_m2 = number(s.reference_area_m2);
+    st.engine.isp_vac_s = number(s.isp_vac_s);
+    st.engine.nozzle_exit_area_m2 = number(s.nozzle_exit_area_m2);
+    st.engine.exit_area_factor = number(s.exit_area_factor);
     st.engine.thrust_vac_N = s.thrust_vac_N;
+    if (s.thrust_vac_N.y().size() == 1 && s.thrust_vac_N.y()[0] != 0.0)  // constant thrust: its value may be free
+      st.engine.thrust_scale = number(s.thrust_vac_N.y()[0]) / s.thrust_vac_N.y()[0];
     st.aerodynamics = make_aerodynamics(s.aerodynamics);
     v.stages.push_back(std::move(st));
   }
-  for (const auto& j : config.jettison_items) v.jettison_items.push_back({j.name, j.mass_kg});
+  for (const auto& j : config.jettison_items) v.jettison_items.push_back({j.name, number(j.mass_kg)});
   return v;
 }
 
-std::unique_ptr<Steering> make_steering(const SteeringConfig& config, const SteeringStart& start) {
+template <class T, class Numbers>
+std::unique_ptr<SteeringT<T>> build_steering(const SteeringConfig& config, const SteeringStartT<T>& start,
+                                             const Numbers& number) {
   return std::visit(Overloaded{
-      [](const VerticalRiseConfig&) -> std::unique_ptr<Steering> { return std::make_unique<VerticalRise>(); },
-      [](const GravityTurnConfig&) -> std::unique_ptr<Steering> { return std::make_unique<GravityTurn>(); },
-      [&](const GammaProgramConfig& c) -> std::unique_ptr<Steering> {
-        GammaProgram::Parameters p;
-        p.mu1 = c.mu1;
-        p.mu2 = c.mu2;
-        p.gamma_start_rad = c.gamma_start_rad.value_or(start.gamma_rad);
-        p.gamma_end_rad = c.gamma_end_rad;
-        p.alpha_max_rad = c.alpha_max_rad;
-        p.tracking_time_s = c.tracking_time_s;
-        return std::make_unique<GammaProgram>(p);
+      [](const VerticalRiseConfig&) -> std::unique_ptr<SteeringT<T>> { return std::make_unique<VerticalRiseT<T>>(); },
+      [](const GravityTurnConfig&) -> std::unique_ptr<SteeringT<T>> { return std::make_unique<GravityTurnT<T>>(); },
+      [&](const GammaProgramConfig& c) -> std::unique_ptr<SteeringT<T>> {
+        typename GammaProgramT<T>::Parameters p;
+        p.mu1 = number(c.mu1);
+        p.mu2 = number(c.mu2);
+        p.gamma_start_rad = c.gamma_start_rad ? T(number(*c.gamma_start_rad)) : start.gamma_rad;
+        p.gamma_end_rad = number(c.gamma_end_rad);
+        p.alpha_max_rad = number(c.alpha_max_rad);
+        p.tracking_time_s = number(c.tracking_time_s);
+        return std::make_unique<GammaProgramT<T>>(p);
       },
-      [&](const AlphaProgramConfig& c) -> std::unique_ptr<Steering> {
-        return std::make_unique<AlphaProgram>(c.alpha_m_rad, c.a_ps, c.t1_s.value_or(start.t_s));
+      [&](const AlphaProgramConfig& c) -> std::unique_ptr<SteeringT<T>> {
+        return std::make_unique<AlphaProgramT<T>>(number(c.alpha_m_rad), number(c.a_ps),
+                                                  c.t1_s ? T(number(*c.t1_s)) : start.t_s);
       },
-      [](const AttitudeTableConfig& c) -> std::unique_ptr<Steering> {
-        return std::make_unique<AttitudeTable>(c.pitch_rad, c.yaw_rad);
+      [](const AttitudeTableConfig& c) -> std::unique_ptr<SteeringT<T>> {
+        return std::make_unique<AttitudeTableT<T>>(c.pitch_rad, c.yaw_rad);
       },
-      [&](const ExternalSteeringConfig&) -> std::unique_ptr<Steering> {
-        if (!start.external || !*start.external)
-          throw ConfigError("steering law 'external' needs a callback given to the Simulation");
-        return std::make_unique<ExternalSteering>(*start.external);
+      [&](const ExternalSteeringConfig&) -> std::unique_ptr<SteeringT<T>> {
+        if constexpr (std::is_same_v<T, double>) {
+          if (!start.external || !*start.external)
+            throw ConfigError("steering law 'external' needs a callback given to the Simulation");
+          return std::make_unique<ExternalSteering>(*start.external);
+        } else {
+          throw ConfigError("sensitivities are not available through an 'external' steering law (a host "
+                            "callback cannot be differentiated)");
+        }
       }}, config);
+}
+
+}  // namespace
+
+Vehicle make_vehicle(const VehicleConfig& config) { return build_vehicle<double>(config, PlainNumbers{}); }
+VehicleT<AutoDiff> make_vehicle(const VehicleConfig& config, const ParameterSeeds& seeds) {
+  return build_vehicle<AutoDiff>(config, seeds);
+}
+
+std::unique_ptr<Steering> make_steering(const SteeringConfig& config, const SteeringStart& start) {
+  return build_steering<double>(config, start, PlainNumbers{});
+}
+std::unique_ptr<SteeringT<AutoDiff>> make_steering(const SteeringConfig& config, const SteeringStartT<AutoDiff>& start,
+                                                   const ParameterSeeds& seeds) {
+  return build_steering<AutoDiff>(config, start, seeds);
 }
 
 }  // namespace mslv

@@ -7,22 +7,35 @@
 
 #include <Eigen/Core>
 
+#include "mslv/core/autodiff.hpp"
+
 namespace mslv {
 
-struct InertialState {
-  Eigen::Vector3d r_I = Eigen::Vector3d::Zero();  ///< position [m]
-  Eigen::Vector3d v_I = Eigen::Vector3d::Zero();  ///< inertial velocity [m/s]
+template <class T>
+using Vector3 = Eigen::Matrix<T, 3, 1>;
+
+/// Position and velocity in the inertial frame (T is double or AutoDiff).
+template <class T>
+struct InertialStateT {
+  Vector3<T> r_I = Vector3<T>::Zero();  ///< position [m]
+  Vector3<T> v_I = Vector3<T>::Zero();  ///< inertial velocity [m/s]
 };
+using InertialState = InertialStateT<double>;
 
 /// Local north, east and up unit vectors in the inertial frame at Earth-fixed longitude `lon`,
 /// geocentric latitude `lat`, time t.
-struct LocalBasis {
-  Eigen::Vector3d north, east, up;
+template <class T>
+struct LocalBasisT {
+  Vector3<T> north, east, up;
 };
-inline LocalBasis local_basis(double t_s, double lon_rad, double lat_rad, double omega_radps) {
-  const double th = lon_rad + omega_radps * t_s;
-  const double cl = std::cos(lat_rad), sl = std::sin(lat_rad), ct = std::cos(th), st = std::sin(th);
-  return {Eigen::Vector3d(-sl * ct, -sl * st, cl), Eigen::Vector3d(-st, ct, 0.0), Eigen::Vector3d(cl * ct, cl * st, sl)};
+using LocalBasis = LocalBasisT<double>;
+template <class T>
+LocalBasisT<T> local_basis(const T& t_s, const T& lon_rad, const T& lat_rad, double omega_radps) {
+  using std::cos;
+  using std::sin;
+  const T th = lon_rad + omega_radps * t_s;
+  const T cl = cos(lat_rad), sl = sin(lat_rad), ct = cos(th), st = sin(th);
+  return {Vector3<T>(-sl * ct, -sl * st, cl), Vector3<T>(-st, ct, T(0.0)), Vector3<T>(cl * ct, cl * st, sl)};
 }
 
 /// Spherical position and Earth-relative velocity in flight-path variables.
@@ -52,13 +65,16 @@ inline FlightPathPoint flight_path_from_inertial(double t_s, const Eigen::Vector
 /// Inertial position and velocity from spherical position (r, Earth-fixed lon, geocentric lat),
 /// Earth-relative speed V, flight-path angle gamma and heading chi, at time t on an Earth
 /// rotating at omega: v_I = v_rel + omega x r.
-inline InertialState inertial_from_flight_path(double t_s, double r_m, double lon_rad, double lat_rad,
-                                               double v_mps, double gamma_rad, double chi_rad,
-                                               double omega_radps) {
-  const LocalBasis b = local_basis(t_s, lon_rad, lat_rad, omega_radps);
-  const double vn = v_mps * std::cos(gamma_rad) * std::cos(chi_rad);
-  const double ve = v_mps * std::cos(gamma_rad) * std::sin(chi_rad) + omega_radps * r_m * std::cos(lat_rad);
-  const double vu = v_mps * std::sin(gamma_rad);
+template <class T>
+InertialStateT<T> inertial_from_flight_path(const T& t_s, const T& r_m, const T& lon_rad, const T& lat_rad,
+                                            const T& v_mps, const T& gamma_rad, const T& chi_rad,
+                                            double omega_radps) {
+  using std::cos;
+  using std::sin;
+  const LocalBasisT<T> b = local_basis(t_s, lon_rad, lat_rad, omega_radps);
+  const T vn = v_mps * cos(gamma_rad) * cos(chi_rad);
+  const T ve = v_mps * cos(gamma_rad) * sin(chi_rad) + omega_radps * r_m * cos(lat_rad);
+  const T vu = v_mps * sin(gamma_rad);
   return {r_m * b.up, vn * b.north + ve * b.east + vu * b.up};
 }
 

@@ -1,10 +1,12 @@
 #pragma once
 /// Everything derived from one state: air, gravity, thrust, steering, forces. Computed once per
 /// right-hand-side call and reused for outputs, so the CSV shows exactly what was integrated.
+/// Written once for the scalar T: double for plain runs, AutoDiff for sensitivities.
 
 #include <algorithm>
 #include <cmath>
 
+#include "mslv/core/autodiff.hpp"
 #include "mslv/core/constants.hpp"
 #include "mslv/dynamics/rotating_frame_terms.hpp"
 #include "mslv/environment/environment.hpp"
@@ -14,82 +16,112 @@
 namespace mslv {
 
 /// What stays constant between two discontinuities (events): the active configuration.
-struct FlightSegment {
-  const Stage* stage = nullptr;            ///< lowest attached stage (area, aerodynamics, engine)
+template <class T>
+struct FlightSegmentT {
+  const StageT<T>* stage = nullptr;        ///< lowest attached stage (area, aerodynamics, engine)
   bool thrusting = false;                  ///< its engine burns
-  double ignition_time_s = 0.0;            ///< of the current stage (thrust-curve clock)
-  double stage_ignition_mass_kg = 1.0;     ///< m_0i, mass at the stage's ignition (for mu)
-  double burnout_mass_kg = 0.0;            ///< mass when the stage's propellant is exhausted
-  double phase_start_time_s = 0.0;
-  const Steering* steering = nullptr;
+  T ignition_time_s = 0.0;                 ///< of the current stage (thrust-curve clock)
+  T stage_ignition_mass_kg = 1.0;          ///< m_0i, mass at the stage's ignition (for mu)
+  T burnout_mass_kg = 0.0;                 ///< mass when the stage's propellant is exhausted
+  T phase_start_time_s = 0.0;
+  const SteeringT<T>* steering = nullptr;
 };
+using FlightSegment = FlightSegmentT<double>;
 
 /// Kinematic state in flight-path variables (the inertial form converts to these first).
-struct KinematicState {
-  double t_s = 0.0, r_m = 0.0, lon_rad = 0.0, lat_rad = 0.0;
-  double speed_mps = 0.0, gamma_rad = 0.0, chi_rad = 0.0, mass_kg = 0.0;
+template <class T>
+struct KinematicStateT {
+  T t_s = 0.0, r_m = 0.0, lon_rad = 0.0, lat_rad = 0.0;
+  T speed_mps = 0.0, gamma_rad = 0.0, chi_rad = 0.0, mass_kg = 0.0;
 };
+using KinematicState = KinematicStateT<double>;
 
-struct FlightConditions {
-  KinematicState x;
-  double alt_m = 0.0;
-  AtmosphereSample air;
-  double mach = 0.0, q_Pa = 0.0, heat_flux_Wpm2 = 0.0;  ///< heat flux: free-molecular rho V^3 / 2
-  GravitySample gravity;
-  double thrust_vac_N = 0.0, thrust_N = 0.0, mass_flow_kgps = 0.0, throttle = 0.0;
-  double mass_fraction = 0.0;
-  SteeringCommand::Mode mode = SteeringCommand::Mode::kAttitude;
-  double alpha_rad = 0.0, beta_rad = 0.0;
+template <class T>
+struct FlightConditionsT {
+  KinematicStateT<T> x;
+  T alt_m = 0.0;
+  AtmosphereSampleT<T> air;
+  T mach = 0.0, q_Pa = 0.0, heat_flux_Wpm2 = 0.0;  ///< heat flux: free-molecular rho V^3 / 2
+  GravitySampleT<T> gravity;
+  T thrust_vac_N = 0.0, thrust_N = 0.0, mass_flow_kgps = 0.0, throttle = 0.0;
+  T mass_fraction = 0.0;
+  SteeringMode mode = SteeringMode::kAttitude;
+  T alpha_rad = 0.0, beta_rad = 0.0;
   bool alpha_limited = false;        ///< the commanded flight-path rate needed |alpha| > alpha_max
-  double cd = 0.0, cl_alpha_per_rad = 0.0;
-  double drag_N = 0.0, lift_N = 0.0, side_force_N = 0.0;
-  double force_along_N = 0.0, force_normal_N = 0.0, force_side_N = 0.0;  ///< F_V, F_N, F_S
-  RotatingFrameTerms frame;          ///< gravity/centrifugal/Coriolis accelerations
-  bool hold() const { return mode == SteeringCommand::Mode::kHold; }
+  T cd = 0.0, cl_alpha_per_rad = 0.0;
+  T drag_N = 0.0, lift_N = 0.0, side_force_N = 0.0;
+  T force_along_N = 0.0, force_normal_N = 0.0, force_side_N = 0.0;  ///< F_V, F_N, F_S
+  RotatingFrameTermsT<T> frame;      ///< gravity/centrifugal/Coriolis accelerations
+  bool hold() const { return mode == SteeringMode::kHold; }
 };
+using FlightConditions = FlightConditionsT<double>;
 
 /// Solves T sin(alpha) + k alpha = f for alpha (Newton; k = q S C_L_alpha >= 0), limited to
 /// |alpha| <= alpha_max (pi/2 when alpha_max <= 0). Sets `limited` when the limit binds.
-inline double solve_alpha(double thrust_N, double k_N, double f_N, double alpha_max_rad, bool& limited) {
-  const double cap = alpha_max_rad > 0.0 ? alpha_max_rad : 0.5 * kPi;
+/// With AutoDiff the converged Newton iterate carries the implicit-function derivative.
+template <class T>
+T solve_alpha(const T& thrust_N, const T& k_N, const T& f_N, const T& alpha_max_rad, bool& limited) {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const T cap = alpha_max_rad > 0.0 ? alpha_max_rad : T(0.5 * kPi);
   limited = false;
   if (thrust_N + k_N <= 1e-9) {
     limited = f_N != 0.0;
-    return 0.0;
+    return T(0.0);
   }
-  if (std::abs(f_N) >= thrust_N * std::sin(cap) + k_N * cap) {
+  if (abs(f_N) >= thrust_N * sin(cap) + k_N * cap) {
     limited = true;
-    return f_N > 0.0 ? cap : -cap;
+    return f_N > 0.0 ? cap : T(-cap);
   }
-  double a = f_N / (thrust_N + k_N);
+  T a = f_N / (thrust_N + k_N);
   for (int i = 0; i < 8; ++i) {
-    const double step = (thrust_N * std::sin(a) + k_N * a - f_N) / (thrust_N * std::cos(a) + k_N);
+    const T step = (thrust_N * sin(a) + k_N * a - f_N) / (thrust_N * cos(a) + k_N);
     a -= step;
-    if (std::abs(step) < 1e-15) break;
+    if (abs(value_of(step)) < 1e-15) break;
   }
-  return std::clamp(a, -cap, cap);
+  return a > cap ? cap : a < -cap ? T(-cap) : a;
+}
+
+/// Angle between the thrust axis (alpha, beta in the velocity frame) and the velocity [rad]:
+/// atan2(|(sin a, cos a sin b)|, cos a cos b). At zero the derivative is taken as zero (the
+/// angle has a corner there).
+template <class T>
+T total_angle_of_attack(const T& alpha_rad, const T& beta_rad) {
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  if (value_of(alpha_rad) == 0.0 && value_of(beta_rad) == 0.0) return T(0.0);
+  const T ca = cos(alpha_rad), sa = sin(alpha_rad), sb = sin(beta_rad);
+  const T off_axis = sqrt(sa * sa + ca * ca * sb * sb);
+  return atan2(off_axis, T(ca * cos(beta_rad)));
 }
 
 /// Evaluates the flight conditions of kinematic state `k` in segment `seg`. Pure and
 /// allocation-free; the steering law is called once.
-inline FlightConditions compute_flight_conditions(const KinematicState& k, const FlightSegment& seg,
-                                                  const Environment& env) {
-  FlightConditions fc;
+template <class T>
+FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, const FlightSegmentT<T>& seg,
+                                               const Environment& env) {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  FlightConditionsT<T> fc;
   fc.x = k;
   fc.alt_m = k.r_m - env.earth.radius_m;
   fc.air = env.atmosphere->sample(fc.alt_m);
   fc.gravity = env.gravity->at(k.r_m, k.lat_rad);
-  const double v = k.speed_mps;
-  fc.mach = std::abs(v) / fc.air.speed_of_sound_mps;
+  const T& v = k.speed_mps;
+  fc.mach = abs(v) / fc.air.speed_of_sound_mps;
   fc.q_Pa = 0.5 * fc.air.density_kgpm3 * v * v;
-  fc.heat_flux_Wpm2 = 0.5 * fc.air.density_kgpm3 * std::abs(v) * v * v;
+  fc.heat_flux_Wpm2 = 0.5 * fc.air.density_kgpm3 * abs(v) * v * v;
   fc.mass_fraction = 1.0 - k.mass_kg / seg.stage_ignition_mass_kg;
 
-  const Stage& stage = *seg.stage;
-  const double t_vac_full = seg.thrusting ? stage.engine.thrust_vac(k.t_s - seg.ignition_time_s) : 0.0;
-  const double mdot_full = seg.thrusting ? stage.engine.mass_flow(t_vac_full, env.earth.g0_mps2) : 0.0;
+  const StageT<T>& stage = *seg.stage;
+  const T t_vac_full = seg.thrusting ? stage.engine.thrust_vac(k.t_s - seg.ignition_time_s) : T(0.0);
+  const T mdot_full = seg.thrusting ? stage.engine.mass_flow(t_vac_full, env.earth.g0_mps2) : T(0.0);
 
-  SteeringInput in;
+  SteeringInputT<T> in;
   in.t_s = k.t_s;
   in.phase_time_s = k.t_s - seg.phase_start_time_s;
   in.r_m = k.r_m;
@@ -105,41 +137,41 @@ inline FlightConditions compute_flight_conditions(const KinematicState& k, const
   in.mach = fc.mach;
   in.q_Pa = fc.q_Pa;
   in.thrust_N = stage.engine.thrust(t_vac_full, fc.air.pressure_Pa);
-  const SteeringCommand cmd = seg.steering->command(in);
+  const SteeringCommandT<T> cmd = seg.steering->command(in);
 
   fc.mode = cmd.mode;
-  fc.throttle = seg.thrusting ? std::clamp(cmd.throttle, 0.0, 1.0) : 0.0;
+  fc.throttle = seg.thrusting ? (cmd.throttle < 0.0 ? T(0.0) : cmd.throttle > 1.0 ? T(1.0) : cmd.throttle) : T(0.0);
   fc.thrust_vac_N = fc.throttle * t_vac_full;
   fc.mass_flow_kgps = fc.throttle * mdot_full;
   fc.thrust_N = stage.engine.thrust(fc.thrust_vac_N, fc.air.pressure_Pa);
   fc.frame = rotating_frame_terms(k.r_m, k.lat_rad, v, k.gamma_rad, k.chi_rad,
                                   fc.gravity.radial_mps2, fc.gravity.north_mps2, env.earth.rotation_radps);
 
-  const double qs = fc.q_Pa * stage.reference_area_m2;
+  const T qs = fc.q_Pa * stage.reference_area_m2;
   fc.cl_alpha_per_rad = stage.aerodynamics->lift_slope_per_rad(fc.mach);
   switch (cmd.mode) {
-    case SteeringCommand::Mode::kHold:
+    case SteeringMode::kHold:
       break;
-    case SteeringCommand::Mode::kAttitude:
+    case SteeringMode::kAttitude:
       fc.alpha_rad = cmd.alpha_rad;
       fc.beta_rad = cmd.beta_rad;
       break;
-    case SteeringCommand::Mode::kFlightPathRate: {
-      const double f_required = k.mass_kg * (v * cmd.gamma_rate_radps - fc.frame.normal);
-      fc.alpha_rad = solve_alpha(fc.thrust_N, qs * fc.cl_alpha_per_rad, f_required,
+    case SteeringMode::kFlightPathRate: {
+      const T f_required = k.mass_kg * (v * cmd.gamma_rate_radps - fc.frame.normal);
+      fc.alpha_rad = solve_alpha(fc.thrust_N, T(qs * fc.cl_alpha_per_rad), f_required,
                                  cmd.alpha_max_rad, fc.alpha_limited);
       break;
     }
   }
-  const double total_alpha = std::acos(std::clamp(std::cos(fc.alpha_rad) * std::cos(fc.beta_rad), -1.0, 1.0));
+  const T total_alpha = total_angle_of_attack(fc.alpha_rad, fc.beta_rad);
   fc.cd = stage.aerodynamics->drag_coefficient(fc.mach, total_alpha);
   fc.drag_N = qs * fc.cd;
   fc.lift_N = qs * fc.cl_alpha_per_rad * fc.alpha_rad;
   fc.side_force_N = qs * fc.cl_alpha_per_rad * fc.beta_rad;
-  const double ca = std::cos(fc.alpha_rad);
-  fc.force_along_N = fc.thrust_N * ca * std::cos(fc.beta_rad) - fc.drag_N;
-  fc.force_normal_N = fc.thrust_N * std::sin(fc.alpha_rad) + fc.lift_N;
-  fc.force_side_N = fc.thrust_N * ca * std::sin(fc.beta_rad) + fc.side_force_N;
+  const T ca = cos(fc.alpha_rad);
+  fc.force_along_N = fc.thrust_N * ca * cos(fc.beta_rad) - fc.drag_N;
+  fc.force_normal_N = fc.thrust_N * sin(fc.alpha_rad) + fc.lift_N;
+  fc.force_side_N = fc.thrust_N * ca * sin(fc.beta_rad) + fc.side_force_N;
   return fc;
 }
 

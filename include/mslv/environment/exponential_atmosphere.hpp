@@ -42,19 +42,22 @@ class ExponentialAtmosphere final : public Atmosphere {
     }
   }
 
-  AtmosphereSample sample(double alt_m) const override {
-    std::size_t i = 0;
-    while (i + 1 < layers_.size() && alt_m > layers_[i + 1].base_alt_m) ++i;  // a base belongs below
-    AtmosphereSample s = us76_.sample(alt_m);
-    const double r_air = s.pressure_Pa / s.density_kgpm3;  // R T_M of US76
-    s.density_kgpm3 = layers_[i].density_kgpm3 * std::exp(-alt_m / layers_[i].scale_height_m);
-    s.pressure_Pa = s.density_kgpm3 * r_air;
-    return s;  // speed of sound unchanged: sqrt(1.4 p / rho) depends on T only
-  }
+  MSLV_ATMOSPHERE_OVERRIDES
 
   const std::vector<ExponentialLayer>& layers() const { return layers_; }
 
  private:
+  template <class T>
+  AtmosphereSampleT<T> evaluate(const T& alt_m) const {
+    using std::exp;
+    std::size_t i = 0;
+    while (i + 1 < layers_.size() && alt_m > layers_[i + 1].base_alt_m) ++i;  // a base belongs below
+    AtmosphereSampleT<T> s = us76_.sample(alt_m);
+    const T r_air = s.pressure_Pa / s.density_kgpm3;  // R T_M of US76
+    s.density_kgpm3 = layers_[i].density_kgpm3 * exp(-alt_m / layers_[i].scale_height_m);
+    s.pressure_Pa = s.density_kgpm3 * r_air;
+    return s;  // speed of sound unchanged: sqrt(1.4 p / rho) depends on T only
+  }
   std::vector<ExponentialLayer> layers_;
   Us76Atmosphere us76_;
 };

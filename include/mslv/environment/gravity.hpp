@@ -1,21 +1,34 @@
 #pragma once
 /// Gravity interface: acceleration split into radial and northward parts.
 
+#include "mslv/core/autodiff.hpp"
+
 namespace mslv {
 
 /// Gravitational acceleration at a point [m/s^2]: `radial_mps2` towards the Earth's centre,
 /// `north_mps2` along the local north (zero for spherically symmetric models).
-struct GravitySample {
-  double radial_mps2 = 0.0;
-  double north_mps2 = 0.0;
+template <class T>
+struct GravitySampleT {
+  T radial_mps2 = 0.0;
+  T north_mps2 = 0.0;
 };
+using GravitySample = GravitySampleT<double>;
 
-/// A gravity model. Immutable and thread-safe.
+/// A gravity model. Immutable and thread-safe. Each model writes its formulas once as a
+/// template `evaluate<T>` and overrides both overloads with it.
 class Gravity {
  public:
   virtual ~Gravity() = default;
   /// Gravity at distance `r_m` from the centre and geocentric latitude `lat_rad`.
   virtual GravitySample at(double r_m, double lat_rad) const = 0;
+  /// The same, with derivatives.
+  virtual GravitySampleT<AutoDiff> at(const AutoDiff& r_m, const AutoDiff& lat_rad) const = 0;
 };
+
+#define MSLV_GRAVITY_OVERRIDES                                                                 \
+  GravitySample at(double r_m, double lat_rad) const override { return evaluate(r_m, lat_rad); } \
+  GravitySampleT<AutoDiff> at(const AutoDiff& r_m, const AutoDiff& lat_rad) const override {  \
+    return evaluate(r_m, lat_rad);                                                             \
+  }
 
 }  // namespace mslv

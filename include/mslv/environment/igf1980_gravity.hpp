@@ -14,16 +14,22 @@ class Igf1980Gravity final : public Gravity {
  public:
   explicit Igf1980Gravity(double reference_radius_m) : radius_m_(reference_radius_m) {}
   /// Surface gravity at latitude `lat_rad` [m/s^2].
-  static double surface_gravity(double lat_rad) {
-    const double s2 = std::sin(lat_rad) * std::sin(lat_rad);
-    return 9.7803267715 * (1.0 + 0.001931851353 * s2) / std::sqrt(1.0 - 0.0066943800229 * s2);
+  template <class T>
+  static T surface_gravity(const T& lat_rad) {
+    using std::sin;
+    using std::sqrt;
+    const T sl = sin(lat_rad);
+    const T s2 = sl * sl;
+    return 9.7803267715 * (1.0 + 0.001931851353 * s2) / sqrt(1.0 - 0.0066943800229 * s2);
   }
-  GravitySample at(double r_m, double lat_rad) const override {
-    const double k = radius_m_ / r_m;
-    return {surface_gravity(lat_rad) * k * k, 0.0};
-  }
+  MSLV_GRAVITY_OVERRIDES
 
  private:
+  template <class T>
+  GravitySampleT<T> evaluate(const T& r_m, const T& lat_rad) const {
+    const T k = radius_m_ / r_m;
+    return {surface_gravity(lat_rad) * k * k, T(0.0)};
+  }
   double radius_m_;
 };
 

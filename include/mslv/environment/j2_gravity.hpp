@@ -13,14 +13,18 @@ namespace mslv {
 class J2Gravity final : public Gravity {
  public:
   J2Gravity(double mu_m3ps2, double radius_m, double j2) : mu_(mu_m3ps2), radius_m_(radius_m), j2_(j2) {}
-  GravitySample at(double r_m, double lat_rad) const override {
-    const double g = mu_ / (r_m * r_m);
-    const double k = j2_ * (radius_m_ / r_m) * (radius_m_ / r_m);
-    const double s = std::sin(lat_rad), c = std::cos(lat_rad);
-    return {g * (1.0 - 1.5 * k * (3.0 * s * s - 1.0)), -3.0 * g * k * s * c};
-  }
+  MSLV_GRAVITY_OVERRIDES
 
  private:
+  template <class T>
+  GravitySampleT<T> evaluate(const T& r_m, const T& lat_rad) const {
+    using std::cos;
+    using std::sin;
+    const T g = mu_ / (r_m * r_m);
+    const T k = j2_ * (radius_m_ / r_m) * (radius_m_ / r_m);
+    const T s = sin(lat_rad), c = cos(lat_rad);
+    return {g * (1.0 - 1.5 * k * (3.0 * s * s - 1.0)), -3.0 * g * k * s * c};
+  }
   double mu_, radius_m_, j2_;
 };
 

@@ -12,10 +12,12 @@ class PointMassGravity final : public Gravity {
   static PointMassGravity from_surface(double g0_mps2, double radius_m) {
     return PointMassGravity(g0_mps2 * radius_m * radius_m);
   }
-  GravitySample at(double r_m, double) const override { return {mu_ / (r_m * r_m), 0.0}; }
+  MSLV_GRAVITY_OVERRIDES
   double mu_m3ps2() const { return mu_; }
 
  private:
+  template <class T>
+  GravitySampleT<T> evaluate(const T& r_m, const T&) const { return {mu_ / (r_m * r_m), T(0.0)}; }
   double mu_;
 };
 

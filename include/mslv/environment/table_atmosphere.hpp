@@ -41,17 +41,21 @@ class TableAtmosphere final : public Atmosphere {
     temperature_ = Table1D(std::move(alt_m), std::move(temperature_K), what);
   }
 
-  AtmosphereSample sample(double alt_m) const override {
-    AtmosphereSample s;
-    const double above = alt_m > top_alt_m_ ? alt_m - top_alt_m_ : 0.0;
-    s.density_kgpm3 = std::exp(log_rho_(alt_m) + rho_slope_ * above);
-    s.pressure_Pa = std::exp(log_p_(alt_m) + p_slope_ * above);
-    s.temperature_K = temperature_(alt_m);
-    s.speed_of_sound_mps = std::sqrt(kGammaAir * s.pressure_Pa / s.density_kgpm3);
-    return s;
-  }
+  MSLV_ATMOSPHERE_OVERRIDES
 
  private:
+  template <class T>
+  AtmosphereSampleT<T> evaluate(const T& alt_m) const {
+    using std::exp;
+    using std::sqrt;
+    AtmosphereSampleT<T> s;
+    const T above = alt_m > top_alt_m_ ? T(alt_m - top_alt_m_) : T(0.0);
+    s.density_kgpm3 = exp(log_rho_(alt_m) + rho_slope_ * above);
+    s.pressure_Pa = exp(log_p_(alt_m) + p_slope_ * above);
+    s.temperature_K = temperature_(alt_m);
+    s.speed_of_sound_mps = sqrt(kGammaAir * s.pressure_Pa / s.density_kgpm3);
+    return s;
+  }
   Table1D log_rho_, log_p_, temperature_;
   double top_alt_m_ = 0.0, rho_slope_ = 0.0, p_slope_ = 0.0;
 };

@@ -39,63 +39,78 @@ class Us76Atmosphere final : public Atmosphere {
     }
   }
 
-  AtmosphereSample sample(double alt_m) const override {
-    const double z = alt_m < -5000.0 ? -5000.0 : alt_m;
-    if (z <= 86000.0) return lower(z);
-    AtmosphereSample s;
-    const double zk = z / 1000.0;
-    s.temperature_K = upper_temperature(zk);
-    std::size_t i = 0;
-    while (i + 2 < kUpperZ.size() && zk >= kUpperZ[i + 1]) ++i;
-    const double w = (zk - kUpperZ[i]) / (kUpperZ[i + 1] - kUpperZ[i]);  // > 1 above 1000 km
-    s.density_kgpm3 = std::exp(log_rho_[i] + w * (log_rho_[i + 1] - log_rho_[i]));
-    s.pressure_Pa = std::exp(log_p_[i] + w * (log_p_[i + 1] - log_p_[i]));
-    s.speed_of_sound_mps = std::sqrt(kGammaAir * s.pressure_Pa / s.density_kgpm3);
-    return s;
-  }
+  MSLV_ATMOSPHERE_OVERRIDES
 
   /// Kinetic temperature above 86 km from the standard's closed forms [K]; z in km.
-  static double upper_temperature(double z_km) {
-    if (z_km < 91.0) return 186.8673;
+  template <class T>
+  static T upper_temperature(const T& z_km) {
+    using std::exp;
+    using std::sqrt;
+    if (z_km < 91.0) return T(186.8673);
     if (z_km < 110.0) {
-      const double u = (z_km - 91.0) / -19.9429;
-      return 263.1905 - 76.3232 * std::sqrt(1.0 - u * u);
+      const T u = (z_km - 91.0) / -19.9429;
+      return 263.1905 - 76.3232 * sqrt(1.0 - u * u);
     }
     if (z_km < 120.0) return 240.0 + 12.0 * (z_km - 110.0);
     const double r0 = kR0_m / 1000.0;
-    const double xi = (z_km - 120.0) * (r0 + 120.0) / (r0 + z_km);
-    return 1000.0 - (1000.0 - 360.0) * std::exp(-0.01875 * xi);
+    const T xi = (z_km - 120.0) * (r0 + 120.0) / (r0 + z_km);
+    return 1000.0 - (1000.0 - 360.0) * exp(-0.01875 * xi);
   }
 
  private:
-  /// The seven geopotential layers, valid up to 86 km geometric.
-  AtmosphereSample lower(double z) const {
-    const double h = kR0_m * z / (kR0_m + z);  // geopotential altitude
-    int b = 0;
-    while (b < 6 && h >= kHb[b + 1]) ++b;
-    const double tm = kTb[b] + kLb[b] * (h - kHb[b]);  // molecular-scale temperature
-    AtmosphereSample s;
-    s.pressure_Pa = layer_pressure(b, base_p_[b], h - kHb[b]);
-    s.density_kgpm3 = s.pressure_Pa * kM0 / (kRstar * tm);
-    s.temperature_K = tm * molecular_weight_ratio(z);
-    s.speed_of_sound_mps = std::sqrt(kGammaAir * s.pressure_Pa / s.density_kgpm3);
+  template <class T>
+  AtmosphereSampleT<T> evaluate(const T& alt_m) const {
+    using std::exp;
+    using std::sqrt;
+    const T z = alt_m < -5000.0 ? T(-5000.0) : alt_m;
+    if (z <= 86000.0) return lower(z);
+    AtmosphereSampleT<T> s;
+    const T zk = z / 1000.0;
+    s.temperature_K = upper_temperature(zk);
+    std::size_t i = 0;
+    while (i + 2 < kUpperZ.size() && zk >= kUpperZ[i + 1]) ++i;
+    const T w = (zk - kUpperZ[i]) / (kUpperZ[i + 1] - kUpperZ[i]);  // > 1 above 1000 km
+    s.density_kgpm3 = exp(log_rho_[i] + w * (log_rho_[i + 1] - log_rho_[i]));
+    s.pressure_Pa = exp(log_p_[i] + w * (log_p_[i + 1] - log_p_[i]));
+    s.speed_of_sound_mps = sqrt(kGammaAir * s.pressure_Pa / s.density_kgpm3);
     return s;
   }
 
-  static double layer_pressure(int b, double pb, double dh) {
+  /// The seven geopotential layers, valid up to 86 km geometric.
+  template <class T>
+  AtmosphereSampleT<T> lower(const T& z) const {
+    using std::sqrt;
+    const T h = kR0_m * z / (kR0_m + z);  // geopotential altitude
+    int b = 0;
+    while (b < 6 && h >= kHb[b + 1]) ++b;
+    const T tm = kTb[b] + kLb[b] * (h - kHb[b]);  // molecular-scale temperature
+    AtmosphereSampleT<T> s;
+    s.pressure_Pa = layer_pressure(b, base_p_[b], T(h - kHb[b]));
+    s.density_kgpm3 = s.pressure_Pa * kM0 / (kRstar * tm);
+    s.temperature_K = tm * molecular_weight_ratio(z);
+    s.speed_of_sound_mps = sqrt(kGammaAir * s.pressure_Pa / s.density_kgpm3);
+    return s;
+  }
+
+  template <class T>
+  static T layer_pressure(int b, double pb, const T& dh) {
+    using std::exp;
+    using std::pow;
     const double k = kG0 * kM0 / kRstar;  // K/m
-    if (kLb[b] == 0.0) return pb * std::exp(-k * dh / kTb[b]);
-    return pb * std::pow(kTb[b] / (kTb[b] + kLb[b] * dh), k / kLb[b]);
+    if (kLb[b] == 0.0) return pb * exp(-k * dh / kTb[b]);
+    const T ratio = kTb[b] / (kTb[b] + kLb[b] * dh);
+    return pb * pow(ratio, k / kLb[b]);
   }
   /// M/M0 between 80 and 86 km (US76 Table 8), 1 below.
-  static double molecular_weight_ratio(double z_m) {
-    if (z_m <= 80000.0) return 1.0;
+  template <class T>
+  static T molecular_weight_ratio(const T& z_m) {
+    if (z_m <= 80000.0) return T(1.0);
     static constexpr std::array<double, 13> kRatio = {
         1.0, 0.999996, 0.999989, 0.999971, 0.999941, 0.999909, 0.999870,
         0.999829, 0.999786, 0.999741, 0.999694, 0.999641, 0.999579};
-    const double u = (z_m - 80000.0) / 500.0;
-    const std::size_t i = u >= 12.0 ? 11 : static_cast<std::size_t>(u);
-    const double w = u - static_cast<double>(i);
+    const T u = (z_m - 80000.0) / 500.0;
+    const std::size_t i = u >= 12.0 ? 11 : static_cast<std::size_t>(value_of(u));
+    const T w = u - static_cast<double>(i);
     return kRatio[i] + w * (kRatio[i + 1] - kRatio[i]);
   }
 

@@ -9,22 +9,25 @@ namespace mslv {
 
 /// alpha = -4 alpha_m z (1 - z), z = exp(-a (t - t1)) for t >= t1, else 0. |alpha| peaks at
 /// alpha_m at t1 + ln 2 / a and decays to zero; the negative sign turns the velocity down.
-class AlphaProgram final : public Steering {
+template <class T>
+class AlphaProgramT final : public SteeringT<T> {
  public:
-  AlphaProgram(double alpha_m_rad, double a_ps, double t1_s) : alpha_m_(alpha_m_rad), a_(a_ps), t1_(t1_s) {}
-  double alpha(double t_s) const {
-    if (t_s < t1_) return 0.0;
-    const double z = std::exp(-a_ * (t_s - t1_));
+  AlphaProgramT(const T& alpha_m_rad, const T& a_ps, const T& t1_s) : alpha_m_(alpha_m_rad), a_(a_ps), t1_(t1_s) {}
+  T alpha(const T& t_s) const {
+    using std::exp;
+    if (t_s < t1_) return T(0.0);
+    const T z = exp(-a_ * (t_s - t1_));
     return -4.0 * alpha_m_ * z * (1.0 - z);
   }
-  SteeringCommand command(const SteeringInput& in) const override {
-    SteeringCommand c;
+  SteeringCommandT<T> command(const SteeringInputT<T>& in) const override {
+    SteeringCommandT<T> c;
     c.alpha_rad = alpha(in.t_s);
     return c;
   }
 
  private:
-  double alpha_m_, a_, t1_;
+  T alpha_m_, a_, t1_;
 };
+using AlphaProgram = AlphaProgramT<double>;
 
 }  // namespace mslv

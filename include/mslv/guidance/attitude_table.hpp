@@ -13,28 +13,34 @@ namespace mslv {
 /// axis, linear in time, held at the ends. alpha and beta follow from projecting the axis
 /// u = (cos th cos psi, cos th sin psi, sin th) [north, east, up] on the velocity frame:
 /// sin(alpha) = u . e_N, tan(beta) = (u . e_S) / (u . e_V).
-class AttitudeTable final : public Steering {
+template <class T>
+class AttitudeTableT final : public SteeringT<T> {
  public:
   /// `yaw_rad` empty: the axis stays in the plane of the velocity (beta = 0).
-  AttitudeTable(Table1D pitch_rad, Table1D yaw_rad) : pitch_(std::move(pitch_rad)), yaw_(std::move(yaw_rad)) {}
+  AttitudeTableT(Table1D pitch_rad, Table1D yaw_rad) : pitch_(std::move(pitch_rad)), yaw_(std::move(yaw_rad)) {}
 
-  SteeringCommand command(const SteeringInput& in) const override {
-    const double th = pitch_(in.t_s);
-    const double psi = yaw_.empty() ? in.chi_rad : yaw_(in.t_s);
-    const double un = std::cos(th) * std::cos(psi), ue = std::cos(th) * std::sin(psi), uu = std::sin(th);
-    const double sg = std::sin(in.gamma_rad), cg = std::cos(in.gamma_rad);
-    const double sc = std::sin(in.chi_rad), cc = std::cos(in.chi_rad);
-    const double along_v = un * cg * cc + ue * cg * sc + uu * sg;
-    const double along_n = -un * sg * cc - ue * sg * sc + uu * cg;
-    const double along_s = -un * sc + ue * cc;
-    SteeringCommand c;
-    c.alpha_rad = std::asin(std::clamp(along_n, -1.0, 1.0));
-    c.beta_rad = std::atan2(along_s, along_v);
+  SteeringCommandT<T> command(const SteeringInputT<T>& in) const override {
+    using std::asin;
+    using std::atan2;
+    using std::cos;
+    using std::sin;
+    const T th = pitch_(in.t_s);
+    const T psi = yaw_.empty() ? in.chi_rad : yaw_(in.t_s);
+    const T un = cos(th) * cos(psi), ue = cos(th) * sin(psi), uu = sin(th);
+    const T sg = sin(in.gamma_rad), cg = cos(in.gamma_rad);
+    const T sc = sin(in.chi_rad), cc = cos(in.chi_rad);
+    const T along_v = un * cg * cc + ue * cg * sc + uu * sg;
+    const T along_n = -un * sg * cc - ue * sg * sc + uu * cg;
+    const T along_s = -un * sc + ue * cc;
+    SteeringCommandT<T> c;
+    c.alpha_rad = asin(along_n > 1.0 ? T(1.0) : along_n < -1.0 ? T(-1.0) : along_n);
+    c.beta_rad = atan2(along_s, along_v);
     return c;
   }
 
  private:
   Table1D pitch_, yaw_;
 };
+using AttitudeTable = AttitudeTableT<double>;
 
 }  // namespace mslv

@@ -10,32 +10,33 @@ namespace mslv {
 /// d(gamma)/dt = dgamma/dmu * dmu/dt + (gamma_program - gamma) / tracking_time_s,
 /// which the dynamics realise by solving the angle of attack; with a consistent start the
 /// tracking term stays zero and the vehicle follows the program exactly.
-class GammaProgram final : public Steering {
+template <class T>
+class GammaProgramT final : public SteeringT<T> {
  public:
   struct Parameters {
-    double mu1 = 0.0, mu2 = 1.0;
-    double gamma_start_rad = 0.0, gamma_end_rad = 0.0;
-    double alpha_max_rad = 0.0;     ///< 0 = no limit
-    double tracking_time_s = 2.0;
+    T mu1 = 0.0, mu2 = 1.0;
+    T gamma_start_rad = 0.0, gamma_end_rad = 0.0;
+    T alpha_max_rad = 0.0;     ///< 0 = no limit
+    T tracking_time_s = 2.0;
   };
-  explicit GammaProgram(const Parameters& p) : p_(p) {}
+  explicit GammaProgramT(const Parameters& p) : p_(p) {}
 
   /// Programmed flight-path angle at mass fraction mu [rad].
-  double gamma(double mu) const {
+  T gamma(const T& mu) const {
     if (mu < p_.mu1) return p_.gamma_start_rad;
     if (mu >= p_.mu2) return p_.gamma_end_rad;
-    const double z = (mu - p_.mu2) / (p_.mu1 - p_.mu2);
+    const T z = (mu - p_.mu2) / (p_.mu1 - p_.mu2);
     return p_.gamma_end_rad + (p_.gamma_start_rad - p_.gamma_end_rad) * z * z;
   }
   /// d(gamma)/d(mu) of the program [rad].
-  double slope(double mu) const {
-    if (mu < p_.mu1 || mu >= p_.mu2) return 0.0;  // the turn starts at mu1 with its full rate
-    const double d = p_.mu1 - p_.mu2;
+  T slope(const T& mu) const {
+    if (mu < p_.mu1 || mu >= p_.mu2) return T(0.0);  // the turn starts at mu1 with its full rate
+    const T d = p_.mu1 - p_.mu2;
     return 2.0 * (p_.gamma_start_rad - p_.gamma_end_rad) * (mu - p_.mu2) / (d * d);
   }
-  SteeringCommand command(const SteeringInput& in) const override {
-    SteeringCommand c;
-    c.mode = SteeringCommand::Mode::kFlightPathRate;
+  SteeringCommandT<T> command(const SteeringInputT<T>& in) const override {
+    SteeringCommandT<T> c;
+    c.mode = SteeringMode::kFlightPathRate;
     c.gamma_rate_radps = slope(in.mass_fraction) * in.mass_fraction_rate_ps +
                          (gamma(in.mass_fraction) - in.gamma_rad) / p_.tracking_time_s;
     c.alpha_max_rad = p_.alpha_max_rad;
@@ -46,5 +47,6 @@ class GammaProgram final : public Steering {
  private:
   Parameters p_;
 };
+using GammaProgram = GammaProgramT<double>;
 
 }  // namespace mslv

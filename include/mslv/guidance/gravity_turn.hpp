@@ -5,9 +5,11 @@
 
 namespace mslv {
 
-class GravityTurn final : public Steering {
+template <class T>
+class GravityTurnT final : public SteeringT<T> {
  public:
-  SteeringCommand command(const SteeringInput&) const override { return {}; }
+  SteeringCommandT<T> command(const SteeringInputT<T>&) const override { return {}; }
 };
+using GravityTurn = GravityTurnT<double>;
 
 }  // namespace mslv

@@ -5,13 +5,15 @@
 
 namespace mslv {
 
-class VerticalRise final : public Steering {
+template <class T>
+class VerticalRiseT final : public SteeringT<T> {
  public:
-  SteeringCommand command(const SteeringInput&) const override {
-    SteeringCommand c;
-    c.mode = SteeringCommand::Mode::kHold;
+  SteeringCommandT<T> command(const SteeringInputT<T>&) const override {
+    SteeringCommandT<T> c;
+    c.mode = SteeringMode::kHold;
     return c;
   }
 };
+using VerticalRise = VerticalRiseT<double>;
 
 }  // namespace mslv

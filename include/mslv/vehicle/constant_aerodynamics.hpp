@@ -8,10 +8,11 @@ namespace mslv {
 class ConstantAerodynamics final : public Aerodynamics {
  public:
   explicit ConstantAerodynamics(double cd, LiftSlope lift = {}) : cd_(cd), lift_(std::move(lift)) {}
-  double drag_coefficient(double, double) const override { return cd_; }
-  double lift_slope_per_rad(double mach) const override { return lift_(mach); }
+  MSLV_AERODYNAMICS_OVERRIDES
 
  private:
+  template <class T>
+  T cd(const T&, const T&) const { return T(cd_); }
   double cd_;
   LiftSlope lift_;
 };

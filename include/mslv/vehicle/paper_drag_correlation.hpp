@@ -12,13 +12,16 @@ namespace mslv {
 class PaperDragCorrelation final : public Aerodynamics {
  public:
   explicit PaperDragCorrelation(LiftSlope lift = {}) : lift_(std::move(lift)) {}
-  static double cd(double mach) {
-    return mach < 1.3 ? 0.25 * (1.0 + mach * mach) : 0.765 / std::sqrt(mach);
+  template <class T>
+  static T cd(const T& mach) {
+    using std::sqrt;
+    return mach < 1.3 ? T(0.25 * (1.0 + mach * mach)) : T(0.765 / sqrt(mach));
   }
-  double drag_coefficient(double mach, double) const override { return cd(mach); }
-  double lift_slope_per_rad(double mach) const override { return lift_(mach); }
+  MSLV_AERODYNAMICS_OVERRIDES
 
  private:
+  template <class T>
+  static T cd(const T& mach, const T&) { return cd(mach); }
   LiftSlope lift_;
 };
 

@@ -15,14 +15,14 @@ class TableAerodynamics final : public Aerodynamics {
   /// C_D against Mach (rows) and angle of attack in radians (columns).
   explicit TableAerodynamics(Table2D cd_vs_mach_alpha, LiftSlope lift = {})
       : cd_(std::move(cd_vs_mach_alpha)), lift_(std::move(lift)) {}
+  MSLV_AERODYNAMICS_OVERRIDES
 
-  double drag_coefficient(double mach, double alpha_rad) const override {
+ private:
+  template <class T>
+  T cd(const T& mach, const T& alpha_rad) const {
     if (const auto* t = std::get_if<Table1D>(&cd_)) return (*t)(mach);
     return std::get<Table2D>(cd_)(mach, alpha_rad);
   }
-  double lift_slope_per_rad(double mach) const override { return lift_(mach); }
-
- private:
   std::variant<Table1D, Table2D> cd_;
   LiftSlope lift_;
 };

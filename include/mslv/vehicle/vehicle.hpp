@@ -11,33 +11,41 @@
 namespace mslv {
 
 /// One stage. Its reference area and aerodynamics apply while it is the lowest stage.
-struct Stage {
+/// T is double, or AutoDiff for a sensitivity run (derivatives with respect to free parameters).
+template <class T>
+struct StageT {
   std::string name;
-  double inert_mass_kg = 0.0;          ///< structure, dropped at separation (with any residual)
-  double propellant_mass_kg = 0.0;
-  double reference_area_m2 = 0.0;      ///< S for q S C_D while this stage is the lowest
-  Engine engine;
+  T inert_mass_kg = 0.0;               ///< structure, dropped at separation (with any residual)
+  T propellant_mass_kg = 0.0;
+  T reference_area_m2 = 0.0;           ///< S for q S C_D while this stage is the lowest
+  EngineT<T> engine;
   std::shared_ptr<const Aerodynamics> aerodynamics;
 };
 
 /// A mass carried until a jettison event (fairing, interstage, adapter).
-struct JettisonItem {
+template <class T>
+struct JettisonItemT {
   std::string name;
-  double mass_kg = 0.0;
+  T mass_kg = 0.0;
 };
 
-struct Vehicle {
-  std::vector<Stage> stages;           ///< bottom (first to burn) to top
-  double payload_mass_kg = 0.0;
-  std::vector<JettisonItem> jettison_items;
+template <class T>
+struct VehicleT {
+  std::vector<StageT<T>> stages;       ///< bottom (first to burn) to top
+  T payload_mass_kg = 0.0;
+  std::vector<JettisonItemT<T>> jettison_items;
 
   /// Lift-off mass [kg]: all stages with propellant, payload and jettison items.
-  double liftoff_mass_kg() const {
-    double m = payload_mass_kg;
+  T liftoff_mass_kg() const {
+    T m = payload_mass_kg;
     for (const auto& s : stages) m += s.inert_mass_kg + s.propellant_mass_kg;
     for (const auto& j : jettison_items) m += j.mass_kg;
     return m;
   }
 };
+
+using Stage = StageT<double>;
+using JettisonItem = JettisonItemT<double>;
+using Vehicle = VehicleT<double>;
 
 }  // namespace mslv
