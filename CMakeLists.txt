@@ -41,6 +41,8 @@ add_library(mslv
   src/model_factory.cpp
   src/mission_validation.cpp
   src/mission_loader.cpp
+  src/mission_parameters.cpp
+  src/sensitivity.cpp
   src/csv_table.cpp
   src/output_writers.cpp)
 add_library(mslv::mslv ALIAS mslv)

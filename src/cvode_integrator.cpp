@@ -224,6 +224,13 @@ void Integrator::interpolate(double t, double* y_out) const {
   for (std::size_t i = 0; i < s.n; ++i) y_out[i] = d[i];
 }
 
+void Integrator::interpolate_rate(double t, double* ydot_out) const {
+  Impl& s = *impl_;
+  s.check(CVodeGetDky(s.mem.get(), t, 1, s.dky.get()), "CVodeGetDky", t);
+  const double* d = N_VGetArrayPointer(s.dky.get());
+  for (std::size_t i = 0; i < s.n; ++i) ydot_out[i] = d[i];
+}
+
 IntegratorStats Integrator::stats() const {
   const Impl& s = *impl_;
   IntegratorStats st = s.current();

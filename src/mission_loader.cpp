@@ -14,6 +14,7 @@
 
 #include "mslv/core/errors.hpp"
 #include "mslv/io/csv_table.hpp"
+#include "suggestion.hpp"
 
 namespace mslv {
 namespace {
@@ -25,18 +26,6 @@ struct Context {
   fs::path base_dir;
   std::map<std::string, int> lines;  // key path -> line, for validation messages
 };
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
 
 std::string quote_node(const toml::node& n) {
   if (n.is_table()) return "a table";
@@ -61,17 +50,7 @@ std::string join(const std::vector<std::string>& v) {
   return s;
 }
 
-/// "; did you mean 'x'?" for the option closest to `word`, or "" when none is close.
-std::string suggest(const std::string& word, const std::vector<std::string>& options) {
-  std::string best;
-  std::size_t best_d = std::string::npos;
-  for (const auto& o : options) {
-    const std::size_t d = edit_distance(word, o);
-    if (d < best_d) { best_d = d; best = o; }
-  }
-  if (best.empty() || best_d == 0 || best_d > std::max<std::size_t>(2, word.size() / 3)) return "";
-  return "; did you mean '" + best + "'?";
-}
+using detail::suggest;
 
 /// A TOML table being read: typed accessors that record lines and remember which keys were
 /// asked for, so that `finish()` can reject the rest with a suggestion. `schema` lists every key

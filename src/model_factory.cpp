@@ -124,6 +124,7 @@ std::unique_ptr<SteeringT<T>> build_steering(const SteeringConfig& config, const
         p.gamma_end_rad = number(c.gamma_end_rad);
         p.alpha_max_rad = number(c.alpha_max_rad);
         p.tracking_time_s = number(c.tracking_time_s);
+        p.branch = start.branch;
         return std::make_unique<GammaProgramT<T>>(p);
       },
       [&](const AlphaProgramConfig& c) -> std::unique_ptr<SteeringT<T>> {

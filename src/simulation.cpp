@@ -12,6 +12,7 @@
 #include "mslv/dynamics/flight_path_eom.hpp"
 #include "mslv/dynamics/inertial_eom.hpp"
 #include "mslv/simulation/integrator.hpp"
+#include "mslv/simulation/mission_parameters.hpp"
 #include "mslv/simulation/model_factory.hpp"
 
 namespace mslv {
@@ -19,11 +20,66 @@ namespace {
 
 /// A root function of the current segment and what it means.
 struct RootSpec {
-  enum class Source { kPhaseEnd, kDepletion, kJettison, kImpact, kStall };
+  /// kSwitch: a steering law's own discontinuity (gamma(mu) starting or ending its turn). The
+  /// integrator restarts there, so no step straddles it and sensitivities get its jump; it is
+  /// not an event of the flight (no record, no rows).
+  enum class Source { kPhaseEnd, kDepletion, kJettison, kImpact, kStall, kSwitch };
   Source source = Source::kPhaseEnd;
   Trigger trigger;
   int jettison_event = -1;
+  const double* value_field = nullptr;  ///< the mission's trigger value (a free parameter may move it)
+  bool spent = false;                   ///< a switch that has fired (removed at the restart)
 };
+
+/// What the executive changes at events besides the state, in the scalar T: double for the
+/// flight, AutoDiff for its sensitivities. The same functions below act on both, so the jump
+/// conditions of the sensitivities are the executive's own bookkeeping, differentiated.
+template <class T>
+struct Book {
+  FlightSegmentT<T> seg;
+  std::vector<T> propellant_left_kg, ignition_time_s, ignition_mass_kg;  ///< per stage
+};
+
+/// Configures the segment of a phase beginning at time t with state x on stage s.
+template <class T>
+void start_segment(Book<T>& b, const VehicleT<T>& v, std::size_t s, bool thrust, bool ignites_now, bool ignited,
+                   const T& t, const T* x) {
+  b.seg.phase_start_time_s = t;
+  b.seg.thrusting = thrust;
+  b.seg.stage = &v.stages[s];
+  if (ignites_now) {
+    b.ignition_time_s[s] = t;
+    b.ignition_mass_kg[s] = x[kMass];
+  }
+  b.seg.ignition_time_s = ignited ? b.ignition_time_s[s] : t;
+  b.seg.stage_ignition_mass_kg = ignited ? b.ignition_mass_kg[s] : x[kMass];
+  b.seg.burnout_mass_kg = x[kMass] - b.propellant_left_kg[s];
+}
+
+/// Drops `dm` (a jettisoned item) while stage s flies. The mass fraction measures propellant
+/// burned: it stays continuous across the drop, so a gamma(mu) program does not jump.
+template <class T>
+void drop_mass(Book<T>& b, std::size_t s, bool ignited, T* x, const T& dm) {
+  const T mu_before = 1.0 - x[kMass] / b.seg.stage_ignition_mass_kg;
+  x[kMass] -= dm;
+  b.seg.burnout_mass_kg -= dm;
+  b.seg.stage_ignition_mass_kg = x[kMass] / (1.0 - mu_before);
+  if (ignited) b.ignition_mass_kg[s] = b.seg.stage_ignition_mass_kg;
+}
+
+/// At the end of a burning phase: the propellant stage s has left.
+template <class T>
+void record_residual(Book<T>& b, std::size_t s, const T* x) {
+  const T left = x[kMass] - b.seg.burnout_mass_kg;
+  b.propellant_left_kg[s] = left > 0.0 ? left : T(0.0);
+}
+
+/// Separation of stage s: its inert mass and residual propellant leave the stack.
+template <class T>
+void separate_stage(Book<T>& b, const VehicleT<T>& v, std::size_t s, T* x) {
+  x[kMass] -= v.stages[s].inert_mass_kg + b.propellant_left_kg[s];
+  b.propellant_left_kg[s] = 0.0;
+}
 
 int direction_of(Trigger::Kind k) {
   switch (k) {
@@ -33,7 +89,11 @@ int direction_of(Trigger::Kind k) {
     case Trigger::Kind::kSpeed:
     case Trigger::Kind::kApogeeAltitude:
     case Trigger::Kind::kPerigeeAltitude:
+    case Trigger::Kind::kMassFraction:
       return +1;
+    case Trigger::Kind::kAltitudeCrossing:
+    case Trigger::Kind::kMachCrossing:
+      return 0;
     default:
       return -1;
   }
@@ -61,9 +121,8 @@ struct Simulation::Impl final : OdeSystem {
   double orbit_mu = 0.0;   // gravitational parameter of the Keplerian elements (model_factory.hpp)
   Vehicle vehicle;
   std::unique_ptr<Steering> steering;
-  FlightSegment seg;
-
-  std::vector<double> propellant_left_kg, ignition_time_s, ignition_mass_kg;
+  SteeringStart steering_start;      // how the current phase's law was started (rebuilt at its switches)
+  Book<double> book;
   std::vector<char> ignited, item_attached, jettison_fired;
   int phase = 0, stage = 0;
 
@@ -71,6 +130,8 @@ struct Simulation::Impl final : OdeSystem {
   StateVector x{};
   double t_int = 0.0;      // integrator's time (>= t)
   StateVector x_int{};     // integrator's state, in the variables of the formulation
+  std::vector<double> y_int;            // integrator's vector: x_int, then the sensitivities
+  mutable std::vector<double> y_dense;  // scratch for dense output
   bool inertial_form = false;   // formulation: inertial Cartesian (else flight-path)
   double hold_heading = 0.0;  // heading held by the current vertical-rise phase
   bool holding = false;       // the current phase is a vertical rise
@@ -88,8 +149,8 @@ struct Simulation::Impl final : OdeSystem {
   std::string message;
 
   Extremum max_q, max_g, max_heat;
-  double step_start_q = 0.0, step_start_heat = 0.0;  // loads at the start of the integrator's step
-  bool step_start_loads_valid = false;
+  double load_rates_t = -1.0;               // time of load_rates (the last step's end)
+  std::array<double, 2> load_rates{};       // dq/dt [Pa/s], d(heat flux)/dt [W/m^2/s] there
   double t_step_start = 0.0;
   long steps_taken = 0;  // start of the integrator's last step (dense output valid after it)
   double first_alpha_limited_t = -1.0;
@@ -97,17 +158,38 @@ struct Simulation::Impl final : OdeSystem {
   double initial_inertial_speed = 0.0;
   double cpu_s = 0.0;
 
+  // ---- sensitivities (np > 0): the same flight in AutoDiff -------------------------------
+  // Between events the integrator carries S = dx/dp at fixed time after x (y_int[n + j n + i]
+  // = dx_i/dp_j). At an event, x_ad is the state as a function of the parameters with the
+  // event's own motion included (derivative S + f tau_p), t_ad the event time; the executive's
+  // jumps act on them as on x, and the integrator restarts from S = dx_ad/dp - f+ tau_p.
+  int np = 0;
+  std::vector<MissionParameter> sens_params;
+  ParameterSeeds seeds;
+  VehicleT<AutoDiff> vehicle_ad;
+  std::unique_ptr<SteeringT<AutoDiff>> steering_ad;
+  SteeringStartT<AutoDiff> steering_start_ad;
+  Book<AutoDiff> book_ad;
+  std::array<AutoDiff, kStateSize> x_ad;
+  AutoDiff t_ad;
+  DerivativeVector max_q_grad;
+  double max_q_grad_t = -1.0;  // time max_q_grad belongs to
+
   // ---- OdeSystem ----------------------------------------------------------------------
   void rhs(double tt, const double* y, double* ydot) override {
+    if (np > 0) {
+      rhs_with_sensitivities(tt, y, ydot);
+      return;
+    }
     if (!inertial_form) {
-      const FlightConditions fc = compute_flight_conditions(kinematic_state(tt, y), seg, env);
+      const FlightConditions fc = compute_flight_conditions(kinematic_state(tt, y), book.seg, env);
       flight_path_derivatives(fc, env, ydot);
       return;
     }
     StateVector yi;
     std::copy(y, y + kStateSize, yi.begin());
     const StateVector x_fp = flight_path(tt, yi);
-    const FlightConditions fc = compute_flight_conditions(kinematic_state(tt, x_fp.data()), seg, env);
+    const FlightConditions fc = compute_flight_conditions(kinematic_state(tt, x_fp.data()), book.seg, env);
     inertial_derivatives(fc, env, yi, ydot);
   }
 
@@ -142,48 +224,239 @@ struct Simulation::Impl final : OdeSystem {
   }
   /// Dense output at `tt`, in flight-path variables.
   StateVector interpolate_flight_path(double tt) const {
+    integrator->interpolate(tt, y_dense.data());
     StateVector y{};
-    integrator->interpolate(tt, y.data());
+    std::copy(y_dense.begin(), y_dense.begin() + kStateSize, y.begin());
     return flight_path(tt, y);
   }
 
   double root_value(const RootSpec& rs, double tt, const double* y) const {
-    const double alt = y[kRadius] - env.earth.radius_m;
-    const double v = y[kSpeed];
-    const double val = rs.trigger.value;
+    return root_value_t<double>(rs, tt, y, book.seg, rs.trigger.value);
+  }
+  /// Root function of `rs` at (tt, y) in segment `sg` with trigger value `val` (T: double or AutoDiff).
+  template <class T>
+  T root_value_t(const RootSpec& rs, const T& tt, const T* y, const FlightSegmentT<T>& sg, const T& val) const {
+    using std::abs;
+    using std::sin;
+    const T alt = y[kRadius] - env.earth.radius_m;
+    const T& v = y[kSpeed];
     switch (rs.trigger.kind) {
-      case Trigger::Kind::kDepletion: return y[kMass] - seg.burnout_mass_kg;
-      case Trigger::Kind::kDuration: return tt - (seg.phase_start_time_s + val);
+      case Trigger::Kind::kDepletion: return y[kMass] - sg.burnout_mass_kg;
+      case Trigger::Kind::kDuration: return tt - (sg.phase_start_time_s + val);
       case Trigger::Kind::kTime: return tt - val;
       case Trigger::Kind::kAltitude: return alt - val;
       case Trigger::Kind::kSpeed: return v - val;
       case Trigger::Kind::kDynamicPressureBelow:
         return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * v * v - val;
       case Trigger::Kind::kHeatFluxBelow:
-        return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * std::abs(v) * v * v - val;
-      case Trigger::Kind::kApogee: return std::sin(y[kFlightPathAngle]);
+        return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * abs(v) * v * v - val;
+      case Trigger::Kind::kApogee: return sin(y[kFlightPathAngle]);
       case Trigger::Kind::kApogeeAltitude: {
-        const OrbitElements o = orbit_elements(inertial(tt, y), orbit_mu);
-        const double ra = std::isfinite(o.apoapsis_radius_m) ? o.apoapsis_radius_m : 1e15;
+        const OrbitElementsT<T> o = orbit_elements(inertial(tt, y), orbit_mu);
+        const T ra = std::isfinite(value_of(o.apoapsis_radius_m)) ? o.apoapsis_radius_m : T(1e15);
         return ra - env.earth.radius_m - val;
       }
       case Trigger::Kind::kPerigeeAltitude: {
-        const OrbitElements o = orbit_elements(inertial(tt, y), orbit_mu);
+        const OrbitElementsT<T> o = orbit_elements(inertial(tt, y), orbit_mu);
         return o.periapsis_radius_m - env.earth.radius_m - val;
       }
       case Trigger::Kind::kImpact: return alt - (val - 1e-3);  // 1 mm margin: rounding on the pad
       case Trigger::Kind::kStall: return v - val;
+      case Trigger::Kind::kMassFraction: return 1.0 - y[kMass] / sg.stage_ignition_mass_kg - val;
+      case Trigger::Kind::kAltitudeCrossing: return alt - val;
+      case Trigger::Kind::kMachCrossing: return abs(v) / env.atmosphere->sample(alt).speed_of_sound_mps - val;
     }
-    return 1.0;
+    return T(1.0);
   }
 
-  InertialState inertial(double tt, const double* y) const {
+  template <class T>
+  InertialStateT<T> inertial(const T& tt, const T* y) const {
     return inertial_from_flight_path(tt, y[kRadius], y[kLongitude], y[kLatitude], y[kSpeed],
                                      y[kFlightPathAngle], y[kHeading], env.earth.rotation_radps);
   }
 
+  // ---- sensitivities -------------------------------------------------------------------
+  void init_sensitivities(const std::vector<std::string>& paths) {
+    const std::string& file = mission.source_file;
+    if (inertial_form_requested())
+      throw ConfigError("sensitivities need integrator.formulation = \"flight_path\"", file, "integrator.formulation");
+    if (static_cast<int>(paths.size()) > kMaxDerivatives)
+      throw ConfigError("at most " + std::to_string(kMaxDerivatives) + " free parameters (got " +
+                        std::to_string(paths.size()) + ")", file);
+    for (std::size_t j = 0; j < paths.size(); ++j) {
+      MissionParameter p = find_parameter(mission, paths[j]);  // fields inside this->mission
+      if (!p.differentiable)
+        throw ConfigError("sensitivities with respect to this field are not available (it is a model or numerical "
+                          "setting, not a vehicle, launch, steering or event number)", file, p.path);
+      for (const auto& q : sens_params)
+        if (q.field == p.field) throw ConfigError("free parameter given twice", file, p.path);
+      seeds.seeds.push_back({p.field, static_cast<int>(j), p.per_unit});
+      sens_params.push_back(std::move(p));
+    }
+    np = static_cast<int>(paths.size());
+    seeds.count = np;
+    vehicle_ad = make_vehicle(mission.vehicle, seeds);
+    book_ad.propellant_left_kg.clear();
+    for (const auto& st : vehicle_ad.stages) book_ad.propellant_left_kg.push_back(st.propellant_mass_kg);
+    book_ad.ignition_time_s.assign(vehicle_ad.stages.size(), AutoDiff(0.0, DerivativeVector::Zero(np)));
+    book_ad.ignition_mass_kg.assign(vehicle_ad.stages.size(), AutoDiff(0.0, DerivativeVector::Zero(np)));
+    const LaunchSite& ls = mission.launch;
+    for (auto& v : x_ad) v = AutoDiff(0.0, DerivativeVector::Zero(np));
+    x_ad[kRadius] = env.earth.radius_m + seeds(ls.altitude_m);
+    x_ad[kLongitude] = seeds(ls.longitude_rad);
+    x_ad[kLatitude] = seeds(ls.latitude_rad);
+    x_ad[kSpeed] = seeds(ls.speed_mps);
+    x_ad[kFlightPathAngle] = seeds(ls.flight_path_angle_rad);
+    x_ad[kHeading] = seeds(ls.azimuth_rad);
+    x_ad[kMass] = vehicle_ad.liftoff_mass_kg();
+    t_ad = AutoDiff(0.0, DerivativeVector::Zero(np));
+    max_q_grad = DerivativeVector::Zero(np);
+  }
+  bool inertial_form_requested() const {
+    return mission.integrator.formulation == IntegratorSettings::Formulation::kInertial;
+  }
+
+  /// dx_i/dp at fixed time from an integrator vector.
+  DerivativeVector sensitivity_row(const std::vector<double>& y, std::size_t i) const {
+    DerivativeVector d(np);
+    for (int j = 0; j < np; ++j) d(j) = y[kStateSize * (1 + static_cast<std::size_t>(j)) + i];
+    return d;
+  }
+  /// The state at fixed time as AutoDiff: value and derivative dx/dp from an integrator vector.
+  std::array<AutoDiff, kStateSize> state_with_sensitivities(const std::vector<double>& y) const {
+    std::array<AutoDiff, kStateSize> xa;
+    for (std::size_t i = 0; i < kStateSize; ++i) xa[i] = AutoDiff(y[i], sensitivity_row(y, i));
+    return xa;
+  }
+
+  /// Right-hand side of the state and its sensitivities: one AutoDiff evaluation of the same
+  /// model gives f and df/dx S + df/dp (the forward sensitivity equations) together.
+  void rhs_with_sensitivities(double tt, const double* y, double* ydot) const {
+    std::array<AutoDiff, kStateSize> xa, xd;
+    DerivativeVector d(np);
+    for (std::size_t i = 0; i < kStateSize; ++i) {
+      for (int j = 0; j < np; ++j) d(j) = y[kStateSize * (1 + static_cast<std::size_t>(j)) + i];
+      xa[i] = AutoDiff(y[i], d);
+    }
+    const FlightConditionsT<AutoDiff> fc = compute_flight_conditions(kinematic_state(AutoDiff(tt), xa.data()), book_ad.seg, env);
+    flight_path_derivatives(fc, env, xd.data());
+    for (std::size_t i = 0; i < kStateSize; ++i) {
+      ydot[i] = xd[i].value();
+      for (int j = 0; j < np; ++j) ydot[kStateSize * (1 + static_cast<std::size_t>(j)) + i] = derivative_of(xd[i], j);
+    }
+  }
+
+  /// At a root: the event time's derivative tau_p = -(dg/dp at fixed t) / (dg/dt along the
+  /// flow), from the root function's own AutoDiff gradient, and the state as it arrives at
+  /// the moving event, x_ad = x + (S + f- tau_p) dp. `f_minus` is the flow just before.
+  void begin_event_sensitivities(const StateVector& f_minus) {
+    const std::array<AutoDiff, kStateSize> xs = state_with_sensitivities(y_int);
+    DerivativeVector tau_p = DerivativeVector::Zero(np);
+    for (std::size_t i = 0; i < roots_spec.size(); ++i) {
+      if (roots_found[i] == 0) continue;
+      const RootSpec& rs = roots_spec[i];
+      const AutoDiff val = rs.value_field ? seeds(*rs.value_field) : AutoDiff(rs.trigger.value);
+      const AutoDiff g = root_value_t<AutoDiff>(rs, AutoDiff(t), xs.data(), book_ad.seg, val);
+      // dg/dt along the flow: one derivative direction, time and the state moving with f-.
+      std::array<AutoDiff, kStateSize> xf;
+      for (std::size_t k = 0; k < kStateSize; ++k) xf[k] = AutoDiff(x[k], DerivativeVector::Constant(1, f_minus[k]));
+      FlightSegmentT<AutoDiff> frozen;  // the segment's numbers as constants
+      frozen.ignition_time_s = AutoDiff(book.seg.ignition_time_s);
+      frozen.stage_ignition_mass_kg = AutoDiff(book.seg.stage_ignition_mass_kg);
+      frozen.burnout_mass_kg = AutoDiff(book.seg.burnout_mass_kg);
+      frozen.phase_start_time_s = AutoDiff(book.seg.phase_start_time_s);
+      const AutoDiff gt = root_value_t<AutoDiff>(rs, AutoDiff(t, DerivativeVector::Constant(1, 1.0)), xf.data(), frozen,
+                                                 AutoDiff(value_of(val)));
+      const double g_dot = derivative_of(gt, 0);
+      if (g_dot != 0.0 && std::isfinite(g_dot))
+        for (int j = 0; j < np; ++j) tau_p(j) = -derivative_of(g, j) / g_dot;
+      break;  // simultaneous roots share the time: the first one found defines its motion
+    }
+    t_ad = AutoDiff(t, tau_p);
+    for (std::size_t k = 0; k < kStateSize; ++k) {
+      DerivativeVector d = sensitivity_row(y_int, k);
+      d += f_minus[k] * tau_p;
+      x_ad[k] = AutoDiff(x[k], d);
+    }
+  }
+
+  /// Sensitivities at fixed time after a restart: S+ = dx_ad/dp - f+ tau_p (f+ the flow of the
+  /// new segment), written after the state in y_int.
+  void restart_sensitivities() {
+    const FlightConditions fc = conditions(t, x);
+    StateVector f_plus{};
+    flight_path_derivatives(fc, env, f_plus.data());
+    for (std::size_t i = 0; i < kStateSize; ++i)
+      for (int j = 0; j < np; ++j)
+        y_int[kStateSize * (1 + static_cast<std::size_t>(j)) + i] =
+            derivative_of(x_ad[i], j) - f_plus[i] * derivative_of(t_ad, j);
+  }
+
+  /// Integrator vector at `tt` within the last step (the current one at t_int).
+  const std::vector<double>& integrator_vector_at(double tt) const {
+    if (tt == t_int) return y_int;
+    integrator->interpolate(tt, y_dense.data());
+    return y_dense;
+  }
+
+  /// d(max q)/dp. Where q has a smooth maximum it is stationary, and the derivative at fixed
+  /// time is the total one (envelope theorem). The maximum may instead sit on a corner of q:
+  /// at an event (the event's own motion applies: x_ad), or at a kink of the atmosphere (US76
+  /// layer boundaries, e.g. the tropopause): there the maximum moves with the altitude of the
+  /// corner, tau_p = -(dr/dp) / (dr/dt), and the one-sided density slope drops out.
+  void update_max_q_sensitivity() {
+    max_q_grad_t = max_q.t_s;
+    std::array<AutoDiff, kStateSize> xa;
+    if (max_q.t_s == t && t == value_of(t_ad)) {
+      xa = x_ad;  // at an event
+    } else {
+      const std::vector<double>& y = integrator_vector_at(max_q.t_s);
+      StateVector xs{}, f{};
+      std::copy(y.begin(), y.begin() + kStateSize, xs.begin());
+      flight_path_derivatives(conditions(max_q.t_s, xs), env, f.data());
+      // dq/dt along the flow, to tell a smooth maximum (zero) from a corner.
+      std::array<AutoDiff, kStateSize> xf;
+      for (std::size_t k = 0; k < kStateSize; ++k) xf[k] = AutoDiff(xs[k], DerivativeVector::Constant(1, f[k]));
+      const double q_dot = derivative_of(dynamic_pressure(xf), 0);
+      const bool corner = std::abs(q_dot) * 1.0 > 1e-6 * max_q.value && f[kRadius] != 0.0;
+      DerivativeVector tau_p = DerivativeVector::Zero(np);
+      if (corner) tau_p = -sensitivity_row(y, kRadius) / f[kRadius];
+      for (std::size_t k = 0; k < kStateSize; ++k) xa[k] = AutoDiff(xs[k], DerivativeVector(sensitivity_row(y, k) + f[k] * tau_p));
+    }
+    const AutoDiff q = dynamic_pressure(xa);
+    max_q_grad = DerivativeVector::Zero(np);
+    for (int j = 0; j < np; ++j) max_q_grad(j) = derivative_of(q, j);
+  }
+  /// q = rho V^2 / 2 of a flight-path state.
+  AutoDiff dynamic_pressure(const std::array<AutoDiff, kStateSize>& xa) const {
+    const AutoDiff alt = xa[kRadius] - env.earth.radius_m;
+    return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * xa[kSpeed] * xa[kSpeed];
+  }
+
+  FlightSensitivities sensitivities() const {
+    if (np == 0)
+      throw ConfigError("this Simulation integrates no sensitivities: build it with a list of parameters");
+    FlightSensitivities out;
+    out.parameters = sens_params;
+    out.final_state.resize(kStateSize, np);
+    out.final_time_s = Eigen::RowVectorXd::Zero(np);
+    out.max_q_Pa.resize(np);
+    // A flight that ended at an event ends where the event is: its time moves with the
+    // parameters (x_ad). Otherwise (time limit, or stepping) the time is fixed.
+    const bool at_event = status != Status::kRunning && status != Status::kTimeLimit;
+    for (int j = 0; j < np; ++j) {
+      for (std::size_t i = 0; i < kStateSize; ++i)
+        out.final_state(static_cast<Eigen::Index>(i), j) =
+            at_event ? derivative_of(x_ad[i], j) : integrator_vector_at(t)[kStateSize * (1 + static_cast<std::size_t>(j)) + i];
+      if (at_event) out.final_time_s(j) = derivative_of(t_ad, j);
+      out.max_q_Pa(j) = max_q_grad(j);
+    }
+    return out;
+  }
+
   // ---- set-up --------------------------------------------------------------------------
-  Impl(Mission m, SteeringCallback ext) : mission(std::move(m)), external(std::move(ext)) {
+  Impl(Mission m, SteeringCallback ext, const std::vector<std::string>& parameters = {})
+      : mission(std::move(m)), external(std::move(ext)) {
     try {
       validate(mission);
     } catch (const ConfigError& e) {  // edited after loading (code, --dt): name the file, no line
@@ -198,9 +471,10 @@ struct Simulation::Impl final : OdeSystem {
     orbit_mu = keplerian_mu(mission);
     vehicle = make_vehicle(mission.vehicle);
     const std::size_t ns = vehicle.stages.size();
-    for (const auto& s : vehicle.stages) propellant_left_kg.push_back(s.propellant_mass_kg);
-    ignition_time_s.assign(ns, 0.0);
-    ignition_mass_kg.assign(ns, 0.0);
+    for (const auto& s : vehicle.stages) book.propellant_left_kg.push_back(s.propellant_mass_kg);
+    book.ignition_time_s.assign(ns, 0.0);
+    book.ignition_mass_kg.assign(ns, 0.0);
+    if (!parameters.empty()) init_sensitivities(parameters);
     ignited.assign(ns, 0);
     item_attached.assign(vehicle.jettison_items.size(), 1);
     jettison_fired.assign(mission.flight.jettison_events.size(), 0);
@@ -222,7 +496,16 @@ struct Simulation::Impl final : OdeSystem {
     for (std::size_t i = 0; i < kStateSize; ++i)
       atol[i] = mission.integrator.rtol * mission.integrator.atol_scale * (inertial_form ? kInertialStateScale[i] : kStateScale[i]);
     atol[kMass] *= std::max(1.0, 1e-3 * x[kMass]);
-    integrator = std::make_unique<Integrator>(*this, kStateSize, mission.integrator, atol);
+    // Sensitivity columns: atol_i / |p_j| (a change of the parameter by its own size moves x_i
+    // by the state's absolute tolerance), as CVODES scales them.
+    for (int j = 0; j < np; ++j) {
+      const double pbar = std::abs(sens_params[static_cast<std::size_t>(j)].value) > 0.0
+                              ? std::abs(sens_params[static_cast<std::size_t>(j)].value) : 1.0;
+      for (std::size_t i = 0; i < kStateSize; ++i) atol.push_back(atol[i] / pbar);
+    }
+    y_int.assign(atol.size(), 0.0);
+    y_dense.assign(atol.size(), 0.0);
+    integrator = std::make_unique<Integrator>(*this, atol.size(), mission.integrator, atol);
 
     begin_phase();
     if (status == Status::kRunning && ls.speed_mps == 0.0) check_liftoff();
@@ -241,10 +524,21 @@ struct Simulation::Impl final : OdeSystem {
               ") in phase '" + phase_cfg().name + "'";
   }
 
+  /// (Re)builds the current phase's steering law from its start (and its AutoDiff twin).
+  void build_steering() {
+    const PhaseConfig& p = phase_cfg();
+    steering = make_steering(p.steering, steering_start);
+    book.seg.steering = steering.get();
+    if (np > 0) {
+      steering_ad = make_steering(p.steering, steering_start_ad, seeds);
+      book_ad.seg.steering = steering_ad.get();
+    }
+  }
+
   const PhaseConfig& phase_cfg() const { return mission.flight.phases[static_cast<std::size_t>(phase)]; }
 
   FlightConditions conditions(double tt, const StateVector& y) const {
-    return compute_flight_conditions(kinematic_state(tt, y.data()), seg, env);
+    return compute_flight_conditions(kinematic_state(tt, y.data()), book.seg, env);
   }
 
   void begin_phase() {
@@ -254,40 +548,50 @@ struct Simulation::Impl final : OdeSystem {
     holding = std::holds_alternative<VerticalRiseConfig>(p.steering);
     zero_attitude = std::holds_alternative<GravityTurnConfig>(p.steering);
     if (holding) hold_heading = x[kHeading];
-    seg.phase_start_time_s = t;
-    seg.thrusting = p.thrust;
-    seg.stage = &vehicle.stages[s];
-    if (p.thrust && !ignited[s]) {
-      ignited[s] = 1;
-      ignition_time_s[s] = t;
-      ignition_mass_kg[s] = x[kMass];
+    const bool ignites_now = p.thrust && !ignited[s];
+    if (ignites_now) ignited[s] = 1;
+    start_segment(book, vehicle, s, p.thrust, ignites_now, ignited[s] != 0, t, x.data());
+    // A gamma(mu) program flies one branch at a time; root finding on mu switches them.
+    const GammaProgramConfig* program = std::get_if<GammaProgramConfig>(&p.steering);
+    const double mu_now = 1.0 - x[kMass] / book.seg.stage_ignition_mass_kg;
+    const int branch = program ? (mu_now < program->mu1 ? 0 : mu_now < program->mu2 ? 1 : 2) : -1;
+    steering_start = SteeringStart{t, x[kFlightPathAngle], &external, branch};
+    if (np > 0) {
+      x_ad[kFlightPathAngle] -= seeds(p.pitch_kick_rad);
+      start_segment(book_ad, vehicle_ad, s, p.thrust, ignites_now, ignited[s] != 0, t_ad, x_ad.data());
+      steering_start_ad = SteeringStartT<AutoDiff>{t_ad, x_ad[kFlightPathAngle], nullptr, branch};
     }
-    seg.ignition_time_s = ignited[s] ? ignition_time_s[s] : t;
-    seg.stage_ignition_mass_kg = ignited[s] ? ignition_mass_kg[s] : x[kMass];
-    seg.burnout_mass_kg = x[kMass] - propellant_left_kg[s];
-    SteeringStart start{t, x[kFlightPathAngle], &external};
-    steering = make_steering(p.steering, start);
-    seg.steering = steering.get();
+    build_steering();
 
     roots_spec.clear();
     bool immediate = false;
     Trigger immediate_trigger;
     for (const Trigger& tr : p.end) {
-      roots_spec.push_back({RootSpec::Source::kPhaseEnd, tr, -1});
+      roots_spec.push_back({RootSpec::Source::kPhaseEnd, tr, -1, &tr.value});
       const bool passed = (tr.kind == Trigger::Kind::kDuration && tr.value <= 0.0) ||
                           (tr.kind == Trigger::Kind::kTime && tr.value <= t);
       if (passed && !immediate) { immediate = true; immediate_trigger = tr; }
     }
+    if (program && p.thrust) {  // the program's rate jumps where its turn starts (mu1) and ends (mu2)
+      if (branch == 0) roots_spec.push_back({RootSpec::Source::kSwitch, {Trigger::Kind::kMassFraction, program->mu1}, -1, &program->mu1});
+      if (branch <= 1) roots_spec.push_back({RootSpec::Source::kSwitch, {Trigger::Kind::kMassFraction, program->mu2}, -1, &program->mu2});
+    }
+    // Jumps of the environment and aerodynamic models: restarts, not events.
+    for (const double z : env.atmosphere->discontinuity_altitudes_m())
+      roots_spec.push_back({RootSpec::Source::kSwitch, {Trigger::Kind::kAltitudeCrossing, z}, -1});
+    for (const double mach : book.seg.stage->aerodynamics->discontinuity_machs())
+      roots_spec.push_back({RootSpec::Source::kSwitch, {Trigger::Kind::kMachCrossing, mach}, -1});
     if (p.thrust) {
       roots_spec.push_back({RootSpec::Source::kDepletion, {Trigger::Kind::kDepletion, 0.0}, -1});
-      if (propellant_left_kg[s] <= 0.0 && !immediate) {
+      if (book.propellant_left_kg[s] <= 0.0 && !immediate) {
         immediate = true;
         immediate_trigger = {Trigger::Kind::kDepletion, 0.0};
       }
     }
     for (std::size_t j = 0; j < mission.flight.jettison_events.size(); ++j)
       if (!jettison_fired[j])
-        roots_spec.push_back({RootSpec::Source::kJettison, mission.flight.jettison_events[j].when, static_cast<int>(j)});
+        roots_spec.push_back({RootSpec::Source::kJettison, mission.flight.jettison_events[j].when, static_cast<int>(j),
+                              &mission.flight.jettison_events[j].when.value});
     roots_spec.push_back({RootSpec::Source::kImpact, {Trigger::Kind::kImpact, mission.flight.impact_altitude_m}, -1});
     if (!std::holds_alternative<VerticalRiseConfig>(p.steering))
       roots_spec.push_back({RootSpec::Source::kStall, {Trigger::Kind::kStall, 1.0}, -1});
@@ -344,14 +648,9 @@ struct Simulation::Impl final : OdeSystem {
   void drop_item(std::size_t item) {
     if (!item_attached[item]) return;
     item_attached[item] = 0;
-    const double mu_before = 1.0 - x[kMass] / seg.stage_ignition_mass_kg;
-    x[kMass] -= vehicle.jettison_items[item].mass_kg;
-    seg.burnout_mass_kg -= vehicle.jettison_items[item].mass_kg;
-    // The mass fraction measures propellant burned: keep it continuous across the drop, so a
-    // gamma(mu) program does not jump.
-    seg.stage_ignition_mass_kg = x[kMass] / (1.0 - mu_before);
     const auto s = static_cast<std::size_t>(stage);
-    if (ignited[s]) ignition_mass_kg[s] = seg.stage_ignition_mass_kg;
+    drop_mass(book, s, ignited[s] != 0, x.data(), vehicle.jettison_items[item].mass_kg);
+    if (np > 0) drop_mass(book_ad, s, ignited[s] != 0, x_ad.data(), vehicle_ad.jettison_items[item].mass_kg);
   }
 
   std::size_t item_index(const std::string& name) const {
@@ -364,12 +663,15 @@ struct Simulation::Impl final : OdeSystem {
   void end_phase(const std::string& trigger, const Snapshot& before) {
     const PhaseConfig& p = phase_cfg();
     const auto s = static_cast<std::size_t>(stage);
-    if (seg.thrusting) propellant_left_kg[s] = std::max(0.0, x[kMass] - seg.burnout_mass_kg);
     EventRecord rec = make_record(p.name + " end", trigger, before);
+    if (book.seg.thrusting) {  // before any item drops (they move the burnout mass too)
+      record_residual(book, s, x.data());
+      if (np > 0) record_residual(book_ad, s, x_ad.data());
+    }
     for (const auto& item : p.jettison) drop_item(item_index(item));
     if (p.separate) {
-      x[kMass] -= vehicle.stages[s].inert_mass_kg + propellant_left_kg[s];
-      propellant_left_kg[s] = 0.0;
+      separate_stage(book, vehicle, s, x.data());
+      if (np > 0) separate_stage(book_ad, vehicle_ad, s, x_ad.data());
       ++stage;
       rec.name = p.name + " end, " + vehicle.stages[s].name + " separation";
     }
@@ -388,10 +690,16 @@ struct Simulation::Impl final : OdeSystem {
 
   void finish_plan() {
     // The flight plan is over: engine off, no steering, the stack as it now is (final rows).
-    seg.thrusting = false;
-    seg.stage = &vehicle.stages[static_cast<std::size_t>(stage)];
+    book.seg.thrusting = false;
+    book.seg.stage = &vehicle.stages[static_cast<std::size_t>(stage)];
     steering = make_steering(GravityTurnConfig{}, {t, x[kFlightPathAngle], nullptr});
-    seg.steering = steering.get();
+    book.seg.steering = steering.get();
+    if (np > 0) {
+      book_ad.seg.thrusting = false;
+      book_ad.seg.stage = &vehicle_ad.stages[static_cast<std::size_t>(stage)];
+      steering_ad = make_steering(GravityTurnConfig{}, SteeringStartT<AutoDiff>{t_ad, x_ad[kFlightPathAngle], nullptr}, seeds);
+      book_ad.seg.steering = steering_ad.get();
+    }
     holding = false;
     zero_attitude = true;
     const OrbitElements o = orbit_elements(inertial(t, x.data()), orbit_mu);
@@ -408,6 +716,26 @@ struct Simulation::Impl final : OdeSystem {
   // ---- stepping ------------------------------------------------------------------------
   void handle_root() {
     const Snapshot before = snapshot();
+    if (np > 0) begin_event_sensitivities(before.xdot);
+    bool only_switches = true;
+    for (std::size_t i = 0; i < roots_spec.size(); ++i)
+      if (roots_found[i] != 0) {
+        if (roots_spec[i].source == RootSpec::Source::kSwitch)  // a model's crossing may recur; the law's may not
+          roots_spec[i].spent = roots_spec[i].trigger.kind == Trigger::Kind::kMassFraction;
+        else only_switches = false;
+      }
+    if (only_switches) {  // not an event of the flight: the law's next branch, and a restart
+      bool law_switched = false;
+      for (std::size_t i = 0; i < roots_spec.size(); ++i)
+        if (roots_found[i] != 0 && roots_spec[i].trigger.kind == Trigger::Kind::kMassFraction) {
+          ++steering_start.branch;
+          ++steering_start_ad.branch;
+          law_switched = true;
+        }
+      if (law_switched) build_steering();
+      restart_same_phase();
+      return;
+    }
     track_extrema_at(before.fc, before.xdot);
     const std::size_t first_event = events.size();
     record_row(static_cast<int>(first_event) + 1, &before, -1);
@@ -448,6 +776,8 @@ struct Simulation::Impl final : OdeSystem {
           events.push_back(e);
           break;
         }
+        case RootSpec::Source::kSwitch:
+          break;
         case RootSpec::Source::kPhaseEnd:
         case RootSpec::Source::kDepletion:
           if (!phase_ended) {
@@ -473,7 +803,8 @@ struct Simulation::Impl final : OdeSystem {
   void restart_same_phase() {
     std::vector<RootSpec> kept;
     for (const auto& rs : roots_spec)
-      if (rs.source != RootSpec::Source::kJettison || !jettison_fired[static_cast<std::size_t>(rs.jettison_event)])
+      if (!rs.spent &&
+          (rs.source != RootSpec::Source::kJettison || !jettison_fired[static_cast<std::size_t>(rs.jettison_event)]))
         kept.push_back(rs);
     roots_spec = kept;
     restart_integrator();
@@ -486,10 +817,12 @@ struct Simulation::Impl final : OdeSystem {
     for (const auto& rs : roots_spec) root_dirs.push_back(direction_of(rs.trigger.kind));
     roots_found.assign(roots_spec.size(), 0);
     x_int = integrator_state(t, x);
-    integrator->reset(t, x_int.data(), root_dirs);
+    std::copy(x_int.begin(), x_int.end(), y_int.begin());
+    if (np > 0) restart_sensitivities();
+    integrator->reset(t, y_int.data(), root_dirs);
     t_int = t;
     pending = Pending::kNone;
-    step_start_loads_valid = false;
+    load_rates_t = -1.0;
   }
 
   void track_extrema_at(const FlightConditions& fc, const StateVector&) {
@@ -510,59 +843,79 @@ struct Simulation::Impl final : OdeSystem {
     heat = q * std::abs(v);
   }
 
-  /// After each step: maxima of q and heat flux over the step. Sampled at the step's end and
-  /// middle (dense output); when the middle beats both ends the peak is inside the step and is
-  /// located by golden-section search on the dense output (robust at kinks such as the
-  /// tropopause, where q has no smooth vertex).
+  /// Dynamic pressure and free-molecular heat flux and their time derivatives [Pa, W/m^2 and
+  /// per second] from the dense output at `tt` (the interpolant's derivative: no model call;
+  /// in the inertial form a central difference on the interpolant).
+  void air_load_rates(double tt, double& q, double& q_rate, double& heat, double& heat_rate, double& alt) const {
+    if (inertial_form) {
+      const double dt = 1e-6 * (t_int - t_step_start);
+      const double tp = std::min(tt + dt, t_int), tm = std::max(tt - dt, t_step_start);
+      double qp, hp, qm, hm, ap, am;
+      air_loads(interpolate_flight_path(tt), q, heat, alt);
+      air_loads(interpolate_flight_path(tp), qp, hp, ap);
+      air_loads(interpolate_flight_path(tm), qm, hm, am);
+      q_rate = tp > tm ? (qp - qm) / (tp - tm) : 0.0;
+      heat_rate = tp > tm ? (hp - hm) / (tp - tm) : 0.0;
+      return;
+    }
+    double r = 0.0, v = 0.0;
+    if (tt == t_int) {
+      r = x_int[kRadius];
+      v = x_int[kSpeed];
+    } else {
+      integrator->interpolate(tt, y_dense.data());
+      r = y_dense[kRadius];
+      v = y_dense[kSpeed];
+    }
+    integrator->interpolate_rate(tt, y_dense.data());
+    const double r_dot = y_dense[kRadius], v_dot = y_dense[kSpeed];
+    alt = r - env.earth.radius_m;
+    // d(rho)/dh one-sided from below (the side an ascent arrives from at a layer boundary).
+    const double dh = 1e-3;
+    const double rho = env.atmosphere->sample(alt).density_kgpm3;
+    const double rho_slope = (rho - env.atmosphere->sample(alt - dh).density_kgpm3) / dh;
+    const double av = std::abs(v);
+    q = 0.5 * rho * v * v;
+    q_rate = 0.5 * rho_slope * r_dot * v * v + rho * v * v_dot;
+    heat = q * av;
+    heat_rate = q_rate * av + q * (v < 0.0 ? -v_dot : v_dot);
+  }
+
+  /// After each step: maxima of q and heat flux over the step. A maximum inside the step is
+  /// where the load's rate changes from rising to falling: it is bracketed by the rates at the
+  /// step's ends (dense output) and located by bisection on the rate, which also finds a
+  /// maximum on a corner of the load (a kink of the atmosphere such as the tropopause).
   void track_step_maxima() {
     const double t0 = t_step_start, t1 = t_int;
-    double q1 = 0.0, h1 = 0.0, a1 = 0.0, qm = 0.0, hm = 0.0, am = 0.0;
-    air_loads(flight_path(t1, x_int), q1, h1, a1);
-    const double tm = 0.5 * (t0 + t1);
-    // Out of the air (both ends below 1e-6 of the maxima so far) there is no peak worth finding.
-    const bool negligible = std::max(q1, step_start_q) < 1e-6 * max_q.value &&
-                            std::max(h1, step_start_heat) < 1e-6 * max_heat.value;
-    if (negligible && step_start_loads_valid) {
-      step_start_q = q1;
-      step_start_heat = h1;
-      return;
-    }
-    if (t1 > t0) air_loads(interpolate_flight_path(tm), qm, hm, am);
-    auto keep = [](Extremum& e, double v, double tt, double alt) {
-      if (v > e.value) e = {v, tt, alt};
-    };
-    keep(max_q, q1, t1, a1);
-    keep(max_heat, h1, t1, a1);
-    if (t1 <= t0 || !step_start_loads_valid) {
-      step_start_q = q1;
-      step_start_heat = h1;
-      step_start_loads_valid = true;
-      return;
-    }
-    auto refine = [&](Extremum& e, double v0, double vm, double v1, bool heat_flux) {
-      if (!(vm > v0 && vm > v1)) {
-        keep(e, vm, tm, am);
-        return;
+    double q0, qr0, h0, hr0, a0, q1, qr1, h1, hr1, a1;
+    air_load_rates(t1, q1, qr1, h1, hr1, a1);
+    if (q1 > max_q.value) max_q = {q1, t1, a1};
+    if (h1 > max_heat.value) max_heat = {h1, t1, a1};
+    // The rates at the step's start: the previous step's end unless the integrator restarted.
+    const bool have_start = load_rates_t == t0;
+    qr0 = load_rates[0];
+    hr0 = load_rates[1];
+    load_rates_t = t1;
+    load_rates = {qr1, hr1};
+    if (!(t1 > t0)) return;
+    if (!have_start) air_load_rates(t0, q0, qr0, h0, hr0, a0);
+    auto locate = [&](Extremum& e, double rate0, double rate1, bool heat_flux) {
+      if (!(rate0 > 0.0 && rate1 < 0.0)) return;
+      double a = t0, b = t1;
+      for (int it = 0; it < 200 && (b - a) > 1e-12 * std::max(1.0, std::abs(b)); ++it) {
+        const double m = 0.5 * (a + b);
+        double q, qr, h, hr, alt;
+        air_load_rates(m, q, qr, h, hr, alt);
+        ((heat_flux ? hr : qr) > 0.0 ? a : b) = m;
       }
-      const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-      double a = t0, b = t1, c = b - g * (b - a), d = a + g * (b - a);
-      auto f = [&](double tt, double& alt) {
-        double q = 0.0, h = 0.0;
-        air_loads(interpolate_flight_path(tt), q, h, alt);
-        return heat_flux ? h : q;
-      };
-      double alt_c = 0.0, alt_d = 0.0;
-      double fc = f(c, alt_c), fd = f(d, alt_d);
-      for (int it = 0; it < 60 && (b - a) > 1e-9 * std::max(1.0, std::abs(b)); ++it) {
-        if (fc > fd) { b = d; d = c; fd = fc; alt_d = alt_c; c = b - g * (b - a); fc = f(c, alt_c); }
-        else { a = c; c = d; fc = fd; alt_c = alt_d; d = a + g * (b - a); fd = f(d, alt_d); }
-      }
-      if (fc > fd) keep(e, fc, c, alt_c); else keep(e, fd, d, alt_d);
+      double q, qr, h, hr, alt;
+      const double tm = 0.5 * (a + b);
+      air_load_rates(tm, q, qr, h, hr, alt);
+      const double v = heat_flux ? h : q;
+      if (v > e.value) e = {v, tm, alt};
     };
-    refine(max_q, step_start_q, qm, q1, false);
-    refine(max_heat, step_start_heat, hm, h1, true);
-    step_start_q = q1;
-    step_start_heat = h1;
+    locate(max_q, qr0, qr1, false);
+    locate(max_heat, hr0, hr1, true);
   }
 
   /// `side`: -1 the row just before an event, +1 just after, 0 a grid row (sets the difference).
@@ -582,6 +935,7 @@ struct Simulation::Impl final : OdeSystem {
     trajectory.append(row);
     if (sn.fc.alpha_limited) ++alpha_limited_rows;
     track_extrema_at(sn.fc, sn.xdot);
+    if (np > 0 && max_q.t_s != max_q_grad_t) update_max_q_sensitivity();
   }
 
   /// d(pitch)/dt along the trajectory by a finite difference on the flow [rad/s]: central on
@@ -637,10 +991,12 @@ struct Simulation::Impl final : OdeSystem {
         throw IntegrationError("more than integrator.max_steps = " + std::to_string(mission.integrator.max_steps) +
                                    " steps (tolerance too tight, or a stiff or singular flight; try method = \"bdf\")",
                                t_int);
-      const auto outcome = integrator->step(mission.flight.max_time_s, t_int, x_int.data(), roots_found);
+      const auto outcome = integrator->step(mission.flight.max_time_s, t_int, y_int.data(), roots_found);
+      std::copy(y_int.begin(), y_int.begin() + kStateSize, x_int.begin());
       for (double v : x_int)
         if (!std::isfinite(v)) throw IntegrationError("state became non-finite", t_int);
       track_step_maxima();
+      if (np > 0 && max_q.t_s != max_q_grad_t) update_max_q_sensitivity();
       pending = outcome == Integrator::Outcome::kRoot ? Pending::kRoot
                 : outcome == Integrator::Outcome::kStop ? Pending::kStop : Pending::kNone;
     }
@@ -688,6 +1044,8 @@ struct Simulation::Impl final : OdeSystem {
 
 Simulation::Simulation(Mission mission, SteeringCallback external)
     : impl_(std::make_unique<Impl>(std::move(mission), std::move(external))) {}
+Simulation::Simulation(Mission mission, const std::vector<std::string>& parameters)
+    : impl_(std::make_unique<Impl>(std::move(mission), SteeringCallback{}, parameters)) {}
 Simulation::~Simulation() = default;
 Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
@@ -705,5 +1063,6 @@ const Trajectory& Simulation::trajectory() const { return impl_->trajectory; }
 const std::vector<EventRecord>& Simulation::events() const { return impl_->events; }
 Summary Simulation::summary() const { return impl_->summary(); }
 const Mission& Simulation::mission() const { return impl_->mission; }
+FlightSensitivities Simulation::sensitivities() const { return impl_->sensitivities(); }
 
 }  // namespace mslv

@@ -38,6 +38,8 @@ class Table1D {
   const std::vector<double>& x() const { return x_; }
   const std::vector<double>& y() const { return y_; }
   bool empty() const { return x_.empty(); }
+  /// The value of a one-knot (constant) table, writable; nullptr for a curve.
+  double* constant_value() { return y_.size() == 1 ? &y_[0] : nullptr; }
 
  private:
   template <class T>

@@ -1,6 +1,8 @@
 #pragma once
 /// Atmosphere interface: state of the air at a geometric altitude.
 
+#include <vector>
+
 #include "mslv/core/autodiff.hpp"
 
 namespace mslv {
@@ -25,6 +27,9 @@ class Atmosphere {
   virtual AtmosphereSample sample(double alt_m) const = 0;
   /// The same, with derivatives with respect to whatever `alt_m` carries.
   virtual AtmosphereSampleT<AutoDiff> sample(const AutoDiff& alt_m) const = 0;
+  /// Altitudes where the model's density jumps [m] (none for a continuous model). The
+  /// executive restarts the integrator there, so no step straddles a jump.
+  virtual std::vector<double> discontinuity_altitudes_m() const { return {}; }
 };
 
 /// Overrides both `sample` overloads of an Atmosphere with the class's `evaluate<T>` template.

@@ -43,6 +43,13 @@ class ExponentialAtmosphere final : public Atmosphere {
   }
 
   MSLV_ATMOSPHERE_OVERRIDES
+  /// The layer bases above the first: the fit is not continuous there (0.7 % at 9144 m for the
+  /// paper's layers).
+  std::vector<double> discontinuity_altitudes_m() const override {
+    std::vector<double> z;
+    for (std::size_t i = 1; i < layers_.size(); ++i) z.push_back(layers_[i].base_alt_m);
+    return z;
+  }
 
   const std::vector<ExponentialLayer>& layers() const { return layers_; }
 

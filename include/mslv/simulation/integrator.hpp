@@ -42,6 +42,8 @@ class Integrator {
   Outcome step(double t_stop, double& t, double* y, std::vector<int>& roots_found);
   /// Interpolated state at `t` within the last step (dense output).
   void interpolate(double t, double* y) const;
+  /// Time derivative of the interpolant at `t` within the last step.
+  void interpolate_rate(double t, double* ydot) const;
   IntegratorStats stats() const;
 
  private:

@@ -85,7 +85,10 @@ struct Trigger {
     kApogeeAltitude,       ///< osculating apogee altitude rises through value [m] (cut-off)
     kPerigeeAltitude,      ///< osculating perigee altitude rises through value [m] (cut-off)
     kImpact,               ///< altitude falls through value [m]
-    kStall                 ///< speed falls through value [m/s] outside the vertical rise
+    kStall,                ///< speed falls through value [m/s] outside the vertical rise
+    kMassFraction,         ///< internal: mass fraction rises through value (a steering law's switch)
+    kAltitudeCrossing,     ///< internal: altitude crosses value either way (a model's jump)
+    kMachCrossing          ///< internal: Mach number crosses value either way (a model's jump)
   };
   Kind kind = Kind::kDepletion;
   double value = 0.0;
@@ -106,6 +109,9 @@ inline const char* trigger_name(Trigger::Kind k) {
     case Trigger::Kind::kPerigeeAltitude: return "perigee_altitude_m";
     case Trigger::Kind::kImpact: return "impact";
     case Trigger::Kind::kStall: return "stall";
+    case Trigger::Kind::kMassFraction: return "mass_fraction";
+    case Trigger::Kind::kAltitudeCrossing: return "altitude_crossing";
+    case Trigger::Kind::kMachCrossing: return "mach_crossing";
   }
   return "?";
 }

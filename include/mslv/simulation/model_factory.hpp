@@ -49,6 +49,7 @@ struct SteeringStartT {
   T t_s = 0.0;
   T gamma_rad = 0.0;                ///< flight-path angle as the phase begins (after any kick)
   const SteeringCallback* external = nullptr;
+  int branch = -1;                  ///< piece of a gamma(mu) program in force (see GammaProgramT)
 };
 using SteeringStart = SteeringStartT<double>;
 std::unique_ptr<Steering> make_steering(const SteeringConfig& config, const SteeringStart& start);

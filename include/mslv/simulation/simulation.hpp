@@ -9,10 +9,23 @@
 #include "mslv/dynamics/flight_conditions.hpp"
 #include "mslv/guidance/external_steering.hpp"
 #include "mslv/simulation/mission.hpp"
+#include "mslv/simulation/mission_parameters.hpp"
 #include "mslv/simulation/status.hpp"
 #include "mslv/simulation/trajectory.hpp"
 
 namespace mslv {
+
+/// Forward sensitivities of a flight with respect to free mission parameters (key paths),
+/// carried through every event: the total derivative of the state where the flight ended (an
+/// ending event moves with the parameters, and its time derivative is included) and of the
+/// maximum dynamic pressure. Derivatives are per unit of each path (per degree for `_deg`).
+struct FlightSensitivities {
+  std::vector<MissionParameter> parameters;   ///< the free parameters, in column order
+  /// d(final state)/d(parameters), kStateSize x n (rows in core/state.hpp order).
+  Eigen::Matrix<double, kStateSize, Eigen::Dynamic> final_state;
+  Eigen::RowVectorXd final_time_s;            ///< d(t_final)/d(parameters) [s per unit]
+  Eigen::RowVectorXd max_q_Pa;                ///< d(max q)/d(parameters) [Pa per unit]
+};
 
 /// One flight. Owns its models, integrator and outputs; holds no global state, so any number
 /// may run concurrently on different threads. Not itself thread-safe.
@@ -21,6 +34,11 @@ class Simulation {
   /// Validates and builds the models. `external` serves phases whose steering law is
   /// "external" (required if any is). Throws ConfigError.
   explicit Simulation(Mission mission, SteeringCallback external = {});
+  /// A flight that also integrates the sensitivities of its state to the mission fields at
+  /// `parameters` (key paths, see mission_parameters.hpp; at most kMaxDerivatives). Requires the
+  /// flight-path formulation and no external steering. Throws ConfigError for a bad path, a
+  /// field that is not differentiable, or a repeated path.
+  Simulation(Mission mission, const std::vector<std::string>& parameters);
   ~Simulation();
   Simulation(Simulation&&) noexcept;
   Simulation& operator=(Simulation&&) noexcept;
@@ -47,6 +65,9 @@ class Simulation {
   /// Summary of the flight so far (final once finished()).
   Summary summary() const;
   const Mission& mission() const;
+  /// Sensitivities of the flight so far (final once finished()); throws ConfigError when the
+  /// Simulation was built without parameters.
+  FlightSensitivities sensitivities() const;
 
  private:
   struct Impl;

@@ -1,6 +1,8 @@
 #pragma once
 /// Aerodynamics interface: drag coefficient and lift-curve slope of one stage's configuration.
 
+#include <vector>
+
 #include "mslv/core/autodiff.hpp"
 #include "mslv/core/interpolation.hpp"
 
@@ -18,6 +20,9 @@ class Aerodynamics {
   /// Lift-curve slope dC_L/dalpha [1/rad] at Mach `mach`; the side force uses the same slope.
   virtual double lift_slope_per_rad(double mach) const = 0;
   virtual AutoDiff lift_slope_per_rad(const AutoDiff& mach) const = 0;
+  /// Mach numbers where the coefficients jump (none for a continuous model); the executive
+  /// restarts the integrator there.
+  virtual std::vector<double> discontinuity_machs() const { return {}; }
 };
 
 #define MSLV_AERODYNAMICS_OVERRIDES                                                            \

@@ -18,6 +18,8 @@ class PaperDragCorrelation final : public Aerodynamics {
     return mach < 1.3 ? T(0.25 * (1.0 + mach * mach)) : T(0.765 / sqrt(mach));
   }
   MSLV_AERODYNAMICS_OVERRIDES
+  /// The branches meet to 0.23 % only: C_D jumps at M = 1.3.
+  std::vector<double> discontinuity_machs() const override { return {1.3}; }
 
  private:
   template <class T>

@@ -1,0 +1,155 @@
+// Key paths -> numeric fields of a Mission: the single resolver (DESIGN 8).
+#include "mslv/simulation/mission_parameters.hpp"
+
+#include <cmath>
+#include <functional>
+
+#include "mslv/core/constants.hpp"
+#include "mslv/core/errors.hpp"
+#include "suggestion.hpp"
+
+namespace mslv {
+namespace {
+
+/// Unit of a trigger's value (from its file key), or nullptr for triggers without a value.
+const char* trigger_unit(Trigger::Kind k) {
+  switch (k) {
+    case Trigger::Kind::kDuration:
+    case Trigger::Kind::kTime: return "s";
+    case Trigger::Kind::kAltitude:
+    case Trigger::Kind::kApogeeAltitude:
+    case Trigger::Kind::kPerigeeAltitude: return "m";
+    case Trigger::Kind::kSpeed: return "m/s";
+    case Trigger::Kind::kDynamicPressureBelow: return "Pa";
+    case Trigger::Kind::kHeatFluxBelow: return "W/m^2";
+    default: return nullptr;
+  }
+}
+
+/// Calls f(path, unit, per_unit, differentiable, field) for every numeric field, in file order.
+using FieldVisitor = std::function<void(const std::string&, const char*, double, bool, double&)>;
+
+void for_each_field(Mission& m, const FieldVisitor& f) {
+  const double deg = kDegToRad;
+  f("earth.radius_m", "m", 1.0, false, m.earth.radius_m);
+  f("earth.mu_m3_s2", "m^3/s^2", 1.0, false, m.earth.mu_m3ps2);
+  f("earth.rotation_rad_s", "rad/s", 1.0, false, m.earth.rotation_radps);
+  f("earth.g0_m_s2", "m/s^2", 1.0, false, m.earth.g0_mps2);
+  f("launch.latitude_deg", "deg", deg, true, m.launch.latitude_rad);
+  f("launch.longitude_deg", "deg", deg, true, m.launch.longitude_rad);
+  f("launch.altitude_m", "m", 1.0, true, m.launch.altitude_m);
+  f("launch.azimuth_deg", "deg", deg, true, m.launch.azimuth_rad);
+  f("launch.speed_m_s", "m/s", 1.0, true, m.launch.speed_mps);
+  f("launch.flight_path_angle_deg", "deg", deg, true, m.launch.flight_path_angle_rad);
+  if (auto* g = std::get_if<InverseSquareGravityConfig>(&m.gravity)) {
+    f("gravity.g0_m_s2", "m/s^2", 1.0, false, g->g0_mps2);
+    f("gravity.radius_m", "m", 1.0, false, g->radius_m);
+  }
+  if (auto* g = std::get_if<J2GravityConfig>(&m.gravity)) f("gravity.j2", "-", 1.0, false, g->j2);
+
+  f("vehicle.payload_mass_kg", "kg", 1.0, true, m.vehicle.payload_mass_kg);
+  for (std::size_t i = 0; i < m.vehicle.stages.size(); ++i) {
+    StageConfig& s = m.vehicle.stages[i];
+    const std::string p = "vehicle.stage[" + std::to_string(i + 1) + "].";
+    f(p + "inert_mass_kg", "kg", 1.0, true, s.inert_mass_kg);
+    f(p + "propellant_mass_kg", "kg", 1.0, true, s.propellant_mass_kg);
+    f(p + "isp_vac_s", "s", 1.0, true, s.isp_vac_s);
+    if (double* t = s.thrust_vac_N.constant_value()) f(p + "thrust_vac_N", "N", 1.0, true, *t);
+    f(p + "nozzle_exit_area_m2", "m^2", 1.0, true, s.nozzle_exit_area_m2);
+    f(p + "nozzle_area_factor", "-", 1.0, true, s.exit_area_factor);
+    f(p + "reference_area_m2", "m^2", 1.0, true, s.reference_area_m2);
+    if (auto* c = std::get_if<ConstantDragConfig>(&s.aerodynamics.drag)) f(p + "aero.cd", "-", 1.0, false, c->cd);
+  }
+  for (std::size_t i = 0; i < m.vehicle.jettison_items.size(); ++i)
+    f("vehicle.jettison[" + std::to_string(i + 1) + "].mass_kg", "kg", 1.0, true, m.vehicle.jettison_items[i].mass_kg);
+
+  f("flight.max_time_s", "s", 1.0, false, m.flight.max_time_s);
+  f("flight.impact_altitude_m", "m", 1.0, false, m.flight.impact_altitude_m);
+  f("flight.min_perigee_altitude_m", "m", 1.0, false, m.flight.min_perigee_altitude_m);
+  auto trigger = [&](const std::string& prefix, Trigger& t) {
+    if (const char* unit = trigger_unit(t.kind)) f(prefix + trigger_name(t.kind), unit, 1.0, true, t.value);
+  };
+  for (std::size_t i = 0; i < m.flight.phases.size(); ++i) {
+    PhaseConfig& ph = m.flight.phases[i];
+    const std::string p = "flight.phase[" + std::to_string(i + 1) + "].";
+    f(p + "pitch_kick_deg", "deg", deg, true, ph.pitch_kick_rad);
+    const std::string st = p + "steering.";
+    if (auto* g = std::get_if<GammaProgramConfig>(&ph.steering)) {
+      f(st + "mu1", "-", 1.0, true, g->mu1);
+      f(st + "mu2", "-", 1.0, true, g->mu2);
+      if (g->gamma_start_rad) f(st + "gamma_start_deg", "deg", deg, true, *g->gamma_start_rad);
+      f(st + "gamma_end_deg", "deg", deg, true, g->gamma_end_rad);
+      f(st + "alpha_max_deg", "deg", deg, true, g->alpha_max_rad);
+      f(st + "tracking_time_s", "s", 1.0, true, g->tracking_time_s);
+    } else if (auto* a = std::get_if<AlphaProgramConfig>(&ph.steering)) {
+      f(st + "alpha_m_deg", "deg", deg, true, a->alpha_m_rad);
+      f(st + "a_per_s", "1/s", 1.0, true, a->a_ps);
+      if (a->t1_s) f(st + "t1_s", "s", 1.0, true, *a->t1_s);
+    }
+    for (Trigger& t : ph.end) trigger(p + "end.", t);
+  }
+  for (std::size_t j = 0; j < m.flight.jettison_events.size(); ++j)
+    trigger("flight.jettison[" + std::to_string(j + 1) + "].when.", m.flight.jettison_events[j].when);
+
+  f("integrator.rtol", "-", 1.0, false, m.integrator.rtol);
+  f("integrator.atol_scale", "-", 1.0, false, m.integrator.atol_scale);
+  f("integrator.max_step_s", "s", 1.0, false, m.integrator.max_step_s);
+  f("output.dt_s", "s", 1.0, false, m.output.dt_s);
+}
+
+/// The field at `path`, or nullptr.
+double* locate(Mission& m, const std::string& path, MissionParameter* info) {
+  double* found = nullptr;
+  for_each_field(m, [&](const std::string& p, const char* unit, double per_unit, bool diff, double& field) {
+    if (found || p != path) return;
+    found = &field;
+    if (info) *info = {p, unit, field / per_unit, per_unit, diff, &field};
+  });
+  return found;
+}
+
+[[noreturn]] void unknown_path(const Mission& m, const std::string& path) {
+  std::vector<std::string> paths;
+  for (const auto& p : mission_parameters(m)) paths.push_back(p.path);
+  std::string hint = detail::suggest(path, paths);
+  if (hint.empty()) {  // same leading sections: list the fields there
+    const std::size_t dot = path.rfind('.');
+    const std::string head = dot == std::string::npos ? std::string() : path.substr(0, dot + 1);
+    std::string here;
+    for (const auto& p : paths)
+      if (!head.empty() && p.compare(0, head.size(), head) == 0) here += (here.empty() ? "" : ", ") + p.substr(head.size());
+    if (!here.empty()) hint = " (numeric fields under " + head.substr(0, head.size() - 1) + ": " + here + ")";
+  }
+  throw ConfigError("not a numeric mission field" + hint, m.source_file, path);
+}
+
+}  // namespace
+
+std::vector<MissionParameter> mission_parameters(const Mission& mission) {
+  std::vector<MissionParameter> out;
+  // Read-only walk: the visitor never writes through the references it is given.
+  for_each_field(const_cast<Mission&>(mission),
+                 [&](const std::string& p, const char* unit, double per_unit, bool diff, double& field) {
+                   out.push_back({p, unit, field / per_unit, per_unit, diff, &field});
+                 });
+  return out;
+}
+
+MissionParameter find_parameter(const Mission& mission, const std::string& path) {
+  MissionParameter info;
+  if (!locate(const_cast<Mission&>(mission), path, &info)) unknown_path(mission, path);
+  return info;
+}
+
+double get_parameter(const Mission& mission, const std::string& path) { return find_parameter(mission, path).value; }
+
+void set_parameter(Mission& mission, const std::string& path, double value) {
+  MissionParameter info;
+  double* field = locate(mission, path, &info);
+  if (!field) unknown_path(mission, path);
+  if (!std::isfinite(value))
+    throw ConfigError("invalid value " + std::to_string(value) + ": must be a finite number", mission.source_file, path);
+  *field = value * info.per_unit;
+}
+
+}  // namespace mslv
