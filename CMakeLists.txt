@@ -43,6 +43,7 @@ add_library(mslv
   src/mission_loader.cpp
   src/mission_parameters.cpp
   src/sensitivity.cpp
+  src/targeting.cpp
   src/csv_table.cpp
   src/output_writers.cpp)
 add_library(mslv::mslv ALIAS mslv)
@@ -80,7 +81,8 @@ if(MSLV_BUILD_PYTHON)
     bindings/bind_mission.cpp
     bindings/bind_guidance.cpp
     bindings/bind_simulation.cpp
-    bindings/bind_io.cpp)
+    bindings/bind_io.cpp
+    bindings/bind_analysis.cpp)
   target_link_libraries(_core PRIVATE mslv::mslv)
   target_compile_options(_core PRIVATE ${MSLV_WARNINGS})
   target_compile_definitions(_core PRIVATE MSLV_VERSION="${PROJECT_VERSION}")

@@ -34,6 +34,7 @@ void bind_mission(py::module_& m);
 void bind_guidance(py::module_& m);
 void bind_simulation(py::module_& m);
 void bind_io(py::module_& m);
+void bind_analysis(py::module_& m);
 
 /// The Python steering function of one Simulation and the first exception it raised. The
 /// Python objects are touched only with the GIL held; the C++ side copies only the shared_ptr.

@@ -10,4 +10,5 @@ PYBIND11_MODULE(_core, m) {
   mslv_py::bind_guidance(m);
   mslv_py::bind_simulation(m);
   mslv_py::bind_io(m);
+  mslv_py::bind_analysis(m);
 }

@@ -13,7 +13,9 @@
 #include <toml++/toml.h>
 
 #include "mslv/core/errors.hpp"
+#include "mslv/analysis/sensitivity.hpp"
 #include "mslv/io/csv_table.hpp"
+#include "mslv/simulation/mission_parameters.hpp"
 #include "suggestion.hpp"
 
 namespace mslv {
@@ -247,7 +249,7 @@ class Table {
 
 // ---- schemas: every key a table can hold ---------------------------------------------------
 const Keys kRootKeys = {"name", "description", "earth", "launch", "atmosphere", "gravity",
-                        "vehicle", "flight", "integrator", "output"};
+                        "vehicle", "flight", "integrator", "output", "target", "optimise"};
 const Keys kEarthKeys = {"radius_m", "mu_m3_s2", "rotation_rad_s", "g0_m_s2"};
 const Keys kLaunchKeys = {"latitude_deg", "longitude_deg", "altitude_m", "azimuth_deg", "speed_m_s",
                           "flight_path_angle_deg"};
@@ -656,6 +658,103 @@ void read_integrator(Table t, IntegratorSettings& s) {
   t.finish();
 }
 
+std::vector<FreeParameterConfig> read_free(Table& t, const Mission& m) {
+  std::vector<FreeParameterConfig> out;
+  if (!t.has("free")) t.missing("free", "an array of free parameters, e.g. free = [{ path = \"launch.azimuth_deg\", min = 80, max = 100 }]");
+  for (auto& f : t.tables("free", {"path", "min", "max"})) {
+    FreeParameterConfig p;
+    p.path = f.maybe_string("path").value_or("");
+    if (p.path.empty()) f.missing("path", "a key path such as \"vehicle.payload_mass_kg\"");
+    p.lower = f.number("min", p.lower, "");
+    p.upper = f.number("max", p.upper, "");
+    try {
+      find_parameter(m, p.path);
+    } catch (const ConfigError& e) {
+      f.fail("path", "\"" + p.path + "\" is " + e.detail());
+    }
+    if (!(p.lower <= p.upper)) f.fail("min", "min " + fmt(p.lower) + " is above max " + fmt(p.upper));
+    f.finish();
+    out.push_back(p);
+  }
+  if (out.empty()) t.fail("free", "needs at least one free parameter");
+  return out;
+}
+
+/// The conditions (`name = value` or `{ value, tolerance }`) and bounds (`{ min, max }`) of a
+/// design table, keyed by output name.
+void read_conditions(Table& t, std::vector<OutputConditionConfig>& eq, std::vector<OutputBoundConfig>* bounds) {
+  for (int i = 0; i < kFlightOutputCount; ++i) {
+    const std::string name = flight_output_name(static_cast<FlightOutput>(i));
+    const toml::node* n = t.node(name);
+    if (!n) continue;
+    if (n->is_number()) {
+      eq.push_back({name, t.required_number(name, ""), 0.0});
+      continue;
+    }
+    auto c = t.table(name, {"value", "tolerance", "min", "max"});
+    if (!c) t.fail(name, "expected a number (the target value) or a table { value = ..., tolerance = ... }" +
+                             std::string(bounds ? " or { min = ..., max = ... }" : ""));
+    if (c->has("value")) {
+      OutputConditionConfig k{name, c->required_number("value", ""), c->number("tolerance", 0.0, "")};
+      if (!(k.tolerance >= 0.0)) c->fail("tolerance", "must be >= 0 (0 = the default tolerance)");
+      eq.push_back(k);
+    } else if (bounds && (c->has("min") || c->has("max"))) {
+      OutputBoundConfig b{name};
+      b.lower = c->number("min", b.lower, "");
+      b.upper = c->number("max", b.upper, "");
+      bounds->push_back(b);
+    } else {
+      c->missing("value", bounds ? "the target value, or min/max bounds" : "the target value");
+    }
+    c->finish();
+  }
+}
+
+Keys design_keys(std::initializer_list<const char*> own) {
+  Keys k(own.begin(), own.end());
+  for (int i = 0; i < kFlightOutputCount; ++i) k.push_back(flight_output_name(static_cast<FlightOutput>(i)));
+  return k;
+}
+
+void read_target(Table t, Mission& m) {
+  TargetConfig c;
+  c.free = read_free(t, m);
+  read_conditions(t, c.conditions, nullptr);
+  if (c.conditions.empty()) t.missing("perigee_alt_m", "at least one end condition, e.g. perigee_alt_m = 500e3");
+  const double it = t.number("max_iterations", c.max_iterations, "");
+  if (!(it >= 1 && it <= 1000 && std::floor(it) == it)) t.fail("max_iterations", "must be a whole number from 1 to 1000");
+  c.max_iterations = static_cast<int>(it);
+  t.finish();
+  m.target = c;
+}
+
+void read_optimise(Table t, Mission& m) {
+  OptimiseConfig c;
+  const auto mx = t.maybe_string("maximise"), mn = t.maybe_string("minimise");
+  if (mx && mn) t.fail("minimise", "give maximise or minimise, not both");
+  if (!mx && !mn) t.missing("maximise", "the objective: a key path (\"vehicle.payload_mass_kg\") or an output (\"mass_kg\")");
+  c.maximise = mx.has_value();
+  c.objective = mx ? *mx : *mn;
+  const std::string ok = c.maximise ? "maximise" : "minimise";
+  bool is_output = false;
+  for (int i = 0; i < kFlightOutputCount; ++i) is_output |= c.objective == flight_output_name(static_cast<FlightOutput>(i));
+  if (!is_output) {
+    try {
+      find_parameter(m, c.objective);
+    } catch (const ConfigError& e) {
+      t.fail(ok, "\"" + c.objective + "\" is neither an output nor a mission field: " + e.detail());
+    }
+  }
+  c.free = read_free(t, m);
+  read_conditions(t, c.conditions, &c.constraints);
+  c.method = t.choice("method", "slsqp", {"slsqp", "differential_evolution"});
+  const double it = t.number("max_iterations", c.max_iterations, "");
+  if (!(it >= 1 && it <= 100000 && std::floor(it) == it)) t.fail("max_iterations", "must be a whole number from 1 to 100000");
+  c.max_iterations = static_cast<int>(it);
+  t.finish();
+  m.optimise = c;
+}
+
 Mission read_root(const toml::table& root, Context& ctx) {
   Mission m;
   m.source_file = ctx.file;
@@ -675,6 +774,8 @@ Mission read_root(const toml::table& root, Context& ctx) {
     m.output.dt_s = s->number("dt_s", m.output.dt_s, "s");
     s->finish();
   }
+  if (auto s = t.table("target", design_keys({"free", "max_iterations"}))) read_target(*s, m);
+  if (auto s = t.table("optimise", design_keys({"free", "maximise", "minimise", "method", "max_iterations"}))) read_optimise(*s, m);
   t.finish();
   try {
     validate(m);

@@ -33,6 +33,10 @@ from ._core import (  # noqa: F401  (re-exported configuration and result types)
 from . import _toml, plotting  # plotting imports matplotlib only when a plot is made
 from .errors import ConfigError, Error, SimulationError
 from .info import StageInfo, format_vehicle_info, vehicle_info
+from .design import (  # noqa: F401
+    OUTPUT_NAMES, STATE_NAMES, Sensitivities, TargetResult, get_parameter, outputs, parameters, save_mission,
+    sensitivities, set_parameter, target,
+)
 from .result import Result, Trajectory
 
 __version__: str = _core.__version__
@@ -44,7 +48,8 @@ __all__ = [
     "ConfigError", "Error", "SimulationError", "Mission", "Simulation", "Result", "Trajectory", "Status",
     "SteeringCommand", "SteeringInput", "StageInfo", "load_mission", "load_mission_string", "mission_from_dict",
     "mission_to_toml", "simulate", "vehicle_info", "format_vehicle_info", "data_path", "validate", "plot",
-    "__version__",
+    "sensitivities", "target", "parameters", "get_parameter", "set_parameter", "outputs", "save_mission",
+    "Sensitivities", "TargetResult", "OUTPUT_NAMES", "STATE_NAMES", "__version__",
 ]
 
 

@@ -3,6 +3,7 @@
 /// flight plan, integrator and output settings. SI units and radians throughout; a Simulation
 /// builds its models from it. Loaded from TOML by io/mission_loader.hpp or filled in code.
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <variant>
@@ -190,6 +191,43 @@ struct LaunchSite {
   double flight_path_angle_rad = 0.5 * kPi;  ///< initial gamma (must be 90 deg when speed is 0)
 };
 
+// ---- design problems (targeting and optimisation, docs/targeting.md) ---------------------------
+/// A mission field an iteration may move (key path, bounds in the path's unit).
+struct FreeParameterConfig {
+  std::string path;
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+};
+/// output == value (within tolerance; 0 = the output's default tolerance).
+struct OutputConditionConfig {
+  std::string output;  ///< an end-of-flight output name (analysis/sensitivity.hpp)
+  double value = 0.0;
+  double tolerance = 0.0;
+};
+/// lower <= output <= upper.
+struct OutputBoundConfig {
+  std::string output;
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+};
+/// [target]: reach the conditions by moving the free parameters.
+struct TargetConfig {
+  std::vector<FreeParameterConfig> free;
+  std::vector<OutputConditionConfig> conditions;
+  int max_iterations = 30;
+};
+/// [optimise]: maximise or minimise an objective (a key path or an output) subject to
+/// conditions and bounds.
+struct OptimiseConfig {
+  std::string objective;
+  bool maximise = true;
+  std::vector<FreeParameterConfig> free;
+  std::vector<OutputConditionConfig> conditions;
+  std::vector<OutputBoundConfig> constraints;
+  std::string method = "slsqp";   ///< "slsqp" (exact gradients) or "differential_evolution"
+  int max_iterations = 100;
+};
+
 struct Mission {
   std::string name = "mission";
   std::string source_file;      ///< file it was loaded from, empty if built in code
@@ -201,6 +239,8 @@ struct Mission {
   FlightPlan flight;
   IntegratorSettings integrator;
   OutputSettings output;
+  std::optional<TargetConfig> target;       ///< [target] of the file, if any
+  std::optional<OptimiseConfig> optimise;   ///< [optimise] of the file, if any
 };
 
 /// Checks a mission built in code or loaded from a file. Throws ConfigError whose key() is

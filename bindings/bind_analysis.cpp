@@ -1,0 +1,172 @@
+// Design tools (include/mslv/analysis/, include/mslv/simulation/mission_parameters.hpp): key
+// paths, sensitivities, targeting. Results are returned as plain dicts of NumPy arrays; the
+// Pythonic wrappers (named rows and columns) are in python/mslv/design.py. The GIL is released
+// while flights run; the targeting progress callback takes it back for each report.
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+
+#include "bindings.hpp"
+#include "mslv/analysis/sensitivity.hpp"
+#include "mslv/analysis/targeting.hpp"
+#include "mslv/simulation/mission_parameters.hpp"
+
+namespace mslv_py {
+namespace {
+using namespace mslv;
+
+py::list output_names() {
+  py::list l;
+  for (int i = 0; i < kFlightOutputCount; ++i) l.append(flight_output_name(static_cast<FlightOutput>(i)));
+  return l;
+}
+
+py::dict parameter_dict(const MissionParameter& p) {
+  py::dict d;
+  d["path"] = p.path;
+  d["unit"] = p.unit;
+  d["value"] = p.value;
+  d["differentiable"] = p.differentiable;
+  return d;
+}
+
+py::dict report_dict(const SensitivityReport& r) {
+  py::dict d;
+  d["status"] = status_name(r.status);
+  d["message"] = r.message;
+  d["outputs"] = output_names();
+  py::list params;
+  for (const auto& p : r.parameters) params.append(parameter_dict(p));
+  d["parameters"] = params;
+  d["values"] = r.values;
+  d["jacobian"] = r.jacobian;
+  d["final_state"] = Eigen::MatrixXd(r.final_state);
+  d["cpu_time_s"] = r.cpu_time_s;
+  return d;
+}
+
+py::dict iteration_dict(const TargetIteration& t) {
+  py::dict d;
+  d["iteration"] = t.iteration;
+  d["parameters"] = t.parameters;
+  d["outputs"] = t.outputs;
+  d["residuals"] = t.residuals;
+  d["scaled_norm"] = t.scaled_norm;
+  d["step_norm"] = t.step_norm;
+  d["damping"] = t.damping;
+  d["status"] = t.status;
+  return d;
+}
+
+}  // namespace
+
+py::list free_list(const std::vector<FreeParameterConfig>& free) {
+  py::list l;
+  for (const auto& f : free) l.append(py::make_tuple(f.path, f.lower, f.upper));
+  return l;
+}
+py::list condition_list(const std::vector<OutputConditionConfig>& c) {
+  py::list l;
+  for (const auto& k : c) l.append(py::make_tuple(k.output, k.value, k.tolerance));
+  return l;
+}
+
+void bind_analysis(py::module_& m) {
+  m.def("design_problems", [](const Mission& mission) {
+          py::dict d;
+          if (mission.target) {
+            py::dict t;
+            t["free"] = free_list(mission.target->free);
+            t["conditions"] = condition_list(mission.target->conditions);
+            t["max_iterations"] = mission.target->max_iterations;
+            d["target"] = t;
+          }
+          if (mission.optimise) {
+            const OptimiseConfig& o = *mission.optimise;
+            py::dict t;
+            t["objective"] = o.objective;
+            t["maximise"] = o.maximise;
+            t["free"] = free_list(o.free);
+            t["conditions"] = condition_list(o.conditions);
+            py::list b;
+            for (const auto& k : o.constraints) b.append(py::make_tuple(k.output, k.lower, k.upper));
+            t["constraints"] = b;
+            t["method"] = o.method;
+            t["max_iterations"] = o.max_iterations;
+            d["optimise"] = t;
+          }
+          return d;
+        }, py::arg("mission"), "The [target] and [optimise] sections of the mission file, as dicts (absent: no key).");
+  m.def("flight_output_names", &output_names, "Names of the end-of-flight outputs (rows of a sensitivity Jacobian).");
+  m.def("mission_parameters", [](const Mission& mission) {
+          py::list l;
+          for (const auto& p : mission_parameters(mission)) l.append(parameter_dict(p));
+          return l;
+        }, py::arg("mission"), "Every numeric field of the mission: dicts with path, unit, value, differentiable.");
+  m.def("get_parameter", &get_parameter, py::arg("mission"), py::arg("path"),
+        "Value of the field at key path `path`, in the path's unit. Raises ConfigError for a bad path.");
+  m.def("set_parameter", &set_parameter, py::arg("mission"), py::arg("path"), py::arg("value"),
+        "Sets the field at key path `path` (value in the path's unit). Raises ConfigError for a bad path.");
+  m.def("compute_sensitivities", [](const Mission& mission, const std::vector<std::string>& parameters) {
+          SensitivityReport r;
+          {
+            py::gil_scoped_release nogil;
+            r = compute_sensitivities(mission, parameters);
+          }
+          return report_dict(r);
+        }, py::arg("mission"), py::arg("parameters"),
+        "One flight with exact sensitivities to the parameters (key paths): dict of outputs, Jacobian, final state.");
+  m.def("flight_outputs", [](const Mission& mission) {
+          SensitivityReport r;
+          {
+            py::gil_scoped_release nogil;
+            Simulation sim(mission);
+            sim.run();
+            r = flight_report(sim);
+          }
+          return report_dict(r);
+        }, py::arg("mission"), "One plain flight's end-of-flight outputs (no derivatives).");
+  m.def("solve_targets",
+        [](const Mission& mission, const std::vector<std::tuple<std::string, double, double>>& free,
+           const std::vector<std::tuple<std::string, double, double>>& conditions, int max_iterations,
+           const std::string& jacobian, py::object progress) {
+          std::vector<FreeParameter> fp;
+          for (const auto& [path, lo, hi] : free) fp.push_back({path, lo, hi});
+          std::vector<TargetCondition> tc;
+          for (const auto& [name, value, tol] : conditions)
+            tc.push_back({flight_output_from_name(name, "target." + name), value, tol});
+          TargetOptions opt;
+          opt.max_iterations = max_iterations;
+          if (jacobian == "finite_difference") opt.jacobian = TargetOptions::Jacobian::kFiniteDifference;
+          else if (jacobian != "exact")
+            throw ConfigError("jacobian must be \"exact\" or \"finite_difference\" (got \"" + jacobian + "\")");
+          std::function<void(const TargetIteration&)> report;
+          if (!progress.is_none())
+            report = [&progress](const TargetIteration& t) {
+              py::gil_scoped_acquire gil;
+              progress(iteration_dict(t));
+              if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+            };
+          TargetResult r;
+          {
+            py::gil_scoped_release nogil;
+            r = solve_targets(mission, fp, tc, opt, report);
+          }
+          py::dict d;
+          d["converged"] = r.converged;
+          d["message"] = r.message;
+          d["mission"] = r.mission;
+          py::list h;
+          for (const auto& t : r.history) h.append(iteration_dict(t));
+          d["history"] = h;
+          d["report"] = report_dict(r.report);
+          d["runs"] = r.runs;
+          d["cpu_time_s"] = r.cpu_time_s;
+          return d;
+        },
+        py::arg("mission"), py::arg("free"), py::arg("conditions"), py::arg("max_iterations") = 30,
+        py::arg("jacobian") = "exact", py::arg("progress") = py::none(),
+        "Levenberg-Marquardt targeting. free: [(path, lower, upper)], conditions: [(output, value, tolerance)] "
+        "(tolerance 0 = default). Returns a dict (converged, message, mission, history, report, runs, cpu_time_s).");
+}
+
+}  // namespace mslv_py
