@@ -96,6 +96,8 @@ void bind_analysis(py::module_& m) {
           }
           return d;
         }, py::arg("mission"), "The [target] and [optimise] sections of the mission file, as dicts (absent: no key).");
+  m.def("default_target_tolerance", [](const std::string& name) { return default_target_tolerance(flight_output_from_name(name)); },
+        py::arg("output"), "Default tolerance of a target on `output` (docs/targeting.md).");
   m.def("flight_output_names", &output_names, "Names of the end-of-flight outputs (rows of a sensitivity Jacobian).");
   m.def("mission_parameters", [](const Mission& mission) {
           py::list l;

@@ -34,8 +34,8 @@ from . import _toml, plotting  # plotting imports matplotlib only when a plot is
 from .errors import ConfigError, Error, SimulationError
 from .info import StageInfo, format_vehicle_info, vehicle_info
 from .design import (  # noqa: F401
-    OUTPUT_NAMES, STATE_NAMES, Sensitivities, TargetResult, get_parameter, outputs, parameters, save_mission,
-    sensitivities, set_parameter, target,
+    OUTPUT_NAMES, STATE_NAMES, OptimiseResult, Sensitivities, TargetResult, get_parameter, optimise, outputs, parameters,
+    save_mission, sensitivities, set_parameter, target,
 )
 from .result import Result, Trajectory
 
@@ -48,7 +48,7 @@ __all__ = [
     "ConfigError", "Error", "SimulationError", "Mission", "Simulation", "Result", "Trajectory", "Status",
     "SteeringCommand", "SteeringInput", "StageInfo", "load_mission", "load_mission_string", "mission_from_dict",
     "mission_to_toml", "simulate", "vehicle_info", "format_vehicle_info", "data_path", "validate", "plot",
-    "sensitivities", "target", "parameters", "get_parameter", "set_parameter", "outputs", "save_mission",
+    "sensitivities", "target", "optimise", "OptimiseResult", "parameters", "get_parameter", "set_parameter", "outputs", "save_mission",
     "Sensitivities", "TargetResult", "OUTPUT_NAMES", "STATE_NAMES", "__version__",
 ]
 

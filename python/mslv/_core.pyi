@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AerodynamicsConfig', 'AlphaProgramConfig', 'AtmosphereSample', 'AttitudeTableConfig', 'ConstantDragConfig', 'EarthConstants', 'EventRecord', 'ExponentialAtmosphereConfig', 'ExponentialLayer', 'ExponentialLayerList', 'ExternalSteeringConfig', 'FlightConditions', 'FlightPlan', 'GammaProgramConfig', 'GravitySample', 'GravityTurnConfig', 'Igf1980GravityConfig', 'IntegratorSettings', 'InverseSquareGravityConfig', 'J2GravityConfig', 'JettisonEventConfig', 'JettisonEventList', 'JettisonItemConfig', 'JettisonItemList', 'KinematicState', 'LaunchSite', 'Mission', 'OutputSettings', 'PaperDragConfig', 'PhaseConfig', 'PhaseList', 'PointMassGravityConfig', 'Simulation', 'StageConfig', 'StageList', 'State', 'Status', 'SteeringCommand', 'SteeringInput', 'Table1D', 'Table2D', 'TableAtmosphereConfig', 'TableDragConfig', 'Trigger', 'TriggerList', 'Us76AtmosphereConfig', 'VehicleConfig', 'VerticalRiseConfig', 'events_csv', 'load_mission', 'load_mission_string', 'trajectory_csv', 'validate', 'write_events_csv', 'write_summary_json', 'write_trajectory_csv']
+__all__: list[str] = ['AerodynamicsConfig', 'AlphaProgramConfig', 'AtmosphereSample', 'AttitudeTableConfig', 'ConstantDragConfig', 'EarthConstants', 'EventRecord', 'ExponentialAtmosphereConfig', 'ExponentialLayer', 'ExponentialLayerList', 'ExternalSteeringConfig', 'FlightConditions', 'FlightPlan', 'GammaProgramConfig', 'GravitySample', 'GravityTurnConfig', 'Igf1980GravityConfig', 'IntegratorSettings', 'InverseSquareGravityConfig', 'J2GravityConfig', 'JettisonEventConfig', 'JettisonEventList', 'JettisonItemConfig', 'JettisonItemList', 'KinematicState', 'LaunchSite', 'Mission', 'OutputSettings', 'PaperDragConfig', 'PhaseConfig', 'PhaseList', 'PointMassGravityConfig', 'Simulation', 'StageConfig', 'StageList', 'State', 'Status', 'SteeringCommand', 'SteeringInput', 'Table1D', 'Table2D', 'TableAtmosphereConfig', 'TableDragConfig', 'Trigger', 'TriggerList', 'Us76AtmosphereConfig', 'VehicleConfig', 'VerticalRiseConfig', 'compute_sensitivities', 'default_target_tolerance', 'design_problems', 'events_csv', 'flight_output_names', 'flight_outputs', 'get_parameter', 'load_mission', 'load_mission_string', 'mission_parameters', 'set_parameter', 'solve_targets', 'trajectory_csv', 'validate', 'write_events_csv', 'write_summary_json', 'write_trajectory_csv']
 class Table1D:
     """
     y(x) by linear interpolation, held constant beyond the end knots.
@@ -2567,9 +2567,33 @@ class Simulation:
     @property
     def trajectory_rows(self) -> int:
         ...
+def compute_sensitivities(mission: Mission, parameters: collections.abc.Sequence[str]) -> dict:
+    """
+    One flight with exact sensitivities to the parameters (key paths): dict of outputs, Jacobian, final state.
+    """
+def default_target_tolerance(output: str) -> float:
+    """
+    Default tolerance of a target on `output` (docs/targeting.md).
+    """
+def design_problems(mission: Mission) -> dict:
+    """
+    The [target] and [optimise] sections of the mission file, as dicts (absent: no key).
+    """
 def events_csv(simulation: Simulation) -> str:
     """
     The event table CSV as text.
+    """
+def flight_output_names() -> list:
+    """
+    Names of the end-of-flight outputs (rows of a sensitivity Jacobian).
+    """
+def flight_outputs(mission: Mission) -> dict:
+    """
+    One plain flight's end-of-flight outputs (no derivatives).
+    """
+def get_parameter(mission: Mission, path: str) -> float:
+    """
+    Value of the field at key path `path`, in the path's unit. Raises ConfigError for a bad path.
     """
 def load_mission(path: str) -> Mission:
     """
@@ -2579,6 +2603,18 @@ def load_mission(path: str) -> Mission:
 def load_mission_string(text: str, base_dir: str = '.', name: str = '<string>') -> Mission:
     """
     Same as load_mission, from TOML text; base_dir resolves relative table paths, name labels messages.
+    """
+def mission_parameters(mission: Mission) -> list:
+    """
+    Every numeric field of the mission: dicts with path, unit, value, differentiable.
+    """
+def set_parameter(mission: Mission, path: str, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    """
+    Sets the field at key path `path` (value in the path's unit). Raises ConfigError for a bad path.
+    """
+def solve_targets(mission: Mission, free: collections.abc.Sequence[tuple[str, typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex]], conditions: collections.abc.Sequence[tuple[str, typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex]], max_iterations: typing.SupportsInt | typing.SupportsIndex = 30, jacobian: str = 'exact', progress: typing.Any = None) -> dict:
+    """
+    Levenberg-Marquardt targeting. free: [(path, lower, upper)], conditions: [(output, value, tolerance)] (tolerance 0 = default). Returns a dict (converged, message, mission, history, report, runs, cpu_time_s).
     """
 def trajectory_csv(simulation: Simulation) -> str:
     """

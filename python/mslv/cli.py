@@ -1,6 +1,7 @@
 """The ``mslv`` command: run a mission (CSV, JSON, plots), plot a saved run, show a vehicle.
 
-Exit codes as mslv-run: 0 ok (any ending of the flight), 2 bad input, 3 the simulation failed.
+Exit codes as mslv-run: 0 ok (any ending of the flight), 2 bad input, 3 the simulation failed;
+``target`` and ``optimise`` exit with 4 when the solver ends without meeting the problem.
 """
 
 from __future__ import annotations
@@ -11,7 +12,7 @@ import sys
 import time
 from typing import List, Optional
 
-EXIT_OK, EXIT_BAD_INPUT, EXIT_SIMULATION_FAILED = 0, 2, 3
+EXIT_OK, EXIT_BAD_INPUT, EXIT_SIMULATION_FAILED, EXIT_NOT_SOLVED = 0, 2, 3, 4
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -21,7 +22,7 @@ def _parser() -> argparse.ArgumentParser:
         description="Launch-vehicle trajectory simulation (mslv). Exit codes: 0 ok, 2 bad input, "
                     "3 the simulation failed numerically.")
     p.add_argument("--version", action="version", version=f"mslv {__version__}")
-    sub = p.add_subparsers(dest="command", required=True, metavar="{run,plot,info}")
+    sub = p.add_subparsers(dest="command", required=True, metavar="{run,plot,info,target,optimise}")
 
     r = sub.add_parser("run", help="simulate a mission file: trajectory/events CSV, summary JSON, plots",
                        description="Simulates MISSION and writes DIR/trajectory.csv, DIR/events.csv, "
@@ -39,6 +40,26 @@ def _parser() -> argparse.ArgumentParser:
     pl.add_argument("-o", "--output", default="plots", metavar="DIR", help="output folder (default: plots)")
     pl.add_argument("--events", default=None, metavar="CSV", help="events CSV for the stage-event markers")
     pl.add_argument("--format", choices=("png", "svg", "pdf"), default="png", help="file format (default png)")
+
+    for name, what in (("target", "the [target] section: reach its end conditions by moving its free parameters"),
+                       ("optimise", "the [optimise] section: best objective under its conditions and bounds")):
+        d = sub.add_parser(name, help=f"solve {what}",
+                           description=f"Solves {what} (docs/targeting.md), printing each iteration, and writes "
+                                       "DIR/mission.toml (the solved mission), DIR/trajectory.csv, DIR/events.csv, "
+                                       "DIR/summary.json and DIR/plots/ of the solution. Exit 4 if not solved "
+                                       "(the files then hold the closest flight).")
+        d.add_argument("mission", help="mission file (TOML) with a [" + name + "] section")
+        d.add_argument("-o", "--output", default="out", metavar="DIR", help="output folder (default: out)")
+        d.add_argument("--no-plots", action="store_true", help="write only the mission, CSV and JSON files")
+        d.add_argument("-q", "--quiet", action="store_true", help="do not print the iterations")
+        if name == "target":
+            d.add_argument("--jacobian", choices=("exact", "finite_difference"), default="exact",
+                           help="exact sensitivities (default) or forward differences, for comparison")
+        else:
+            d.add_argument("--method", choices=("slsqp", "differential_evolution"), default=None,
+                           help="override the section's method")
+            d.add_argument("--workers", type=int, default=1, metavar="N",
+                           help="differential evolution: flights on N threads (default 1)")
 
     i = sub.add_parser("info", help="print the validated vehicle without simulating",
                        description="Validates MISSION and prints stage masses, T/W and ideal delta-v per stage.")
@@ -132,11 +153,71 @@ def _info(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _design(args: argparse.Namespace) -> int:
+    from . import ConfigError, Error, SimulationError, Simulation, load_mission
+    from . import design
+    from .result import Result
+    if not os.path.isfile(args.mission):
+        _err(f"error: mission file not found: {args.mission}")
+        return EXIT_BAD_INPUT
+    try:
+        mission = load_mission(args.mission)
+        problem = design._core.design_problems(mission).get(args.command)
+        if problem is None:
+            _err(f"error: {args.mission}: no [{args.command}] section (see docs/targeting.md)")
+            return EXIT_BAD_INPUT
+        progress = False if args.quiet else True
+        t0 = time.perf_counter()
+        if args.command == "target":
+            res = design.target(mission, problem["free"], {c[0]: (c[1], c[2]) for c in problem["conditions"]},
+                                max_iterations=problem["max_iterations"], jacobian=args.jacobian, progress=progress)
+            solved, summary_line = res.converged, res.message
+        else:
+            res = design.optimise(mission, problem["free"], problem["objective"], maximise=problem["maximise"],
+                                  targets={c[0]: (c[1], c[2]) for c in problem["conditions"]},
+                                  constraints={b[0]: (b[1], b[2]) for b in problem["constraints"]},
+                                  method=args.method or problem["method"], max_iterations=problem["max_iterations"],
+                                  workers=args.workers, progress=progress)
+            solved = res.success
+            summary_line = (f"{'maximum' if problem['maximise'] else 'minimum'} {problem['objective']} = "
+                            f"{res.objective:.6g} ({res.method}: {res.message})")
+        wall = time.perf_counter() - t0
+    except ConfigError as e:
+        _err(f"error: {e}")
+        return EXIT_BAD_INPUT
+    except (ValueError, KeyError) as e:
+        _err(f"error: {args.mission}: [{args.command}]: {e}")
+        return EXIT_BAD_INPUT
+    except SimulationError as e:
+        _err(f"simulation failed: {e}")
+        return EXIT_SIMULATION_FAILED
+    try:
+        os.makedirs(args.output, exist_ok=True)
+        res.save(os.path.join(args.output, "mission.toml"))
+        sim = Simulation(res.mission)
+        sim.run()
+        result = Result(sim)
+        written = result.write(args.output)
+        if not args.no_plots:
+            result.plot(os.path.join(args.output, "plots"))
+    except (Error, OSError, ValueError) as e:
+        _err(f"error: {e}")
+        return EXIT_BAD_INPUT
+    print(f"mslv: {mission.name}: {summary_line}", file=sys.stderr)
+    print(f"mslv: {res.runs} flights, {res.cpu_time_s:.2f} s CPU, {wall:.2f} s wall", file=sys.stderr)
+    for path, value in res.parameters.items():
+        print(f"mslv:   {path} = {value:.9g}", file=sys.stderr)
+    if not args.quiet:
+        print(f"mslv: wrote {os.path.join(args.output, 'mission.toml')}, " + ", ".join(str(v) for v in written.values()),
+              file=sys.stderr)
+    return EXIT_OK if solved else EXIT_NOT_SOLVED
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     """Entry point of the ``mslv`` console command; returns the exit code."""
     args = _parser().parse_args(argv)
     try:
-        return {"run": _run, "plot": _plot, "info": _info}[args.command](args)
+        return {"run": _run, "plot": _plot, "info": _info, "target": _design, "optimise": _design}[args.command](args)
     except KeyboardInterrupt:
         _err("interrupted")
         return 130

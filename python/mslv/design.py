@@ -304,3 +304,289 @@ def save_mission(mission: "_core.Mission", path: "Union[str, os.PathLike[str]]",
     with open(tmp, "w", encoding="utf-8") as f:
         f.write(text)
     os.replace(tmp, dst)
+
+
+# ---- optimisation ----------------------------------------------------------------------------
+class OptimiseResult:
+    """What :func:`optimise` found.
+
+    Attributes
+    ----------
+    success : bool
+        The optimiser converged and the solution meets every condition and bound.
+    message : str
+    method : str
+        ``"slsqp"`` or ``"differential_evolution"``.
+    objective : float
+        The objective's value at the solution (in its own unit, not negated).
+    parameters : dict
+        Solved value of each free path.
+    mission : Mission
+        The mission at the solution (save with :meth:`save`).
+    outputs : dict
+        The end-of-flight outputs at the solution.
+    history : list of dict
+        Per iteration (SLSQP) or generation (DE): ``iteration``, ``objective``, ``violation``
+        (worst condition or bound violation in units of its tolerance), ``parameters``.
+    runs : int
+        Flights simulated; ``cpu_time_s`` their CPU time, ``wall_time_s`` the elapsed time.
+    """
+
+    def __init__(self, **kw: Any):
+        self.__dict__.update(kw)
+
+    def save(self, path: "Union[str, os.PathLike[str]]") -> None:
+        save_mission(self.mission, path, self.parameters)
+
+    def __repr__(self) -> str:
+        return (f"OptimiseResult(method={self.method!r}, success={self.success}, objective={self.objective:.6g}, "
+                f"{self.runs} flights)")
+
+
+_DEFAULT_SCALES = {"alt_m": 1e3, "perigee_alt_m": 1e3, "apogee_alt_m": 1e3, "semi_major_axis_m": 1e3,
+                   "speed_m_s": 1.0, "inertial_speed_m_s": 1.0, "gamma_deg": 0.01, "inclination_deg": 0.01,
+                   "eccentricity": 1e-4, "mass_kg": 1.0, "max_q_Pa": 1e3, "t_final_s": 1.0}
+
+
+class _Problem:
+    """Flights on demand for the optimisers, in scaled variables z = (p - p0) / scale, with a
+    cache so the objective, its gradient and the constraints of one point share one flight."""
+
+    def __init__(self, mission: Any, free: List[Tuple[str, float, float]], objective: str, maximise: bool,
+                 targets: List[Tuple[str, float, float]], constraints: List[Tuple[str, float, float]]):
+        self.mission = mission
+        self.paths = [f[0] for f in free]
+        self.lower = np.array([f[1] for f in free], dtype=float)
+        self.upper = np.array([f[2] for f in free], dtype=float)
+        self.p0 = np.array([get_parameter(mission, p) for p in self.paths])
+        width = self.upper - self.lower
+        self.scale = np.where(np.isfinite(width), width, np.maximum(np.abs(self.p0), 1.0))
+        self.objective = objective
+        self.sign = -1.0 if maximise else 1.0
+        self.obj_is_path = objective not in OUTPUT_NAMES
+        if self.obj_is_path and objective not in self.paths:
+            get_parameter(mission, objective)  # a bad path raises ConfigError here
+            raise ValueError(f"objective {objective!r} is a mission field that is not free: it would stay constant")
+        self.targets = targets
+        self.bounds = constraints
+        for name, *_ in list(targets) + list(constraints):
+            if name not in OUTPUT_NAMES:
+                raise ValueError(f"unknown output {name!r} (outputs: {', '.join(OUTPUT_NAMES)})")
+        self.cache: Dict[Tuple[float, ...], Any] = {}
+        self.runs = 0
+        self.cpu_time_s = 0.0
+        self._lock = __import__("threading").Lock()
+
+    def p(self, z: np.ndarray) -> np.ndarray:
+        return np.clip(self.p0 + np.asarray(z, dtype=float) * self.scale, self.lower, self.upper)
+
+    def mission_at(self, z: np.ndarray) -> Any:
+        m = self.mission.copy()
+        for path, v in zip(self.paths, self.p(z)):
+            set_parameter(m, path, v)
+        return m
+
+    def flight(self, z: np.ndarray, gradients: bool) -> Tuple[np.ndarray, Optional[np.ndarray]]:
+        key = tuple(np.round(np.asarray(z, dtype=float), 15))
+        hit = self.cache.get(key)
+        if hit is not None and (hit[1] is not None or not gradients):
+            return hit
+        m = self.mission_at(z)
+        d = _core.compute_sensitivities(m, self.paths) if gradients else _core.flight_outputs(m)
+        y = np.asarray(d["values"], dtype=float)
+        J = np.asarray(d["jacobian"], dtype=float).reshape(len(OUTPUT_NAMES), -1) * self.scale if gradients else None
+        with self._lock:
+            self.runs += 1
+            self.cpu_time_s += d["cpu_time_s"]
+            if len(self.cache) > 64:
+                self.cache.clear()
+            self.cache[key] = (y, J)
+        return y, J
+
+    def row(self, name: str) -> int:
+        return OUTPUT_NAMES.index(name)
+
+    def objective_value(self, z: np.ndarray, y: np.ndarray) -> float:
+        if self.obj_is_path:
+            return float(self.p(z)[self.paths.index(self.objective)])
+        return float(y[self.row(self.objective)])
+
+    def objective_gradient(self, J: np.ndarray) -> np.ndarray:
+        if self.obj_is_path:
+            g = np.zeros(len(self.paths))
+            g[self.paths.index(self.objective)] = self.scale[self.paths.index(self.objective)]
+            return g
+        return J[self.row(self.objective)]
+
+    def violation(self, y: np.ndarray) -> float:
+        """Worst condition or bound violation, in units of its tolerance (<= 1: satisfied)."""
+        worst = 0.0
+        for name, value, tol in self.targets:
+            t = tol if tol > 0 else _core_default_tolerance(name)
+            worst = max(worst, abs(y[self.row(name)] - value) / t)
+        for name, lo, hi in self.bounds:
+            t = _core_default_tolerance(name)
+            v = y[self.row(name)]
+            worst = max(worst, (lo - v) / t if v < lo else (v - hi) / t if v > hi else 0.0)
+        return worst
+
+
+def _core_default_tolerance(name: str) -> float:
+    return _core.default_target_tolerance(name)
+
+
+def _slsqp(prob: _Problem, z0: np.ndarray, max_iterations: int, history: List[Dict[str, Any]],
+           report: Optional[Callable[[Dict[str, Any]], None]]) -> Any:
+    from scipy.optimize import minimize
+    obj_scale = max(abs(prob.objective_value(z0, prob.flight(z0, False)[0])), 1.0)
+
+    def fun(z):
+        y, J = prob.flight(z, True)
+        return prob.sign * prob.objective_value(z, y) / obj_scale, prob.sign * prob.objective_gradient(J) / obj_scale
+
+    cons = []
+    for name, value, _tol in prob.targets:
+        s, r = _DEFAULT_SCALES.get(name, 1.0), prob.row(name)
+        cons.append({"type": "eq", "fun": lambda z, r=r, v=value, s=s: (prob.flight(z, True)[0][r] - v) / s,
+                     "jac": lambda z, r=r, s=s: prob.flight(z, True)[1][r] / s})
+    for name, lo, hi in prob.bounds:
+        s, r = _DEFAULT_SCALES.get(name, 1.0), prob.row(name)
+        if np.isfinite(hi):
+            cons.append({"type": "ineq", "fun": lambda z, r=r, h=hi, s=s: (h - prob.flight(z, True)[0][r]) / s,
+                         "jac": lambda z, r=r, s=s: -prob.flight(z, True)[1][r] / s})
+        if np.isfinite(lo):
+            cons.append({"type": "ineq", "fun": lambda z, r=r, l=lo, s=s: (prob.flight(z, True)[0][r] - l) / s,
+                         "jac": lambda z, r=r, s=s: prob.flight(z, True)[1][r] / s})
+    zb = list(zip((prob.lower - prob.p0) / prob.scale, (prob.upper - prob.p0) / prob.scale))
+
+    recent: List[Tuple[float, float, np.ndarray]] = []
+
+    class _Stationary(Exception):
+        pass
+
+    def callback(z):
+        y, _ = prob.flight(z, True)
+        it = {"iteration": len(history) + 1, "objective": prob.objective_value(z, y), "violation": prob.violation(y),
+              "parameters": prob.p(z).tolist()}
+        history.append(it)
+        if report:
+            report(it)
+        # SLSQP can keep iterating on a converged point when the conditions leave no freedom:
+        # stop when the objective has not moved (1e-9 relative) over 3 iterations on a feasible point.
+        recent.append((it["objective"], it["violation"], np.array(z, dtype=float)))
+        if len(recent) >= 4:
+            objs = [r[0] for r in recent[-4:]]
+            if max(objs) - min(objs) <= 1e-9 * max(1.0, abs(objs[-1])) and recent[-1][1] <= 1e-2:
+                raise _Stationary()
+
+    try:
+        res = minimize(fun, z0, jac=True, method="SLSQP", bounds=zb, constraints=cons, callback=callback,
+                       options={"maxiter": max_iterations, "ftol": 1e-7})
+    except _Stationary:
+        from scipy.optimize import OptimizeResult
+        res = OptimizeResult(x=recent[-1][2], success=True, message="objective stationary on the conditions (3 iterations)")
+    return res
+
+
+def _print_step(it: Mapping[str, Any]) -> None:
+    print(f"  {it.get('label', 'iteration')} {it['iteration']:3d}: objective {it['objective']:.9g}  "
+          f"violation {it['violation']:.3g} tolerances", file=sys.stderr)
+
+
+def optimise(mission: Any, free: FreeSpec, objective: str, *, maximise: bool = True,
+             targets: Optional[TargetSpec] = None, constraints: Optional[Mapping[str, Tuple[Optional[float], Optional[float]]]] = None,
+             method: str = "slsqp", max_iterations: int = 100, progress: Union[bool, Callable[[Dict[str, Any]], None]] = False,
+             workers: int = 1, seed: Optional[int] = 0, popsize: int = 15, polish: bool = True) -> OptimiseResult:
+    """Maximises (or minimises) an objective under end conditions and bounds on the outputs.
+
+    Parameters
+    ----------
+    mission : Mission, str, path-like or dict
+    free : list or dict
+        Free key paths with bounds, as for :func:`target`. Differential evolution needs finite bounds.
+    objective : str
+        A free key path (``"vehicle.payload_mass_kg"``) or an output (``"mass_kg"``).
+    maximise : bool
+        False minimises (e.g. ``"vehicle.stage[1].propellant_mass_kg"``).
+    targets : dict
+        Equality conditions on outputs, as for :func:`target`.
+    constraints : dict
+        ``{output: (lower, upper)}`` bounds (``None`` = open), e.g. ``{"max_q_Pa": (None, 60e3)}``.
+    method : "slsqp" or "differential_evolution"
+        SLSQP (scipy) uses the exact gradients of one sensitivity flight per iteration.
+        Differential evolution (scipy) is the global option: plain flights only, conditions held
+        within 100 tolerances during the search (feasibility rules); then (``polish``) the best
+        member is brought onto the conditions by :func:`target` and finished with SLSQP.
+    workers : int
+        Differential evolution: flights in parallel on threads (the GIL is released while they fly).
+    seed, popsize : differential evolution's seed and population size multiplier.
+
+    Returns
+    -------
+    OptimiseResult
+    """
+    import time
+    from . import _as_mission
+    m = _as_mission(mission)
+    fl = _free_list(free)
+    prob = _Problem(m, fl, objective, maximise, _condition_list(targets or {}),
+                    [(k, -np.inf if v[0] is None else float(v[0]), np.inf if v[1] is None else float(v[1]))
+                     for k, v in (constraints or {}).items()])
+    report = _print_step if progress is True else (progress or None)
+    history: List[Dict[str, Any]] = []
+    t0 = time.perf_counter()
+    z0 = np.zeros(len(fl))
+    if method == "slsqp":
+        res = _slsqp(prob, z0, max_iterations, history, report)
+        z, ok, msg = res.x, bool(res.success), str(res.message)
+    elif method == "differential_evolution":
+        from concurrent.futures import ThreadPoolExecutor
+        from scipy.optimize import NonlinearConstraint, differential_evolution
+        if not (np.all(np.isfinite(prob.lower)) and np.all(np.isfinite(prob.upper))):
+            raise ValueError("differential evolution needs finite bounds (min and max) on every free parameter")
+        names = [t[0] for t in prob.targets] + [b[0] for b in prob.bounds]
+        rows = [prob.row(n) for n in names]
+        lb = [v - 100 * (t if t > 0 else _core_default_tolerance(n)) for n, v, t in prob.targets] + [b[1] for b in prob.bounds]
+        ub = [v + 100 * (t if t > 0 else _core_default_tolerance(n)) for n, v, t in prob.targets] + [b[2] for b in prob.bounds]
+
+        def f(z):
+            y, _ = prob.flight(z, False)
+            return prob.sign * prob.objective_value(z, y)
+
+        cons = [NonlinearConstraint(lambda z: prob.flight(z, False)[0][rows], lb, ub)] if rows else []
+        zb = list(zip((prob.lower - prob.p0) / prob.scale, (prob.upper - prob.p0) / prob.scale))
+
+        def callback(xk, convergence=None):
+            y, _ = prob.flight(xk, False)
+            it = {"label": "generation", "iteration": len(history) + 1, "objective": prob.objective_value(xk, y),
+                  "violation": prob.violation(y), "parameters": prob.p(xk).tolist()}
+            history.append(it)
+            if report:
+                report(it)
+
+        with ThreadPoolExecutor(max_workers=max(1, int(workers))) as pool:
+            res = differential_evolution(f, zb, constraints=cons, maxiter=max_iterations, popsize=popsize, seed=seed,
+                                         polish=False, updating="deferred", workers=pool.map, callback=callback,
+                                         tol=1e-8)
+        z, ok, msg = res.x, bool(res.success), str(res.message)
+        if polish:
+            if prob.targets:  # first back onto the conditions (damped Newton), then the local optimum
+                m_best = prob.mission_at(z)
+                t = target(m_best, fl, {n: (v, tol) for n, v, tol in prob.targets}, max_iterations=30)
+                prob.runs += t.runs
+                prob.cpu_time_s += t.cpu_time_s
+                z = (np.array([t.parameters[p] for p in prob.paths]) - prob.p0) / prob.scale
+            pres = _slsqp(prob, z, 100, history, report)
+            z, ok, msg = pres.x, bool(pres.success), f"{msg}; polished with SLSQP: {pres.message}"
+    else:
+        raise ValueError(f"method must be 'slsqp' or 'differential_evolution' (got {method!r})")
+    y, _ = prob.flight(z, False)
+    viol = prob.violation(y)
+    success = ok and viol <= 1.0
+    if ok and viol > 1.0:
+        msg += f"; but a condition or bound is missed by {viol:.3g} tolerances"
+    sol = prob.mission_at(z)
+    return OptimiseResult(success=success, message=msg, method=method, objective=prob.objective_value(z, y),
+                          parameters={p: float(v) for p, v in zip(prob.paths, prob.p(z))}, mission=sol,
+                          outputs=dict(zip(OUTPUT_NAMES, (float(v) for v in y))), history=history, runs=prob.runs,
+                          cpu_time_s=prob.cpu_time_s, wall_time_s=time.perf_counter() - t0)
