@@ -257,6 +257,13 @@ void bind_mission(py::module_& m) {
   def_kwargs_init(at);
   at.def_readwrite("pitch_rad", &AttitudeTableConfig::pitch_rad, "Thrust-axis pitch [rad] against mission time [s].")
       .def_readwrite("yaw_rad", &AttitudeTableConfig::yaw_rad, "Thrust-axis azimuth [rad]; empty = velocity plane.");
+  py::class_<LinearTangentConfig> lt(m, "LinearTangentConfig",
+                                     "law = \"linear_tangent\": tan(pitch) = (tan(pitch_start) + a tau) / (1 + b tau).");
+  def_kwargs_init(lt);
+  lt.def_readwrite("pitch_start_rad", &LinearTangentConfig::pitch_start_rad, "Pitch above the horizontal at the phase start [rad].")
+      .def_readwrite("a_per_s", &LinearTangentConfig::a_per_s, "Rate of tan(pitch) [1/s].")
+      .def_readwrite("b_per_s", &LinearTangentConfig::b_per_s, "Denominator rate [1/s]; 0 = linear tangent.");
+  def_degrees(lt, "pitch_start_deg", &LinearTangentConfig::pitch_start_rad, "Pitch at the phase start [deg].");
   py::class_<ExternalSteeringConfig> ex(m, "ExternalSteeringConfig",
                                         "law = \"external\": the steering function given to Simulation/simulate.");
   def_kwargs_init(ex);
@@ -267,7 +274,7 @@ void bind_mission(py::module_& m) {
       .def_readwrite("thrust", &PhaseConfig::thrust, "The current stage's engine burns (else coast).");
   def_variant(phase, "steering", &PhaseConfig::steering,
               "Steering law config (VerticalRiseConfig, GravityTurnConfig, GammaProgramConfig, AlphaProgramConfig, "
-              "AttitudeTableConfig, ExternalSteeringConfig); returned by reference.");
+              "AttitudeTableConfig, ExternalSteeringConfig, LinearTangentConfig); returned by reference.");
   phase.def_readwrite("pitch_kick_rad", &PhaseConfig::pitch_kick_rad, "Gamma decrement as the phase begins [rad].")
       .def_readwrite("end", &PhaseConfig::end, "TriggerList: the first to fire ends the phase.")
       .def_readwrite("separate", &PhaseConfig::separate, "Drop the current stage when the phase ends.")

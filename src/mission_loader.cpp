@@ -269,7 +269,7 @@ const Keys kTriggerKeys = {"depletion", "duration_s", "time_s", "altitude_m", "s
                            "perigee_altitude_m"};
 const Keys kSteeringKeys = {"law", "mu1", "mu2", "gamma_start_deg", "gamma_end_deg", "alpha_max_deg",
                             "tracking_time_s", "alpha_m_deg", "a_per_s", "t1_s", "file", "time_s",
-                            "pitch_deg", "yaw_deg"};
+                            "pitch_deg", "yaw_deg", "pitch_start_deg", "b_per_s"};
 const Keys kJettisonEventKeys = {"item", "when"};
 const Keys kIntegratorKeys = {"method", "formulation", "rtol", "atol_scale", "max_step_s", "max_steps", "max_order"};
 const Keys kOutputKeys = {"dt_s"};
@@ -535,7 +535,7 @@ std::vector<Trigger> read_triggers(Table t) {
 
 SteeringConfig read_steering(Table t) {
   const std::string law = t.choice("law", "", {"vertical", "gravity_turn", "gamma_program", "alpha_program",
-                                              "attitude_table", "external"});
+                                              "attitude_table", "external", "linear_tangent"});
   SteeringConfig out;
   if (law == "vertical") out = VerticalRiseConfig{};
   if (law == "gravity_turn") out = GravityTurnConfig{};
@@ -549,6 +549,13 @@ SteeringConfig read_steering(Table t) {
     g.alpha_max_rad = deg(t.number("alpha_max_deg", 0.0, "deg"));
     g.tracking_time_s = t.number("tracking_time_s", g.tracking_time_s, "s");
     out = g;
+  }
+  if (law == "linear_tangent") {
+    LinearTangentConfig l;
+    l.pitch_start_rad = deg(t.required_number("pitch_start_deg", "deg"));
+    l.a_per_s = t.required_number("a_per_s", "1/s");
+    l.b_per_s = t.number("b_per_s", 0.0, "1/s");
+    out = l;
   }
   if (law == "alpha_program") {
     AlphaProgramConfig a;

@@ -81,6 +81,10 @@ void for_each_field(Mission& m, const FieldVisitor& f) {
       f(st + "gamma_end_deg", "deg", deg, true, g->gamma_end_rad);
       f(st + "alpha_max_deg", "deg", deg, true, g->alpha_max_rad);
       f(st + "tracking_time_s", "s", 1.0, true, g->tracking_time_s);
+    } else if (auto* l = std::get_if<LinearTangentConfig>(&ph.steering)) {
+      f(st + "pitch_start_deg", "deg", deg, true, l->pitch_start_rad);
+      f(st + "a_per_s", "1/s", 1.0, true, l->a_per_s);
+      f(st + "b_per_s", "1/s", 1.0, true, l->b_per_s);
     } else if (auto* a = std::get_if<AlphaProgramConfig>(&ph.steering)) {
       f(st + "alpha_m_deg", "deg", deg, true, a->alpha_m_rad);
       f(st + "a_per_s", "1/s", 1.0, true, a->a_ps);

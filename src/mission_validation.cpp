@@ -35,6 +35,7 @@ const char* law_name(const SteeringConfig& s) {
   if (std::holds_alternative<AlphaProgramConfig>(s)) return "alpha_program";
   if (std::holds_alternative<AttitudeTableConfig>(s)) return "attitude_table";
   if (std::holds_alternative<ExternalSteeringConfig>(s)) return "external";
+  if (std::holds_alternative<LinearTangentConfig>(s)) return "linear_tangent";
   return "?";
 }
 
@@ -220,6 +221,11 @@ void validate(const Mission& m) {
       in_range(sk + ".alpha_m_deg", a->alpha_m_rad * kRadToDeg, -45.0, 45.0, " deg");
       positive(sk + ".a_per_s", a->a_ps);
       if (a->t1_s) non_negative(sk + ".t1_s", *a->t1_s);
+    }
+    if (const auto* l = std::get_if<LinearTangentConfig>(&p.steering)) {
+      in_range(sk + ".pitch_start_deg", l->pitch_start_rad * kRadToDeg, -89.0, 89.0, " deg");
+      require(std::isfinite(l->a_per_s), sk + ".a_per_s", l->a_per_s, "a finite number");
+      require(std::isfinite(l->b_per_s), sk + ".b_per_s", l->b_per_s, "a finite number");
     }
     if (const auto* a = std::get_if<AttitudeTableConfig>(&p.steering))
       if (a->pitch_rad.empty()) throw ConfigError("attitude table needs pitch_deg values", "", sk + ".pitch_deg");

@@ -13,6 +13,7 @@
 #include "mslv/guidance/attitude_table.hpp"
 #include "mslv/guidance/gamma_program.hpp"
 #include "mslv/guidance/gravity_turn.hpp"
+#include "mslv/guidance/linear_tangent.hpp"
 #include "mslv/guidance/vertical_rise.hpp"
 #include "mslv/vehicle/constant_aerodynamics.hpp"
 #include "mslv/vehicle/paper_drag_correlation.hpp"
@@ -130,6 +131,10 @@ std::unique_ptr<SteeringT<T>> build_steering(const SteeringConfig& config, const
       [&](const AlphaProgramConfig& c) -> std::unique_ptr<SteeringT<T>> {
         return std::make_unique<AlphaProgramT<T>>(number(c.alpha_m_rad), number(c.a_ps),
                                                   c.t1_s ? T(number(*c.t1_s)) : start.t_s);
+      },
+      [&](const LinearTangentConfig& c) -> std::unique_ptr<SteeringT<T>> {
+        return std::make_unique<LinearTangentT<T>>(start.t_s, number(c.pitch_start_rad), number(c.a_per_s),
+                                                   number(c.b_per_s));
       },
       [](const AttitudeTableConfig& c) -> std::unique_ptr<SteeringT<T>> {
         return std::make_unique<AttitudeTableT<T>>(c.pitch_rad, c.yaw_rad);

@@ -154,3 +154,52 @@ TEST_CASE("a sensitivity run flies the plain trajectory", "[sensitivity]") {
   CHECK_THAT(sens.time_s(), Catch::Matchers::WithinAbs(plain.time_s(), 1e-5));
   CHECK(sens.events().size() == plain.events().size());
 }
+
+TEST_CASE("linear-tangent third-stage burn: the law is flown and its parameters differentiate", "[sensitivity][guidance]") {
+  Mission m = load("mslv_default.toml");
+  LinearTangentConfig lt;
+  lt.pitch_start_rad = 2.0 * kDegToRad;
+  lt.a_per_s = -5e-4;
+  lt.b_per_s = 1e-3;
+  m.flight.phases[4].steering = lt;
+  Simulation sim(m);
+  sim.run();
+  const Trajectory& tr = sim.trajectory();
+  const auto& t = tr.column("t_s");
+  const auto& pitch = tr.column("pitch_deg");
+  const auto& phase = tr.column("phase");
+  const double t0 = sim.events().at(4).t_s;  // the coast's end: the burn's start
+  int rows = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (phase[i] != 5 || !(t[i] > t0) || !(t[i] < sim.time_s())) continue;  // the last rows fly the ended plan
+    const double tau = t[i] - t0;
+    const double expected = std::atan2(std::tan(lt.pitch_start_rad) + lt.a_per_s * tau, 1.0 + lt.b_per_s * tau) * kRadToDeg;
+    CHECK_THAT(pitch[i], Catch::Matchers::WithinAbs(expected, 1e-9));
+    ++rows;
+  }
+  CHECK(rows > 50);
+
+  // write the mission to a file-free check: the same differences as the other laws
+  Mission fine = m;
+  fine.integrator.rtol = 1e-13;
+  const std::vector<std::string> paths = {"flight.phase[5].steering.pitch_start_deg", "flight.phase[5].steering.a_per_s",
+                                          "flight.phase[5].steering.b_per_s"};
+  const std::vector<double> steps = {0.01, 1e-6, 1e-5};
+  const SensitivityReport ad = compute_sensitivities(m, paths);
+  for (std::size_t j = 0; j < paths.size(); ++j) {
+    const double p0 = get_parameter(m, paths[j]);
+    auto central = [&](double h) {
+      Mission a = fine, b = fine;
+      set_parameter(a, paths[j], p0 + h);
+      set_parameter(b, paths[j], p0 - h);
+      return Eigen::VectorXd((plain_outputs(a) - plain_outputs(b)) / (2.0 * h));
+    };
+    const Eigen::VectorXd d1 = central(steps[j]), d2 = central(0.5 * steps[j]);
+    const Eigen::VectorXd fd = (4.0 * d2 - d1) / 3.0;
+    for (const FlightOutput o : {FlightOutput::kPerigeeAltitude, FlightOutput::kApogeeAltitude, FlightOutput::kSpeed}) {
+      const int i = static_cast<int>(o);
+      INFO(paths[j] << ": " << flight_output_name(o) << ": AD " << ad.jacobian(i, static_cast<Eigen::Index>(j)) << ", FD " << fd(i));
+      CHECK(std::abs(ad.jacobian(i, static_cast<Eigen::Index>(j)) - fd(i)) <= 1e-5 * std::abs(fd(i)) + std::abs(d1(i) - d2(i)));
+    }
+  }
+}

@@ -134,9 +134,17 @@ struct AttitudeTableConfig {
   Table1D pitch_rad;                      ///< against mission time [s]
   Table1D yaw_rad;                        ///< empty: stay in the velocity plane
 };
+/// Linear (b = 0) or bilinear tangent: tan(pitch) = (tan(pitch_start) + a tau) / (1 + b tau),
+/// tau the time since the phase began; the thrust axis in the vertical plane of the velocity.
+struct LinearTangentConfig {
+  double pitch_start_rad = 0.0;
+  double a_per_s = 0.0;
+  double b_per_s = 0.0;
+};
 struct ExternalSteeringConfig {};         ///< the callback given to Simulation
 using SteeringConfig = std::variant<VerticalRiseConfig, GravityTurnConfig, GammaProgramConfig,
-                                    AlphaProgramConfig, AttitudeTableConfig, ExternalSteeringConfig>;
+                                    AlphaProgramConfig, AttitudeTableConfig, ExternalSteeringConfig,
+                                    LinearTangentConfig>;
 
 struct PhaseConfig {
   std::string name;
