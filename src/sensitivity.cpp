@@ -59,9 +59,9 @@ SensitivityReport flight_report(const Simulation& sim) {
   r.final_state = fs.final_state;
   std::array<AutoDiff, kStateSize> xa;
   for (std::size_t i = 0; i < kStateSize; ++i)
-    xa[i] = AutoDiff(x[i], DerivativeVector(fs.final_state.row(static_cast<Eigen::Index>(i)).transpose()));
-  const AutoDiff t(sim.time_s(), DerivativeVector(fs.final_time_s.transpose()));
-  const AutoDiff q(s.max_q_Pa.value, DerivativeVector(fs.max_q_Pa.transpose()));
+    xa[i] = AutoDiff(x[i], derivative_from(fs.final_state.row(static_cast<Eigen::Index>(i)).transpose()));
+  const AutoDiff t(sim.time_s(), derivative_from(fs.final_time_s.transpose()));
+  const AutoDiff q(s.max_q_Pa.value, derivative_from(fs.max_q_Pa.transpose()));
   const auto outs = flight_outputs(t, xa.data(), q, mu, radius, omega);
   r.jacobian.resize(kFlightOutputCount, np);
   for (int i = 0; i < kFlightOutputCount; ++i)

@@ -299,10 +299,10 @@ struct Simulation::Impl final : OdeSystem {
     vehicle_ad = make_vehicle(mission.vehicle, seeds);
     book_ad.propellant_left_kg.clear();
     for (const auto& st : vehicle_ad.stages) book_ad.propellant_left_kg.push_back(st.propellant_mass_kg);
-    book_ad.ignition_time_s.assign(vehicle_ad.stages.size(), AutoDiff(0.0, DerivativeVector::Zero(np)));
-    book_ad.ignition_mass_kg.assign(vehicle_ad.stages.size(), AutoDiff(0.0, DerivativeVector::Zero(np)));
+    book_ad.ignition_time_s.assign(vehicle_ad.stages.size(), AutoDiff(0.0, derivative_zeros(np)));
+    book_ad.ignition_mass_kg.assign(vehicle_ad.stages.size(), AutoDiff(0.0, derivative_zeros(np)));
     const LaunchSite& ls = mission.launch;
-    for (auto& v : x_ad) v = AutoDiff(0.0, DerivativeVector::Zero(np));
+    for (auto& v : x_ad) v = AutoDiff(0.0, derivative_zeros(np));
     x_ad[kRadius] = env.earth.radius_m + seeds(ls.altitude_m);
     x_ad[kLongitude] = seeds(ls.longitude_rad);
     x_ad[kLatitude] = seeds(ls.latitude_rad);
@@ -310,8 +310,8 @@ struct Simulation::Impl final : OdeSystem {
     x_ad[kFlightPathAngle] = seeds(ls.flight_path_angle_rad);
     x_ad[kHeading] = seeds(ls.azimuth_rad);
     x_ad[kMass] = vehicle_ad.liftoff_mass_kg();
-    t_ad = AutoDiff(0.0, DerivativeVector::Zero(np));
-    max_q_grad = DerivativeVector::Zero(np);
+    t_ad = AutoDiff(0.0, derivative_zeros(np));
+    max_q_grad = derivative_zeros(np);
   }
   bool inertial_form_requested() const {
     return mission.integrator.formulation == IntegratorSettings::Formulation::kInertial;
@@ -319,7 +319,7 @@ struct Simulation::Impl final : OdeSystem {
 
   /// dx_i/dp at fixed time from an integrator vector.
   DerivativeVector sensitivity_row(const std::vector<double>& y, std::size_t i) const {
-    DerivativeVector d(np);
+    DerivativeVector d = derivative_zeros(np);
     for (int j = 0; j < np; ++j) d(j) = y[kStateSize * (1 + static_cast<std::size_t>(j)) + i];
     return d;
   }
@@ -334,7 +334,7 @@ struct Simulation::Impl final : OdeSystem {
   /// model gives f and df/dx S + df/dp (the forward sensitivity equations) together.
   void rhs_with_sensitivities(double tt, const double* y, double* ydot) const {
     std::array<AutoDiff, kStateSize> xa, xd;
-    DerivativeVector d(np);
+    DerivativeVector d = derivative_zeros(np);
     for (std::size_t i = 0; i < kStateSize; ++i) {
       for (int j = 0; j < np; ++j) d(j) = y[kStateSize * (1 + static_cast<std::size_t>(j)) + i];
       xa[i] = AutoDiff(y[i], d);
@@ -352,7 +352,7 @@ struct Simulation::Impl final : OdeSystem {
   /// the moving event, x_ad = x + (S + f- tau_p) dp. `f_minus` is the flow just before.
   void begin_event_sensitivities(const StateVector& f_minus) {
     const std::array<AutoDiff, kStateSize> xs = state_with_sensitivities(y_int);
-    DerivativeVector tau_p = DerivativeVector::Zero(np);
+    DerivativeVector tau_p = derivative_zeros(np);
     for (std::size_t i = 0; i < roots_spec.size(); ++i) {
       if (roots_found[i] == 0) continue;
       const RootSpec& rs = roots_spec[i];
@@ -360,13 +360,13 @@ struct Simulation::Impl final : OdeSystem {
       const AutoDiff g = root_value_t<AutoDiff>(rs, AutoDiff(t), xs.data(), book_ad.seg, val);
       // dg/dt along the flow: one derivative direction, time and the state moving with f-.
       std::array<AutoDiff, kStateSize> xf;
-      for (std::size_t k = 0; k < kStateSize; ++k) xf[k] = AutoDiff(x[k], DerivativeVector::Constant(1, f_minus[k]));
+      for (std::size_t k = 0; k < kStateSize; ++k) xf[k] = AutoDiff(x[k], derivative_direction(0, f_minus[k]));
       FlightSegmentT<AutoDiff> frozen;  // the segment's numbers as constants
       frozen.ignition_time_s = AutoDiff(book.seg.ignition_time_s);
       frozen.stage_ignition_mass_kg = AutoDiff(book.seg.stage_ignition_mass_kg);
       frozen.burnout_mass_kg = AutoDiff(book.seg.burnout_mass_kg);
       frozen.phase_start_time_s = AutoDiff(book.seg.phase_start_time_s);
-      const AutoDiff gt = root_value_t<AutoDiff>(rs, AutoDiff(t, DerivativeVector::Constant(1, 1.0)), xf.data(), frozen,
+      const AutoDiff gt = root_value_t<AutoDiff>(rs, AutoDiff(t, derivative_direction(0, 1.0)), xf.data(), frozen,
                                                  AutoDiff(value_of(val)));
       const double g_dot = derivative_of(gt, 0);
       if (g_dot != 0.0 && std::isfinite(g_dot))
@@ -417,15 +417,15 @@ struct Simulation::Impl final : OdeSystem {
       flight_path_derivatives(conditions(max_q.t_s, xs), env, f.data());
       // dq/dt along the flow, to tell a smooth maximum (zero) from a corner.
       std::array<AutoDiff, kStateSize> xf;
-      for (std::size_t k = 0; k < kStateSize; ++k) xf[k] = AutoDiff(xs[k], DerivativeVector::Constant(1, f[k]));
+      for (std::size_t k = 0; k < kStateSize; ++k) xf[k] = AutoDiff(xs[k], derivative_direction(0, f[k]));
       const double q_dot = derivative_of(dynamic_pressure(xf), 0);
       const bool corner = std::abs(q_dot) * 1.0 > 1e-6 * max_q.value && f[kRadius] != 0.0;
-      DerivativeVector tau_p = DerivativeVector::Zero(np);
+      DerivativeVector tau_p = derivative_zeros(np);
       if (corner) tau_p = -sensitivity_row(y, kRadius) / f[kRadius];
       for (std::size_t k = 0; k < kStateSize; ++k) xa[k] = AutoDiff(xs[k], DerivativeVector(sensitivity_row(y, k) + f[k] * tau_p));
     }
     const AutoDiff q = dynamic_pressure(xa);
-    max_q_grad = DerivativeVector::Zero(np);
+    max_q_grad = derivative_zeros(np);
     for (int j = 0; j < np; ++j) max_q_grad(j) = derivative_of(q, j);
   }
   /// q = rho V^2 / 2 of a flight-path state.

@@ -12,18 +12,32 @@ namespace mslv {
 
 /// Most derivative directions an AutoDiff carries (free parameters of one sensitivity run).
 inline constexpr int kMaxDerivatives = 16;
-/// Derivative vector: dynamic length up to kMaxDerivatives, stored inline (no heap allocation).
-using DerivativeVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDerivatives, 1>;
+/// Derivative vector: kMaxDerivatives entries, fixed size (no heap, no size checks, vectorised);
+/// directions beyond a run's parameter count stay zero.
+using DerivativeVector = Eigen::Matrix<double, kMaxDerivatives, 1>;
 /// A value with its derivatives with respect to the free parameters.
 using AutoDiff = Eigen::AutoDiffScalar<DerivativeVector>;
+
+/// No derivative (any direction count `n` <= kMaxDerivatives).
+inline DerivativeVector derivative_zeros(int /*n*/) { return DerivativeVector::Zero(); }
+/// Derivative `v` in direction `j` only.
+inline DerivativeVector derivative_direction(int j, double v) {
+  DerivativeVector d = DerivativeVector::Zero();
+  d(j) = v;
+  return d;
+}
+/// The first `v.size()` directions from `v`, the rest zero.
+inline DerivativeVector derivative_from(const Eigen::VectorXd& v) {
+  DerivativeVector d = DerivativeVector::Zero();
+  d.head(v.size()) = v;
+  return d;
+}
 
 inline double value_of(double x) { return x; }
 inline double value_of(const AutoDiff& x) { return x.value(); }
 
 /// Derivative `j` of `x` (zero for a constant, whose derivative vector is empty).
-inline double derivative_of(const AutoDiff& x, int j) {
-  return j < x.derivatives().size() ? x.derivatives()(j) : 0.0;
-}
+inline double derivative_of(const AutoDiff& x, int j) { return x.derivatives()(j); }
 
 /// `value` with derivative vector `d` (length n).
 inline AutoDiff make_autodiff(double value, const DerivativeVector& d) { return AutoDiff(value, d); }

@@ -32,7 +32,7 @@ struct ParameterSeeds {
   int count = 0;  ///< number of derivative directions
   /// `field` as an AutoDiff: seeded in its direction if it is free, a constant otherwise.
   AutoDiff operator()(const double& field) const {
-    AutoDiff a(field, DerivativeVector::Zero(count));
+    AutoDiff a(field, derivative_zeros(count));
     for (const Seed& s : seeds)
       if (s.field == &field) a.derivatives()(s.index) += s.per_unit;
     return a;
