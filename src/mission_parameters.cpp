@@ -116,6 +116,12 @@ double* locate(Mission& m, const std::string& path, MissionParameter* info) {
   std::vector<std::string> paths;
   for (const auto& p : mission_parameters(m)) paths.push_back(p.path);
   std::string hint = detail::suggest(path, paths);
+  if (hint.empty())  // a path cut short: "vehicle.payload" for "vehicle.payload_mass_kg"
+    for (const auto& p : paths)
+      if (p.size() > path.size() && p.compare(0, path.size(), path) == 0) {
+        hint = "; did you mean '" + p + "'?";
+        break;
+      }
   if (hint.empty()) {  // same leading sections: list the fields there
     const std::size_t dot = path.rfind('.');
     const std::string head = dot == std::string::npos ? std::string() : path.substr(0, dot + 1);

@@ -514,8 +514,8 @@ def optimise(mission: Any, free: FreeSpec, objective: str, *, maximise: bool = T
         ``{output: (lower, upper)}`` bounds (``None`` = open), e.g. ``{"max_q_Pa": (None, 60e3)}``.
     method : "slsqp" or "differential_evolution"
         SLSQP (scipy) uses the exact gradients of one sensitivity flight per iteration.
-        Differential evolution (scipy) is the global option: plain flights only, conditions held
-        within 100 tolerances during the search (feasibility rules); then (``polish``) the best
+        Differential evolution (scipy) is the global option: plain flights only, the conditions
+        and bounds a penalty beyond 100 tolerances during the search; then (``polish``) the best
         member is brought onto the conditions by :func:`target` and finished with SLSQP.
     workers : int
         Differential evolution: flights in parallel on threads (the GIL is released while they fly).
@@ -541,19 +541,25 @@ def optimise(mission: Any, free: FreeSpec, objective: str, *, maximise: bool = T
         z, ok, msg = res.x, bool(res.success), str(res.message)
     elif method == "differential_evolution":
         from concurrent.futures import ThreadPoolExecutor
-        from scipy.optimize import NonlinearConstraint, differential_evolution
+        from scipy.optimize import differential_evolution
         if not (np.all(np.isfinite(prob.lower)) and np.all(np.isfinite(prob.upper))):
             raise ValueError("differential evolution needs finite bounds (min and max) on every free parameter")
-        names = [t[0] for t in prob.targets] + [b[0] for b in prob.bounds]
-        rows = [prob.row(n) for n in names]
-        lb = [v - 100 * (t if t > 0 else _core_default_tolerance(n)) for n, v, t in prob.targets] + [b[1] for b in prob.bounds]
-        ub = [v + 100 * (t if t > 0 else _core_default_tolerance(n)) for n, v, t in prob.targets] + [b[2] for b in prob.bounds]
+        # Conditions and bounds as a penalty (in units of 100 tolerances beyond the band), so the
+        # population's flights all go through the objective, which scipy maps onto the threads.
+        obj_scale = max(abs(prob.objective_value(z0, prob.flight(z0, False)[0])), 1.0)
 
         def f(z):
             y, _ = prob.flight(z, False)
-            return prob.sign * prob.objective_value(z, y)
+            excess = 0.0
+            for name, value, tol in prob.targets:
+                band = 100.0 * (tol if tol > 0 else _core_default_tolerance(name))
+                excess += max(0.0, abs(y[prob.row(name)] - value) / band - 1.0)
+            for name, lo, hi in prob.bounds:
+                band = 100.0 * _core_default_tolerance(name)
+                v = y[prob.row(name)]
+                excess += max(0.0, (lo - v) / band, (v - hi) / band)
+            return prob.sign * prob.objective_value(z, y) / obj_scale + 10.0 * excess
 
-        cons = [NonlinearConstraint(lambda z: prob.flight(z, False)[0][rows], lb, ub)] if rows else []
         zb = list(zip((prob.lower - prob.p0) / prob.scale, (prob.upper - prob.p0) / prob.scale))
 
         def callback(xk, convergence=None):
@@ -565,9 +571,8 @@ def optimise(mission: Any, free: FreeSpec, objective: str, *, maximise: bool = T
                 report(it)
 
         with ThreadPoolExecutor(max_workers=max(1, int(workers))) as pool:
-            res = differential_evolution(f, zb, constraints=cons, maxiter=max_iterations, popsize=popsize, seed=seed,
-                                         polish=False, updating="deferred", workers=pool.map, callback=callback,
-                                         tol=1e-8)
+            res = differential_evolution(f, zb, maxiter=max_iterations, popsize=popsize, seed=seed, polish=False,
+                                         updating="deferred", workers=pool.map, callback=callback, tol=1e-8)
         z, ok, msg = res.x, bool(res.success), str(res.message)
         if polish:
             if prob.targets:  # first back onto the conditions (damped Newton), then the local optimum
