@@ -11,6 +11,10 @@
 //   bench_mslv rss        MISSION --runs N [--keep]      (peak and current RSS; use a fresh process)
 //   bench_mslv loop       MISSION --reps N                (just runs: the workload for a profiler)
 //   bench_mslv spawn      N -- PROGRAM ARGS...            (runs a program N times: CPU, wall, peak RSS)
+//   bench_mslv sensitivity MISSION --params P1,P2,...  [--reps N]  (sensitivity runs of 1..n of the
+//                                                                 paths against a plain run, same process)
+//   bench_mslv target     MISSION [--reps N]             (the mission's [target] solve, exact Jacobian
+//                                                         against forward differences, same process)
 //
 // A "run" is what a user pays for one flight given a loaded Mission: constructing the Simulation
 // (validation, models, first phase) and run(). The TOML load is timed separately (load_cpu_s).
@@ -36,6 +40,7 @@
 #include "mslv/core/state.hpp"
 #include "mslv/io/mission_loader.hpp"
 #include "mslv/simulation/simulation.hpp"
+#include "mslv/analysis/targeting.hpp"
 
 namespace {
 
@@ -480,6 +485,76 @@ int cmd_rss(const Args& a) {
   return 0;
 }
 
+std::vector<std::string> split_paths(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+/// Best-of-N CPU of a plain run and of sensitivity runs with the first 1, 2, ... n parameters.
+int cmd_sensitivity(const Args& a) {
+  double load_cpu = 0;
+  const mslv::Mission m = load(a, load_cpu);
+  const auto params = split_paths(a.get("--params", ""));
+  const long reps = a.get_long("--reps", 20);
+  Json j;
+  j.begin_object();
+  header(j, a, m, load_cpu);
+  j.key("runs").begin_array();
+  for (std::size_t n = 0; n <= params.size(); ++n) {
+    const std::vector<std::string> p(params.begin(), params.begin() + static_cast<long>(n));
+    std::vector<double> cpu;
+    long steps = 0, rhs = 0;
+    for (long r = 0; r < reps; ++r) {
+      const double c0 = thread_cpu_s();
+      mslv::Simulation sim = n == 0 ? mslv::Simulation(m) : mslv::Simulation(m, p);
+      sim.run();
+      cpu.push_back(thread_cpu_s() - c0);
+      steps = sim.summary().integrator.steps;
+      rhs = sim.summary().integrator.rhs_evaluations;
+    }
+    j.begin_object();
+    j.field("parameters", static_cast<long>(n)).field("steps", steps).field("rhs_evaluations", rhs);
+    write_stats(j, "cpu_s", cpu);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+  std::cout << j.str() << '\n';
+  return 0;
+}
+
+/// The mission's [target] solved with exact and with finite-difference Jacobians.
+int cmd_target(const Args& a) {
+  double load_cpu = 0;
+  const mslv::Mission m = load(a, load_cpu);
+  const long reps = a.get_long("--reps", 5);
+  Json j;
+  j.begin_object();
+  header(j, a, m, load_cpu);
+  for (const bool exact : {true, false}) {
+    mslv::TargetOptions o;
+    if (!exact) o.jacobian = mslv::TargetOptions::Jacobian::kFiniteDifference;
+    std::vector<double> cpu;
+    mslv::TargetResult r;
+    for (long k = 0; k < reps; ++k) {
+      const double c0 = thread_cpu_s();
+      r = mslv::solve_targets(m, o);
+      cpu.push_back(thread_cpu_s() - c0);
+    }
+    j.key(exact ? "exact" : "finite_difference").begin_object();
+    j.field("converged", r.converged).field("iterations", static_cast<long>(r.history.size()) - 1).field("flights", static_cast<long>(r.runs));
+    write_stats(j, "cpu_s", cpu);
+    j.end_object();
+  }
+  j.end_object();
+  std::cout << j.str() << '\n';
+  return 0;
+}
+
 int cmd_loop(const Args& a) {
   double load_cpu = 0;
   const mslv::Mission m = load(a, load_cpu);
@@ -564,6 +639,8 @@ int main(int argc, char** argv) {
     if (a.command == "throughput") return cmd_throughput(a);
     if (a.command == "rss") return cmd_rss(a);
     if (a.command == "loop") return cmd_loop(a);
+    if (a.command == "sensitivity") return cmd_sensitivity(a);
+    if (a.command == "target") return cmd_target(a);
     std::cerr << "bench_mslv: unknown command '" << a.command << "'\n";
     return 2;
   } catch (const std::exception& e) {
