@@ -21,6 +21,7 @@ const char* flight_output_name(FlightOutput o) {
     case FlightOutput::kEccentricity: return "eccentricity";
     case FlightOutput::kInclination: return "inclination_deg";
     case FlightOutput::kMaxQ: return "max_q_Pa";
+    case FlightOutput::kMinJettisonAltitude: return "min_jettison_alt_m";
     case FlightOutput::kCount: break;
   }
   return "?";
@@ -46,7 +47,7 @@ SensitivityReport flight_report(const Simulation& sim) {
   r.message = s.message;
   r.cpu_time_s = s.cpu_time_s;
   const StateVector& x = sim.state();
-  const auto values = flight_outputs(sim.time_s(), x.data(), s.max_q_Pa.value, mu, radius, omega);
+  const auto values = flight_outputs(sim.time_s(), x.data(), s.max_q_Pa.value, s.min_jettison_alt_m, mu, radius, omega);
   r.values = Eigen::Map<const Eigen::VectorXd>(values.data(), kFlightOutputCount);
   FlightSensitivities fs;
   try {
@@ -62,7 +63,8 @@ SensitivityReport flight_report(const Simulation& sim) {
     xa[i] = AutoDiff(x[i], derivative_from(fs.final_state.row(static_cast<Eigen::Index>(i)).transpose()));
   const AutoDiff t(sim.time_s(), derivative_from(fs.final_time_s.transpose()));
   const AutoDiff q(s.max_q_Pa.value, derivative_from(fs.max_q_Pa.transpose()));
-  const auto outs = flight_outputs(t, xa.data(), q, mu, radius, omega);
+  const AutoDiff jet(s.min_jettison_alt_m, derivative_from(fs.min_jettison_alt_m.transpose()));
+  const auto outs = flight_outputs(t, xa.data(), q, jet, mu, radius, omega);
   r.jacobian.resize(kFlightOutputCount, np);
   for (int i = 0; i < kFlightOutputCount; ++i)
     for (Eigen::Index j = 0; j < np; ++j) r.jacobian(i, j) = derivative_of(outs[static_cast<std::size_t>(i)], static_cast<int>(j));

@@ -150,6 +150,7 @@ struct Simulation::Impl final : OdeSystem {
   std::string message;
 
   Extremum max_q, max_g, max_heat;
+  double min_jettison_alt = std::numeric_limits<double>::infinity();
   double load_rates_t = -1.0;               // time of load_rates (the last step's end)
   std::array<double, 2> load_rates{};       // dq/dt [Pa/s], d(heat flux)/dt [W/m^2/s] there
   double t_step_start = 0.0;
@@ -175,6 +176,7 @@ struct Simulation::Impl final : OdeSystem {
   AutoDiff t_ad;
   DerivativeVector max_q_grad;
   double max_q_grad_t = -1.0;  // time max_q_grad belongs to
+  DerivativeVector min_jettison_alt_grad;
 
   // ---- OdeSystem ----------------------------------------------------------------------
   void rhs(double tt, const double* y, double* ydot) override {
@@ -312,6 +314,7 @@ struct Simulation::Impl final : OdeSystem {
     x_ad[kMass] = vehicle_ad.liftoff_mass_kg();
     t_ad = AutoDiff(0.0, derivative_zeros(np));
     max_q_grad = derivative_zeros(np);
+    min_jettison_alt_grad = derivative_zeros(np);
   }
   bool inertial_form_requested() const {
     return mission.integrator.formulation == IntegratorSettings::Formulation::kInertial;
@@ -442,6 +445,7 @@ struct Simulation::Impl final : OdeSystem {
     out.final_state.resize(kStateSize, np);
     out.final_time_s = Eigen::RowVectorXd::Zero(np);
     out.max_q_Pa.resize(np);
+    out.min_jettison_alt_m.resize(np);
     // A flight that ended at an event ends where the event is: its time moves with the
     // parameters (x_ad). Otherwise (time limit, or stepping) the time is fixed.
     const bool at_event = status != Status::kRunning && status != Status::kTimeLimit;
@@ -451,6 +455,7 @@ struct Simulation::Impl final : OdeSystem {
             at_event ? derivative_of(x_ad[i], j) : integrator_vector_at(t)[kStateSize * (1 + static_cast<std::size_t>(j)) + i];
       if (at_event) out.final_time_s(j) = derivative_of(t_ad, j);
       out.max_q_Pa(j) = max_q_grad(j);
+      out.min_jettison_alt_m(j) = min_jettison_alt_grad(j);
     }
     return out;
   }
@@ -649,6 +654,12 @@ struct Simulation::Impl final : OdeSystem {
   void drop_item(std::size_t item) {
     if (!item_attached[item]) return;
     item_attached[item] = 0;
+    // Jettisons happen at events, where x_ad holds the state moving with the event.
+    const double alt = x[kRadius] - env.earth.radius_m;
+    if (alt < min_jettison_alt) {
+      min_jettison_alt = alt;
+      if (np > 0) min_jettison_alt_grad = x_ad[kRadius].derivatives();
+    }
     const auto s = static_cast<std::size_t>(stage);
     drop_mass(book, s, ignited[s] != 0, x.data(), vehicle.jettison_items[item].mass_kg);
     if (np > 0) drop_mass(book_ad, s, ignited[s] != 0, x_ad.data(), vehicle_ad.jettison_items[item].mass_kg);
@@ -1035,6 +1046,7 @@ struct Simulation::Impl final : OdeSystem {
     s.max_q_Pa = max_q;
     s.max_axial_accel_g = max_g;
     s.max_heat_flux_Wpm2 = max_heat;
+    s.min_jettison_alt_m = min_jettison_alt;
     s.first_alpha_limited_t_s = first_alpha_limited_t;
     s.alpha_limited_rows = alpha_limited_rows;
     s.integrator = integrator->stats();

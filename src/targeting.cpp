@@ -144,7 +144,8 @@ class Solver {
     cpu_s_ += pt.report.cpu_time_s;
     pt.y = pt.report.values;
     pt.status = pt.report.status;
-    pt.usable = usable(pt.status) && pt.y.allFinite();
+    pt.usable = usable(pt.status);  // the targeted outputs must be finite too
+    for (const auto& c : conditions_) pt.usable = pt.usable && std::isfinite(pt.y(static_cast<int>(c.output)));
     if (!exact && with_jacobian && pt.usable) {  // forward differences
       pt.jacobian.resize(kFlightOutputCount, p.size());
       for (Eigen::Index j = 0; j < p.size(); ++j) {
@@ -267,6 +268,7 @@ double default_target_tolerance(FlightOutput o) {
     case FlightOutput::kMass: return 0.01;
     case FlightOutput::kEccentricity: return 1e-6;
     case FlightOutput::kMaxQ: return 1.0;
+    case FlightOutput::kMinJettisonAltitude: return 100.0;
     case FlightOutput::kCount: break;
   }
   return 1.0;

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AerodynamicsConfig', 'AlphaProgramConfig', 'AtmosphereSample', 'AttitudeTableConfig', 'ConstantDragConfig', 'EarthConstants', 'EventRecord', 'ExponentialAtmosphereConfig', 'ExponentialLayer', 'ExponentialLayerList', 'ExternalSteeringConfig', 'FlightConditions', 'FlightPlan', 'GammaProgramConfig', 'GravitySample', 'GravityTurnConfig', 'Igf1980GravityConfig', 'IntegratorSettings', 'InverseSquareGravityConfig', 'J2GravityConfig', 'JettisonEventConfig', 'JettisonEventList', 'JettisonItemConfig', 'JettisonItemList', 'KinematicState', 'LaunchSite', 'Mission', 'OutputSettings', 'PaperDragConfig', 'PhaseConfig', 'PhaseList', 'PointMassGravityConfig', 'Simulation', 'StageConfig', 'StageList', 'State', 'Status', 'SteeringCommand', 'SteeringInput', 'Table1D', 'Table2D', 'TableAtmosphereConfig', 'TableDragConfig', 'Trigger', 'TriggerList', 'Us76AtmosphereConfig', 'VehicleConfig', 'VerticalRiseConfig', 'compute_sensitivities', 'default_target_tolerance', 'design_problems', 'events_csv', 'flight_output_names', 'flight_outputs', 'get_parameter', 'load_mission', 'load_mission_string', 'mission_parameters', 'set_parameter', 'solve_targets', 'trajectory_csv', 'validate', 'write_events_csv', 'write_summary_json', 'write_trajectory_csv']
+__all__: list[str] = ['AerodynamicsConfig', 'AlphaProgramConfig', 'AtmosphereSample', 'AttitudeTableConfig', 'ConstantDragConfig', 'EarthConstants', 'EventRecord', 'ExponentialAtmosphereConfig', 'ExponentialLayer', 'ExponentialLayerList', 'ExternalSteeringConfig', 'FlightConditions', 'FlightPlan', 'GammaProgramConfig', 'GravitySample', 'GravityTurnConfig', 'Igf1980GravityConfig', 'IntegratorSettings', 'InverseSquareGravityConfig', 'J2GravityConfig', 'JettisonEventConfig', 'JettisonEventList', 'JettisonItemConfig', 'JettisonItemList', 'KinematicState', 'LaunchSite', 'LinearTangentConfig', 'Mission', 'OutputSettings', 'PaperDragConfig', 'PhaseConfig', 'PhaseList', 'PointMassGravityConfig', 'Simulation', 'StageConfig', 'StageList', 'State', 'Status', 'SteeringCommand', 'SteeringInput', 'Table1D', 'Table2D', 'TableAtmosphereConfig', 'TableDragConfig', 'Trigger', 'TriggerList', 'Us76AtmosphereConfig', 'VehicleConfig', 'VerticalRiseConfig', 'compute_sensitivities', 'default_target_tolerance', 'design_problems', 'events_csv', 'flight_output_names', 'flight_outputs', 'get_parameter', 'load_mission', 'load_mission_string', 'mission_parameters', 'set_parameter', 'solve_targets', 'trajectory_csv', 'validate', 'write_events_csv', 'write_summary_json', 'write_trajectory_csv']
 class Table1D:
     """
     y(x) by linear interpolation, held constant beyond the end knots.
@@ -1221,6 +1221,46 @@ class AttitudeTableConfig:
     @yaw_rad.setter
     def yaw_rad(self, arg0: Table1D) -> None:
         ...
+class LinearTangentConfig:
+    """
+    law = "linear_tangent": tan(pitch) = (tan(pitch_start) + a tau) / (1 + b tau).
+    """
+    def __init__(self, **kwargs) -> None:
+        """
+        Creates the object with its defaults, then sets each keyword argument as an attribute.
+        """
+    @property
+    def a_per_s(self) -> float:
+        """
+        Rate of tan(pitch) [1/s].
+        """
+    @a_per_s.setter
+    def a_per_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def b_per_s(self) -> float:
+        """
+        Denominator rate [1/s]; 0 = linear tangent.
+        """
+    @b_per_s.setter
+    def b_per_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pitch_start_deg(self) -> float:
+        """
+        Pitch at the phase start [deg].
+        """
+    @pitch_start_deg.setter
+    def pitch_start_deg(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pitch_start_rad(self) -> float:
+        """
+        Pitch above the horizontal at the phase start [rad].
+        """
+    @pitch_start_rad.setter
+    def pitch_start_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class ExternalSteeringConfig:
     """
     law = "external": the steering function given to Simulation/simulate.
@@ -1292,10 +1332,10 @@ class PhaseConfig:
     @property
     def steering(self) -> typing.Any:
         """
-        Steering law config (VerticalRiseConfig, GravityTurnConfig, GammaProgramConfig, AlphaProgramConfig, AttitudeTableConfig, ExternalSteeringConfig); returned by reference.
+        Steering law config (VerticalRiseConfig, GravityTurnConfig, GammaProgramConfig, AlphaProgramConfig, AttitudeTableConfig, ExternalSteeringConfig, LinearTangentConfig); returned by reference.
         """
     @steering.setter
-    def steering(self, arg1: VerticalRiseConfig | GravityTurnConfig | GammaProgramConfig | AlphaProgramConfig | AttitudeTableConfig | ExternalSteeringConfig) -> None:
+    def steering(self, arg1: VerticalRiseConfig | GravityTurnConfig | GammaProgramConfig | AlphaProgramConfig | AttitudeTableConfig | ExternalSteeringConfig | LinearTangentConfig) -> None:
         ...
     @property
     def terminate(self) -> bool:

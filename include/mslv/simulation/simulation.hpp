@@ -25,6 +25,7 @@ struct FlightSensitivities {
   Eigen::Matrix<double, kStateSize, Eigen::Dynamic> final_state;
   Eigen::RowVectorXd final_time_s;            ///< d(t_final)/d(parameters) [s per unit]
   Eigen::RowVectorXd max_q_Pa;                ///< d(max q)/d(parameters) [Pa per unit]
+  Eigen::RowVectorXd min_jettison_alt_m;      ///< d(lowest jettison altitude)/d(parameters) [m per unit]
 };
 
 /// One flight. Owns its models, integrator and outputs; holds no global state, so any number

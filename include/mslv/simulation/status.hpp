@@ -1,6 +1,7 @@
 #pragma once
 /// How a flight ended, the events met on the way, and the run summary.
 
+#include <limits>
 #include <string>
 
 #include "mslv/analysis/orbit.hpp"
@@ -76,6 +77,8 @@ struct Summary {
   double perigee_alt_m = 0.0, apogee_alt_m = 0.0;
   LossBudget losses;
   Extremum max_q_Pa, max_axial_accel_g, max_heat_flux_Wpm2;
+  /// Lowest altitude at which an item (fairing, ...) was jettisoned [m]; +infinity if none was.
+  double min_jettison_alt_m = std::numeric_limits<double>::infinity();
   double first_alpha_limited_t_s = -1.0;  ///< first time alpha hit alpha_max (-1: never)
   long alpha_limited_rows = 0;
   IntegratorStats integrator;
