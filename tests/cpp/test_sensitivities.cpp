@@ -34,8 +34,8 @@ struct Case {
 
 /// Checks every output whose finite difference is resolved (steps h and h/2 agree to 1e-5):
 /// |AD - FD| <= 1e-5 |FD| + |FD(h) - FD(h/2)|. At least `min_checked` outputs must qualify.
-void check_against_differences(const std::string& mission_file, const std::vector<Case>& cases, int min_checked = 6) {
-  Mission m = load(mission_file);
+void check_against_differences(const Mission& m, const std::vector<Case>& cases, int min_checked = 6) {
+  const std::string& mission_file = m.name;
   std::vector<std::string> paths;
   for (const auto& c : cases) paths.push_back(c.path);
   const SensitivityReport ad = compute_sensitivities(m, paths);
@@ -69,7 +69,7 @@ void check_against_differences(const std::string& mission_file, const std::vecto
 }  // namespace
 
 TEST_CASE("default mission: sensitivities to steering, launch, mass, engine and event parameters", "[sensitivity]") {
-  check_against_differences("mslv_default.toml", {
+  check_against_differences(load("mslv_default.toml"), {
       {"flight.phase[2].steering.gamma_end_deg", 0.03},
       {"flight.phase[3].steering.gamma_end_deg", 0.03},
       {"flight.phase[2].pitch_kick_deg", 0.002},
@@ -87,7 +87,7 @@ TEST_CASE("default mission: sensitivities to steering, launch, mass, engine and 
 }
 
 TEST_CASE("VEGA: sensitivities through a coast duration, an apogee cut-off and the AVUM restart", "[sensitivity]") {
-  check_against_differences("vega.toml", {
+  check_against_differences(load("vega.toml"), {
       {"flight.phase[4].end.duration_s", 0.05},
       {"flight.phase[6].end.apogee_altitude_m", 50.0},
       {"flight.phase[2].pitch_kick_deg", 0.002},
@@ -99,7 +99,7 @@ TEST_CASE("VEGA: sensitivities through a coast duration, an apogee cut-off and t
 }
 
 TEST_CASE("Curtis gravity turn: sensitivities to the pitch kick, the pitch-over altitude and the engine", "[sensitivity]") {
-  check_against_differences("curtis_n7.toml", {
+  check_against_differences(load("curtis_n7.toml"), {
       {"flight.phase[2].pitch_kick_deg", 0.0003},
       {"flight.phase[1].end.altitude_m", 0.1},
       {"vehicle.stage[1].isp_vac_s", 0.3},
@@ -179,27 +179,9 @@ TEST_CASE("linear-tangent third-stage burn: the law is flown and its parameters 
   }
   CHECK(rows > 50);
 
-  // write the mission to a file-free check: the same differences as the other laws
-  Mission fine = m;
-  fine.integrator.rtol = 1e-13;
-  const std::vector<std::string> paths = {"flight.phase[5].steering.pitch_start_deg", "flight.phase[5].steering.a_per_s",
-                                          "flight.phase[5].steering.b_per_s"};
-  const std::vector<double> steps = {0.01, 1e-6, 1e-5};
-  const SensitivityReport ad = compute_sensitivities(m, paths);
-  for (std::size_t j = 0; j < paths.size(); ++j) {
-    const double p0 = get_parameter(m, paths[j]);
-    auto central = [&](double h) {
-      Mission a = fine, b = fine;
-      set_parameter(a, paths[j], p0 + h);
-      set_parameter(b, paths[j], p0 - h);
-      return Eigen::VectorXd((plain_outputs(a) - plain_outputs(b)) / (2.0 * h));
-    };
-    const Eigen::VectorXd d1 = central(steps[j]), d2 = central(0.5 * steps[j]);
-    const Eigen::VectorXd fd = (4.0 * d2 - d1) / 3.0;
-    for (const FlightOutput o : {FlightOutput::kPerigeeAltitude, FlightOutput::kApogeeAltitude, FlightOutput::kSpeed}) {
-      const int i = static_cast<int>(o);
-      INFO(paths[j] << ": " << flight_output_name(o) << ": AD " << ad.jacobian(i, static_cast<Eigen::Index>(j)) << ", FD " << fd(i));
-      CHECK(std::abs(ad.jacobian(i, static_cast<Eigen::Index>(j)) - fd(i)) <= 1e-5 * std::abs(fd(i)) + std::abs(d1(i) - d2(i)));
-    }
-  }
+  check_against_differences(m, {
+      {"flight.phase[5].steering.pitch_start_deg", 0.01},
+      {"flight.phase[5].steering.a_per_s", 1e-6},
+      {"flight.phase[5].steering.b_per_s", 1e-5},
+  });
 }
