@@ -100,7 +100,7 @@ class Sensitivities:
 
 
 def sensitivities(mission: Any, parameters: Sequence[str]) -> Sensitivities:
-    """Flies `mission` once with exact sensitivities to `parameters` (key paths, at most 16).
+    """Flies `mission` once with exact sensitivities to `parameters` (key paths, at most 8).
 
     The derivatives are exact through every event (separations, jettisons, cut-offs, coasts,
     parameters that move an event); they cost one flight with the sensitivity equations

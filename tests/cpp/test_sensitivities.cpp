@@ -5,6 +5,7 @@
 // apogee, the gamma program's mu1 switch, the end of the plan. The sensitivity runs use the
 // missions' own tolerance (rtol 1e-10); the differences use rtol 1e-13 and Richardson
 // extrapolation of steps h and h/2.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -38,10 +39,16 @@ struct Case {
 /// At least `min_checked` outputs must qualify.
 void check_against_differences(const Mission& m, const std::vector<Case>& cases, int min_checked = 6) {
   const std::string& mission_file = m.name;
-  std::vector<std::string> paths;
-  for (const auto& c : cases) paths.push_back(c.path);
-  const SensitivityReport ad = compute_sensitivities(m, paths);
-  REQUIRE(ad.jacobian.cols() == static_cast<Eigen::Index>(cases.size()));
+  // One sensitivity run per group of at most kMaxDerivatives parameters.
+  Eigen::MatrixXd jac(kFlightOutputCount, static_cast<Eigen::Index>(cases.size()));
+  for (std::size_t first = 0; first < cases.size(); first += kMaxDerivatives) {
+    std::vector<std::string> paths;
+    for (std::size_t j = first; j < std::min(cases.size(), first + kMaxDerivatives); ++j) paths.push_back(cases[j].path);
+    const SensitivityReport r = compute_sensitivities(m, paths);
+    REQUIRE(r.jacobian.cols() == static_cast<Eigen::Index>(paths.size()));
+    jac.middleCols(static_cast<Eigen::Index>(first), r.jacobian.cols()) = r.jacobian;
+  }
+  struct { Eigen::MatrixXd jacobian; } ad{jac};
   Mission fine = m;
   fine.integrator.rtol = 1e-13;
   for (std::size_t j = 0; j < cases.size(); ++j) {

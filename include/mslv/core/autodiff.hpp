@@ -10,8 +10,9 @@
 
 namespace mslv {
 
-/// Most derivative directions an AutoDiff carries (free parameters of one sensitivity run).
-inline constexpr int kMaxDerivatives = 16;
+/// Most derivative directions an AutoDiff carries (free parameters of one sensitivity run). Eight
+/// keeps the arithmetic cheap: sixteen made every sensitivity run about 40 % slower.
+inline constexpr int kMaxDerivatives = 8;
 /// Derivative vector: kMaxDerivatives entries, fixed size (no heap, no size checks, vectorised);
 /// directions beyond a run's parameter count stay zero.
 using DerivativeVector = Eigen::Matrix<double, kMaxDerivatives, 1>;
