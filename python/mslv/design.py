@@ -473,11 +473,12 @@ def _slsqp(prob: _Problem, z0: np.ndarray, max_iterations: int, history: List[Di
         if report:
             report(it)
         # SLSQP can keep iterating on a converged point when the conditions leave no freedom:
-        # stop when the objective has not moved (1e-9 relative) over 3 iterations on a feasible point.
+        # stop when the objective has not moved (1e-7 relative) over 3 iterations on a feasible point
+        # (its gradients come from integrations at rtol 1e-10: the last digits wander).
         recent.append((it["objective"], it["violation"], np.array(z, dtype=float)))
         if len(recent) >= 4:
             objs = [r[0] for r in recent[-4:]]
-            if max(objs) - min(objs) <= 1e-9 * max(1.0, abs(objs[-1])) and recent[-1][1] <= 1e-2:
+            if max(objs) - min(objs) <= 1e-7 * max(1.0, abs(objs[-1])) and recent[-1][1] <= 1e-2:
                 raise _Stationary()
 
     try:
@@ -485,7 +486,8 @@ def _slsqp(prob: _Problem, z0: np.ndarray, max_iterations: int, history: List[Di
                        options={"maxiter": max_iterations, "ftol": 1e-7})
     except _Stationary:
         from scipy.optimize import OptimizeResult
-        res = OptimizeResult(x=recent[-1][2], success=True, message="objective stationary on the conditions (3 iterations)")
+        res = OptimizeResult(x=recent[-1][2], success=True,
+                             message="objective stationary (1e-7) on the conditions over 3 iterations")
     return res
 
 
