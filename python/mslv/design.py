@@ -530,6 +530,10 @@ def optimise(mission: Any, free: FreeSpec, objective: str, *, maximise: bool = T
     """
     import time
     from . import _as_mission
+    try:
+        import scipy.optimize  # noqa: F401
+    except ImportError:
+        raise ImportError("mslv.optimise needs scipy: pip install 'mslv[optimise]' (or scipy)") from None
     m = _as_mission(mission)
     fl = _free_list(free)
     prob = _Problem(m, fl, objective, maximise, _condition_list(targets or {}),
