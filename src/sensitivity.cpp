@@ -22,6 +22,7 @@ const char* flight_output_name(FlightOutput o) {
     case FlightOutput::kInclination: return "inclination_deg";
     case FlightOutput::kMaxQ: return "max_q_Pa";
     case FlightOutput::kMinJettisonAltitude: return "min_jettison_alt_m";
+    case FlightOutput::kMaxAxialLoad: return "max_axial_accel_g";
     case FlightOutput::kCount: break;
   }
   return "?";
@@ -47,7 +48,8 @@ SensitivityReport flight_report(const Simulation& sim) {
   r.message = s.message;
   r.cpu_time_s = s.cpu_time_s;
   const StateVector& x = sim.state();
-  const auto values = flight_outputs(sim.time_s(), x.data(), s.max_q_Pa.value, s.min_jettison_alt_m, mu, radius, omega);
+  const auto values = flight_outputs(sim.time_s(), x.data(), s.max_q_Pa.value, s.min_jettison_alt_m,
+                                     s.max_axial_accel_g.value, mu, radius, omega);
   r.values = Eigen::Map<const Eigen::VectorXd>(values.data(), kFlightOutputCount);
   FlightSensitivities fs;
   try {
@@ -64,7 +66,8 @@ SensitivityReport flight_report(const Simulation& sim) {
   const AutoDiff t(sim.time_s(), derivative_from(fs.final_time_s.transpose()));
   const AutoDiff q(s.max_q_Pa.value, derivative_from(fs.max_q_Pa.transpose()));
   const AutoDiff jet(s.min_jettison_alt_m, derivative_from(fs.min_jettison_alt_m.transpose()));
-  const auto outs = flight_outputs(t, xa.data(), q, jet, mu, radius, omega);
+  const AutoDiff g(s.max_axial_accel_g.value, derivative_from(fs.max_axial_accel_g.transpose()));
+  const auto outs = flight_outputs(t, xa.data(), q, jet, g, mu, radius, omega);
   r.jacobian.resize(kFlightOutputCount, np);
   for (int i = 0; i < kFlightOutputCount; ++i)
     for (Eigen::Index j = 0; j < np; ++j) r.jacobian(i, j) = derivative_of(outs[static_cast<std::size_t>(i)], static_cast<int>(j));

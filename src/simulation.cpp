@@ -177,6 +177,7 @@ struct Simulation::Impl final : OdeSystem {
   DerivativeVector max_q_grad;
   double max_q_grad_t = -1.0;  // time max_q_grad belongs to
   DerivativeVector min_jettison_alt_grad;
+  DerivativeVector max_g_grad;
 
   // ---- OdeSystem ----------------------------------------------------------------------
   void rhs(double tt, const double* y, double* ydot) override {
@@ -315,6 +316,7 @@ struct Simulation::Impl final : OdeSystem {
     t_ad = AutoDiff(0.0, derivative_zeros(np));
     max_q_grad = derivative_zeros(np);
     min_jettison_alt_grad = derivative_zeros(np);
+    max_g_grad = derivative_zeros(np);
   }
   bool inertial_form_requested() const {
     return mission.integrator.formulation == IntegratorSettings::Formulation::kInertial;
@@ -431,6 +433,26 @@ struct Simulation::Impl final : OdeSystem {
     max_q_grad = derivative_zeros(np);
     for (int j = 0; j < np; ++j) max_q_grad(j) = derivative_of(q, j);
   }
+  /// d(max axial load)/dp where the maximum was just found (max_g.t_s = the current time t).
+  /// The shipped missions have it at a burn-out, an event: there the state and the segment move
+  /// with the event (x_ad, t_ad, the pre- or post-jump segment in force when it is recorded). At
+  /// a grid row the maximum is taken as stationary (fixed-time derivative): rows sample the load,
+  /// they do not locate an interior maximum (docs/targeting.md 2.3).
+  void update_max_g_sensitivity() {
+    std::array<AutoDiff, kStateSize> xa;
+    AutoDiff ta;
+    if (t == value_of(t_ad)) {
+      xa = x_ad;
+      ta = t_ad;
+    } else {
+      xa = state_with_sensitivities(integrator_vector_at(t));
+      ta = AutoDiff(t, derivative_zeros(np));
+    }
+    const FlightConditionsT<AutoDiff> fc = compute_flight_conditions(kinematic_state(ta, xa.data()), book_ad.seg, env);
+    const AutoDiff g = axial_acceleration(fc) / mission.earth.g0_mps2;
+    max_g_grad = g.derivatives();
+  }
+
   /// q = rho V^2 / 2 of a flight-path state.
   AutoDiff dynamic_pressure(const std::array<AutoDiff, kStateSize>& xa) const {
     const AutoDiff alt = xa[kRadius] - env.earth.radius_m;
@@ -446,6 +468,7 @@ struct Simulation::Impl final : OdeSystem {
     out.final_time_s = Eigen::RowVectorXd::Zero(np);
     out.max_q_Pa.resize(np);
     out.min_jettison_alt_m.resize(np);
+    out.max_axial_accel_g.resize(np);
     // A flight that ended at an event ends where the event is: its time moves with the
     // parameters (x_ad). Otherwise (time limit, or stepping) the time is fixed.
     const bool at_event = status != Status::kRunning && status != Status::kTimeLimit;
@@ -456,6 +479,7 @@ struct Simulation::Impl final : OdeSystem {
       if (at_event) out.final_time_s(j) = derivative_of(t_ad, j);
       out.max_q_Pa(j) = max_q_grad(j);
       out.min_jettison_alt_m(j) = min_jettison_alt_grad(j);
+      out.max_axial_accel_g(j) = max_g_grad(j);
     }
     return out;
   }
@@ -841,7 +865,10 @@ struct Simulation::Impl final : OdeSystem {
     double axial = 0.0, normal = 0.0;
     body_accelerations(fc, axial, normal);
     const double g = axial / mission.earth.g0_mps2;
-    if (g > max_g.value) max_g = {g, fc.x.t_s, fc.alt_m};
+    if (g > max_g.value) {
+      max_g = {g, fc.x.t_s, fc.alt_m};
+      if (np > 0) update_max_g_sensitivity();
+    }
     if (fc.q_Pa > max_q.value) max_q = {fc.q_Pa, fc.x.t_s, fc.alt_m};
     if (fc.heat_flux_Wpm2 > max_heat.value) max_heat = {fc.heat_flux_Wpm2, fc.x.t_s, fc.alt_m};
     if (fc.alpha_limited && first_alpha_limited_t < 0.0) first_alpha_limited_t = fc.x.t_s;

@@ -269,6 +269,7 @@ double default_target_tolerance(FlightOutput o) {
     case FlightOutput::kEccentricity: return 1e-6;
     case FlightOutput::kMaxQ: return 1.0;
     case FlightOutput::kMinJettisonAltitude: return 100.0;
+    case FlightOutput::kMaxAxialLoad: return 1e-3;
     case FlightOutput::kCount: break;
   }
   return 1.0;

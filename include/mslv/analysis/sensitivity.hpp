@@ -31,6 +31,7 @@ enum class FlightOutput {
   kInclination,      ///< inclination_deg
   kMaxQ,             ///< max_q_Pa: maximum dynamic pressure
   kMinJettisonAltitude,  ///< min_jettison_alt_m: lowest altitude of a jettison (+inf if none)
+  kMaxAxialLoad,     ///< max_axial_accel_g: maximum axial load factor (thrust and aerodynamic forces / m g0)
   kCount
 };
 inline constexpr int kFlightOutputCount = static_cast<int>(FlightOutput::kCount);
@@ -40,12 +41,13 @@ const char* flight_output_name(FlightOutput o);
 /// The output called `name`; throws ConfigError (naming `key`, with the nearest name) otherwise.
 FlightOutput flight_output_from_name(const std::string& name, const std::string& key = "target");
 
-/// The end-of-flight outputs as functions of the final state, its time, max q and the lowest
-/// jettison altitude (T: double or AutoDiff). `mu` is the Keplerian gravitational parameter, R
+/// The end-of-flight outputs as functions of the final state, its time, max q, the lowest
+/// jettison altitude and the maximum axial load (T: double or AutoDiff). `mu` is the Keplerian gravitational parameter, R
 /// the Earth radius, omega its rotation.
 template <class T>
 std::array<T, kFlightOutputCount> flight_outputs(const T& t_s, const T* x, const T& max_q_Pa, const T& min_jettison_alt_m,
-                                                 double mu, double radius_m, double omega_radps) {
+                                                 const T& max_axial_accel_g, double mu, double radius_m,
+                                                 double omega_radps) {
   const InertialStateT<T> is = inertial_from_flight_path(t_s, x[kRadius], x[kLongitude], x[kLatitude], x[kSpeed],
                                                          x[kFlightPathAngle], x[kHeading], omega_radps);
   const OrbitElementsT<T> o = orbit_elements(is, mu);
@@ -63,6 +65,7 @@ std::array<T, kFlightOutputCount> flight_outputs(const T& t_s, const T* x, const
   out[static_cast<int>(FlightOutput::kInclination)] = o.inclination_rad * kRadToDeg;
   out[static_cast<int>(FlightOutput::kMaxQ)] = max_q_Pa;
   out[static_cast<int>(FlightOutput::kMinJettisonAltitude)] = min_jettison_alt_m;
+  out[static_cast<int>(FlightOutput::kMaxAxialLoad)] = max_axial_accel_g;
   return out;
 }
 

@@ -26,6 +26,7 @@ struct FlightSensitivities {
   Eigen::RowVectorXd final_time_s;            ///< d(t_final)/d(parameters) [s per unit]
   Eigen::RowVectorXd max_q_Pa;                ///< d(max q)/d(parameters) [Pa per unit]
   Eigen::RowVectorXd min_jettison_alt_m;      ///< d(lowest jettison altitude)/d(parameters) [m per unit]
+  Eigen::RowVectorXd max_axial_accel_g;       ///< d(max axial load factor)/d(parameters) [g per unit]
 };
 
 /// One flight. Owns its models, integrator and outputs; holds no global state, so any number

@@ -24,12 +24,23 @@ struct TrajectoryRow {
 };
 
 /// Sensed (non-gravitational) acceleration along the thrust axis and normal to it [m/s^2].
+/// Axial (along the thrust axis) acceleration from thrust and aerodynamic forces [m/s^2]; T is
+/// double or AutoDiff (the sensitivity of the maximum axial load).
+template <class T>
+T axial_acceleration(const FlightConditionsT<T>& fc) {
+  using std::cos;
+  using std::sin;
+  const T& m = fc.x.mass_kg;
+  const T ca = cos(fc.alpha_rad);
+  return (fc.force_along_N * ca * cos(fc.beta_rad) + fc.force_normal_N * sin(fc.alpha_rad) +
+          fc.force_side_N * ca * sin(fc.beta_rad)) / m;
+}
 inline void body_accelerations(const FlightConditions& fc, double& axial, double& normal) {
   const double m = fc.x.mass_kg;
   const double av = fc.force_along_N / m, an = fc.force_normal_N / m, as = fc.force_side_N / m;
   const double ca = std::cos(fc.alpha_rad);
   const double ux = ca * std::cos(fc.beta_rad), uy = std::sin(fc.alpha_rad), uz = ca * std::sin(fc.beta_rad);
-  axial = av * ux + an * uy + as * uz;
+  axial = axial_acceleration(fc);
   const double nx = av - axial * ux, ny = an - axial * uy, nz = as - axial * uz;
   normal = std::sqrt(nx * nx + ny * ny + nz * nz);
 }
