@@ -23,6 +23,8 @@ const char* flight_output_name(FlightOutput o) {
     case FlightOutput::kMaxQ: return "max_q_Pa";
     case FlightOutput::kMinJettisonAltitude: return "min_jettison_alt_m";
     case FlightOutput::kMaxAxialLoad: return "max_axial_accel_g";
+    case FlightOutput::kMaxAlpha: return "max_alpha_deg";
+    case FlightOutput::kMaxQAlpha: return "max_q_alpha_Pa_deg";
     case FlightOutput::kCount: break;
   }
   return "?";
@@ -49,7 +51,8 @@ SensitivityReport flight_report(const Simulation& sim) {
   r.cpu_time_s = s.cpu_time_s;
   const StateVector& x = sim.state();
   const auto values = flight_outputs(sim.time_s(), x.data(), s.max_q_Pa.value, s.min_jettison_alt_m,
-                                     s.max_axial_accel_g.value, mu, radius, omega);
+                                     s.max_axial_accel_g.value, s.max_alpha_rad.value, s.max_q_alpha_Pa_rad.value, mu,
+                                     radius, omega);
   r.values = Eigen::Map<const Eigen::VectorXd>(values.data(), kFlightOutputCount);
   FlightSensitivities fs;
   try {
@@ -67,7 +70,9 @@ SensitivityReport flight_report(const Simulation& sim) {
   const AutoDiff q(s.max_q_Pa.value, derivative_from(fs.max_q_Pa.transpose()));
   const AutoDiff jet(s.min_jettison_alt_m, derivative_from(fs.min_jettison_alt_m.transpose()));
   const AutoDiff g(s.max_axial_accel_g.value, derivative_from(fs.max_axial_accel_g.transpose()));
-  const auto outs = flight_outputs(t, xa.data(), q, jet, g, mu, radius, omega);
+  const AutoDiff al(s.max_alpha_rad.value, derivative_from(fs.max_alpha_rad.transpose()));
+  const AutoDiff qa(s.max_q_alpha_Pa_rad.value, derivative_from(fs.max_q_alpha_Pa_rad.transpose()));
+  const auto outs = flight_outputs(t, xa.data(), q, jet, g, al, qa, mu, radius, omega);
   r.jacobian.resize(kFlightOutputCount, np);
   for (int i = 0; i < kFlightOutputCount; ++i)
     for (Eigen::Index j = 0; j < np; ++j) r.jacobian(i, j) = derivative_of(outs[static_cast<std::size_t>(i)], static_cast<int>(j));

@@ -151,6 +151,7 @@ struct Simulation::Impl final : OdeSystem {
 
   Extremum max_q, max_g, max_heat;
   double min_jettison_alt = std::numeric_limits<double>::infinity();
+  Extremum max_alpha, max_q_alpha;
   double load_rates_t = -1.0;               // time of load_rates (the last step's end)
   std::array<double, 2> load_rates{};       // dq/dt [Pa/s], d(heat flux)/dt [W/m^2/s] there
   double t_step_start = 0.0;
@@ -177,7 +178,7 @@ struct Simulation::Impl final : OdeSystem {
   DerivativeVector max_q_grad;
   double max_q_grad_t = -1.0;  // time max_q_grad belongs to
   DerivativeVector min_jettison_alt_grad;
-  DerivativeVector max_g_grad;
+  DerivativeVector max_g_grad, max_alpha_grad, max_q_alpha_grad;
 
   // ---- OdeSystem ----------------------------------------------------------------------
   void rhs(double tt, const double* y, double* ydot) override {
@@ -316,7 +317,7 @@ struct Simulation::Impl final : OdeSystem {
     t_ad = AutoDiff(0.0, derivative_zeros(np));
     max_q_grad = derivative_zeros(np);
     min_jettison_alt_grad = derivative_zeros(np);
-    max_g_grad = derivative_zeros(np);
+    max_g_grad = max_alpha_grad = max_q_alpha_grad = derivative_zeros(np);
   }
   bool inertial_form_requested() const {
     return mission.integrator.formulation == IntegratorSettings::Formulation::kInertial;
@@ -433,12 +434,12 @@ struct Simulation::Impl final : OdeSystem {
     max_q_grad = derivative_zeros(np);
     for (int j = 0; j < np; ++j) max_q_grad(j) = derivative_of(q, j);
   }
-  /// d(max axial load)/dp where the maximum was just found (max_g.t_s = the current time t).
-  /// The shipped missions have it at a burn-out, an event: there the state and the segment move
-  /// with the event (x_ad, t_ad, the pre- or post-jump segment in force when it is recorded). At
-  /// a grid row the maximum is taken as stationary (fixed-time derivative): rows sample the load,
-  /// they do not locate an interior maximum (docs/targeting.md 2.3).
-  void update_max_g_sensitivity() {
+  /// Derivatives of the maxima sampled at rows and events (axial load, total angle of attack,
+  /// q alpha) where one was just found, at the current time t. At an event the state and the
+  /// segment move with the event (x_ad, t_ad, the pre- or post-jump segment in force when it is
+  /// recorded); at a grid row the sampled maximum is the value at that fixed time, so its
+  /// derivative is the fixed-time one (docs/targeting.md 2.3).
+  void update_row_extrema_sensitivity(bool g_new, bool alpha_new, bool q_alpha_new) {
     std::array<AutoDiff, kStateSize> xa;
     AutoDiff ta;
     if (t == value_of(t_ad)) {
@@ -449,8 +450,10 @@ struct Simulation::Impl final : OdeSystem {
       ta = AutoDiff(t, derivative_zeros(np));
     }
     const FlightConditionsT<AutoDiff> fc = compute_flight_conditions(kinematic_state(ta, xa.data()), book_ad.seg, env);
-    const AutoDiff g = axial_acceleration(fc) / mission.earth.g0_mps2;
-    max_g_grad = g.derivatives();
+    if (g_new) max_g_grad = (axial_acceleration(fc) / mission.earth.g0_mps2).derivatives();
+    const AutoDiff alpha_total = total_angle_of_attack(fc.alpha_rad, fc.beta_rad);
+    if (alpha_new) max_alpha_grad = alpha_total.derivatives();
+    if (q_alpha_new) max_q_alpha_grad = (fc.q_Pa * alpha_total).derivatives();
   }
 
   /// q = rho V^2 / 2 of a flight-path state.
@@ -469,6 +472,8 @@ struct Simulation::Impl final : OdeSystem {
     out.max_q_Pa.resize(np);
     out.min_jettison_alt_m.resize(np);
     out.max_axial_accel_g.resize(np);
+    out.max_alpha_rad.resize(np);
+    out.max_q_alpha_Pa_rad.resize(np);
     // A flight that ended at an event ends where the event is: its time moves with the
     // parameters (x_ad). Otherwise (time limit, or stepping) the time is fixed.
     const bool at_event = status != Status::kRunning && status != Status::kTimeLimit;
@@ -480,6 +485,8 @@ struct Simulation::Impl final : OdeSystem {
       out.max_q_Pa(j) = max_q_grad(j);
       out.min_jettison_alt_m(j) = min_jettison_alt_grad(j);
       out.max_axial_accel_g(j) = max_g_grad(j);
+      out.max_alpha_rad(j) = max_alpha_grad(j);
+      out.max_q_alpha_Pa_rad(j) = max_q_alpha_grad(j);
     }
     return out;
   }
@@ -865,10 +872,13 @@ struct Simulation::Impl final : OdeSystem {
     double axial = 0.0, normal = 0.0;
     body_accelerations(fc, axial, normal);
     const double g = axial / mission.earth.g0_mps2;
-    if (g > max_g.value) {
-      max_g = {g, fc.x.t_s, fc.alt_m};
-      if (np > 0) update_max_g_sensitivity();
-    }
+    const double alpha_total = total_angle_of_attack(fc.alpha_rad, fc.beta_rad);
+    const double q_alpha = fc.q_Pa * alpha_total;
+    const bool new_g = g > max_g.value, new_alpha = alpha_total > max_alpha.value, new_qa = q_alpha > max_q_alpha.value;
+    if (new_g) max_g = {g, fc.x.t_s, fc.alt_m};
+    if (new_alpha) max_alpha = {alpha_total, fc.x.t_s, fc.alt_m};
+    if (new_qa) max_q_alpha = {q_alpha, fc.x.t_s, fc.alt_m};
+    if (np > 0 && (new_g || new_alpha || new_qa)) update_row_extrema_sensitivity(new_g, new_alpha, new_qa);
     if (fc.q_Pa > max_q.value) max_q = {fc.q_Pa, fc.x.t_s, fc.alt_m};
     if (fc.heat_flux_Wpm2 > max_heat.value) max_heat = {fc.heat_flux_Wpm2, fc.x.t_s, fc.alt_m};
     if (fc.alpha_limited && first_alpha_limited_t < 0.0) first_alpha_limited_t = fc.x.t_s;
@@ -1074,6 +1084,8 @@ struct Simulation::Impl final : OdeSystem {
     s.max_axial_accel_g = max_g;
     s.max_heat_flux_Wpm2 = max_heat;
     s.min_jettison_alt_m = min_jettison_alt;
+    s.max_alpha_rad = max_alpha;
+    s.max_q_alpha_Pa_rad = max_q_alpha;
     s.first_alpha_limited_t_s = first_alpha_limited_t;
     s.alpha_limited_rows = alpha_limited_rows;
     s.integrator = integrator->stats();

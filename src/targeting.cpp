@@ -270,6 +270,8 @@ double default_target_tolerance(FlightOutput o) {
     case FlightOutput::kMaxQ: return 1.0;
     case FlightOutput::kMinJettisonAltitude: return 100.0;
     case FlightOutput::kMaxAxialLoad: return 1e-3;
+    case FlightOutput::kMaxAlpha: return 1e-4;
+    case FlightOutput::kMaxQAlpha: return 1.0;
     case FlightOutput::kCount: break;
   }
   return 1.0;

@@ -346,7 +346,8 @@ class OptimiseResult:
 _DEFAULT_SCALES = {"alt_m": 1e3, "perigee_alt_m": 1e3, "apogee_alt_m": 1e3, "semi_major_axis_m": 1e3,
                    "speed_m_s": 1.0, "inertial_speed_m_s": 1.0, "gamma_deg": 0.01, "inclination_deg": 0.01,
                    "eccentricity": 1e-4, "mass_kg": 1.0, "max_q_Pa": 1e3, "t_final_s": 1.0,
-                   "min_jettison_alt_m": 1e3, "max_axial_accel_g": 0.01}
+                   "min_jettison_alt_m": 1e3, "max_axial_accel_g": 0.01,
+                   "max_alpha_deg": 0.01, "max_q_alpha_Pa_deg": 1e3}
 
 
 class _Problem:

@@ -32,6 +32,8 @@ enum class FlightOutput {
   kMaxQ,             ///< max_q_Pa: maximum dynamic pressure
   kMinJettisonAltitude,  ///< min_jettison_alt_m: lowest altitude of a jettison (+inf if none)
   kMaxAxialLoad,     ///< max_axial_accel_g: maximum axial load factor (thrust and aerodynamic forces / m g0)
+  kMaxAlpha,         ///< max_alpha_deg: maximum total angle of attack
+  kMaxQAlpha,        ///< max_q_alpha_Pa_deg: maximum of q times the total angle of attack
   kCount
 };
 inline constexpr int kFlightOutputCount = static_cast<int>(FlightOutput::kCount);
@@ -42,11 +44,13 @@ const char* flight_output_name(FlightOutput o);
 FlightOutput flight_output_from_name(const std::string& name, const std::string& key = "target");
 
 /// The end-of-flight outputs as functions of the final state, its time, max q, the lowest
-/// jettison altitude and the maximum axial load (T: double or AutoDiff). `mu` is the Keplerian gravitational parameter, R
+/// jettison altitude and the sampled maxima of axial load, angle of attack and q alpha (T: double
+/// or AutoDiff). `mu` is the Keplerian gravitational parameter, R
 /// the Earth radius, omega its rotation.
 template <class T>
 std::array<T, kFlightOutputCount> flight_outputs(const T& t_s, const T* x, const T& max_q_Pa, const T& min_jettison_alt_m,
-                                                 const T& max_axial_accel_g, double mu, double radius_m,
+                                                 const T& max_axial_accel_g, const T& max_alpha_rad,
+                                                 const T& max_q_alpha_Pa_rad, double mu, double radius_m,
                                                  double omega_radps) {
   const InertialStateT<T> is = inertial_from_flight_path(t_s, x[kRadius], x[kLongitude], x[kLatitude], x[kSpeed],
                                                          x[kFlightPathAngle], x[kHeading], omega_radps);
@@ -66,6 +70,8 @@ std::array<T, kFlightOutputCount> flight_outputs(const T& t_s, const T* x, const
   out[static_cast<int>(FlightOutput::kMaxQ)] = max_q_Pa;
   out[static_cast<int>(FlightOutput::kMinJettisonAltitude)] = min_jettison_alt_m;
   out[static_cast<int>(FlightOutput::kMaxAxialLoad)] = max_axial_accel_g;
+  out[static_cast<int>(FlightOutput::kMaxAlpha)] = max_alpha_rad * kRadToDeg;
+  out[static_cast<int>(FlightOutput::kMaxQAlpha)] = max_q_alpha_Pa_rad * kRadToDeg;
   return out;
 }
 

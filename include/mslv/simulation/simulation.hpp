@@ -27,6 +27,8 @@ struct FlightSensitivities {
   Eigen::RowVectorXd max_q_Pa;                ///< d(max q)/d(parameters) [Pa per unit]
   Eigen::RowVectorXd min_jettison_alt_m;      ///< d(lowest jettison altitude)/d(parameters) [m per unit]
   Eigen::RowVectorXd max_axial_accel_g;       ///< d(max axial load factor)/d(parameters) [g per unit]
+  Eigen::RowVectorXd max_alpha_rad;           ///< d(max total angle of attack)/d(parameters) [rad per unit]
+  Eigen::RowVectorXd max_q_alpha_Pa_rad;      ///< d(max q alpha)/d(parameters) [Pa rad per unit]
 };
 
 /// One flight. Owns its models, integrator and outputs; holds no global state, so any number

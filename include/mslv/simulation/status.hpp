@@ -77,6 +77,9 @@ struct Summary {
   double perigee_alt_m = 0.0, apogee_alt_m = 0.0;
   LossBudget losses;
   Extremum max_q_Pa, max_axial_accel_g, max_heat_flux_Wpm2;
+  /// Maxima of the total angle of attack [rad] and of q times it [Pa rad], sampled at output
+  /// rows and events (the path constraints of docs/targeting.md).
+  Extremum max_alpha_rad, max_q_alpha_Pa_rad;
   /// Lowest altitude at which an item (fairing, ...) was jettisoned [m]; +infinity if none was.
   double min_jettison_alt_m = std::numeric_limits<double>::infinity();
   double first_alpha_limited_t_s = -1.0;  ///< first time alpha hit alpha_max (-1: never)
