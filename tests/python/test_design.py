@@ -101,3 +101,20 @@ def test_cli_target_and_optimise(tmp_path, mslv_cmd):
     r = subprocess.run([mslv_cmd, "optimise", str(DEFAULT_MISSION), "-o", str(tmp_path / "o")],
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 2 and "no [optimise] section" in r.stderr
+
+
+def test_a_binding_max_q_limit_is_met_and_costs_payload():
+    free = {"vehicle.payload_mass_kg": (50, 500), "flight.phase[2].steering.gamma_end_deg": (10, 60),
+            "flight.phase[3].steering.gamma_end_deg": (5, 60), "flight.phase[2].pitch_kick_deg": (0.05, 3.0)}
+    targets = {"perigee_alt_m": 400e3, "apogee_alt_m": 400e3}
+    free_run = mslv.optimise(DEFAULT_MISSION, free, "vehicle.payload_mass_kg", targets=targets)
+    limited = mslv.optimise(DEFAULT_MISSION, free, "vehicle.payload_mass_kg", targets=targets,
+                            constraints={"max_q_Pa": (None, 53e3)})
+    assert free_run.success and limited.success, (free_run.message, limited.message)
+    assert free_run.outputs["max_q_Pa"] > 53.5e3          # the limit binds
+    assert limited.outputs["max_q_Pa"] == pytest.approx(53e3, abs=2.0)
+    assert limited.outputs["perigee_alt_m"] == pytest.approx(400e3, abs=100)
+    assert limited.objective < free_run.objective         # and costs payload
+    # an independent plain flight of the solved mission agrees
+    # (to the integration tolerance: the optimiser's value may come from its sensitivity flight)
+    assert mslv.outputs(limited.mission)["max_q_Pa"] == pytest.approx(limited.outputs["max_q_Pa"], rel=1e-7)
