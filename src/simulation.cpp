@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <ctime>
 #include <limits>
 
@@ -323,12 +322,13 @@ struct Simulation::Impl final : OdeSystem {
     return mission.integrator.formulation == IntegratorSettings::Formulation::kInertial;
   }
 
-  /// dx_i/dp at fixed time from an integrator vector.
-  DerivativeVector sensitivity_row(const std::vector<double>& y, std::size_t i) const {
+  /// dx_i/dp at fixed time from an integrator vector (x, then one column of S per parameter).
+  DerivativeVector sensitivity_row(const double* y, std::size_t i) const {
     DerivativeVector d = derivative_zeros(np);
     for (int j = 0; j < np; ++j) d(j) = y[kStateSize * (1 + static_cast<std::size_t>(j)) + i];
     return d;
   }
+  DerivativeVector sensitivity_row(const std::vector<double>& y, std::size_t i) const { return sensitivity_row(y.data(), i); }
   /// The state at fixed time as AutoDiff: value and derivative dx/dp from an integrator vector.
   std::array<AutoDiff, kStateSize> state_with_sensitivities(const std::vector<double>& y) const {
     std::array<AutoDiff, kStateSize> xa;
@@ -340,11 +340,7 @@ struct Simulation::Impl final : OdeSystem {
   /// model gives f and df/dx S + df/dp (the forward sensitivity equations) together.
   void rhs_with_sensitivities(double tt, const double* y, double* ydot) const {
     std::array<AutoDiff, kStateSize> xa, xd;
-    DerivativeVector d = derivative_zeros(np);
-    for (std::size_t i = 0; i < kStateSize; ++i) {
-      for (int j = 0; j < np; ++j) d(j) = y[kStateSize * (1 + static_cast<std::size_t>(j)) + i];
-      xa[i] = AutoDiff(y[i], d);
-    }
+    for (std::size_t i = 0; i < kStateSize; ++i) xa[i] = AutoDiff(y[i], sensitivity_row(y, i));
     const FlightConditionsT<AutoDiff> fc = compute_flight_conditions(kinematic_state(AutoDiff(tt), xa.data()), book_ad.seg, env);
     flight_path_derivatives(fc, env, xd.data());
     for (std::size_t i = 0; i < kStateSize; ++i) {
@@ -425,14 +421,13 @@ struct Simulation::Impl final : OdeSystem {
       std::array<AutoDiff, kStateSize> xf;
       for (std::size_t k = 0; k < kStateSize; ++k) xf[k] = AutoDiff(xs[k], derivative_direction(0, f[k]));
       const double q_dot = derivative_of(dynamic_pressure(xf), 0);
-      const bool corner = std::abs(q_dot) * 1.0 > 1e-6 * max_q.value && f[kRadius] != 0.0;
+      // a corner: q changes by more than 1e-6 of itself per second there
+      const bool corner = std::abs(q_dot) > 1e-6 * max_q.value && f[kRadius] != 0.0;
       DerivativeVector tau_p = derivative_zeros(np);
       if (corner) tau_p = -sensitivity_row(y, kRadius) / f[kRadius];
       for (std::size_t k = 0; k < kStateSize; ++k) xa[k] = AutoDiff(xs[k], DerivativeVector(sensitivity_row(y, k) + f[k] * tau_p));
     }
-    const AutoDiff q = dynamic_pressure(xa);
-    max_q_grad = derivative_zeros(np);
-    for (int j = 0; j < np; ++j) max_q_grad(j) = derivative_of(q, j);
+    max_q_grad = dynamic_pressure(xa).derivatives();
   }
   /// Derivatives of the maxima sampled at rows and events (axial load, total angle of attack,
   /// q alpha) where one was just found, at the current time t. At an event the state and the
@@ -477,10 +472,11 @@ struct Simulation::Impl final : OdeSystem {
     // A flight that ended at an event ends where the event is: its time moves with the
     // parameters (x_ad). Otherwise (time limit, or stepping) the time is fixed.
     const bool at_event = status != Status::kRunning && status != Status::kTimeLimit;
+    const std::vector<double>& y = integrator_vector_at(t);
     for (int j = 0; j < np; ++j) {
       for (std::size_t i = 0; i < kStateSize; ++i)
         out.final_state(static_cast<Eigen::Index>(i), j) =
-            at_event ? derivative_of(x_ad[i], j) : integrator_vector_at(t)[kStateSize * (1 + static_cast<std::size_t>(j)) + i];
+            at_event ? derivative_of(x_ad[i], j) : y[kStateSize * (1 + static_cast<std::size_t>(j)) + i];
       if (at_event) out.final_time_s(j) = derivative_of(t_ad, j);
       out.max_q_Pa(j) = max_q_grad(j);
       out.min_jettison_alt_m(j) = min_jettison_alt_grad(j);
@@ -760,22 +756,25 @@ struct Simulation::Impl final : OdeSystem {
   void handle_root() {
     const Snapshot before = snapshot();
     if (np > 0) begin_event_sensitivities(before.xdot);
+    // Switches: the law's (gamma program at mu1, mu2) move it to its next branch and do not recur;
+    // a model's crossing (a density or C_D jump) may recur. Neither is an event of the flight.
     bool only_switches = true;
-    for (std::size_t i = 0; i < roots_spec.size(); ++i)
-      if (roots_found[i] != 0) {
-        if (roots_spec[i].source == RootSpec::Source::kSwitch)  // a model's crossing may recur; the law's may not
-          roots_spec[i].spent = roots_spec[i].trigger.kind == Trigger::Kind::kMassFraction;
-        else only_switches = false;
+    int law_switches = 0;
+    for (std::size_t i = 0; i < roots_spec.size(); ++i) {
+      if (roots_found[i] == 0) continue;
+      if (roots_spec[i].source != RootSpec::Source::kSwitch) {
+        only_switches = false;
+      } else if (roots_spec[i].trigger.kind == Trigger::Kind::kMassFraction) {
+        roots_spec[i].spent = true;
+        ++law_switches;
       }
-    if (only_switches) {  // not an event of the flight: the law's next branch, and a restart
-      bool law_switched = false;
-      for (std::size_t i = 0; i < roots_spec.size(); ++i)
-        if (roots_found[i] != 0 && roots_spec[i].trigger.kind == Trigger::Kind::kMassFraction) {
-          ++steering_start.branch;
-          ++steering_start_ad.branch;
-          law_switched = true;
-        }
-      if (law_switched) build_steering();
+    }
+    if (law_switches > 0) {  // also when an event coincides: a jettison keeps the phase and its law
+      steering_start.branch += law_switches;
+      steering_start_ad.branch += law_switches;
+      build_steering();
+    }
+    if (only_switches) {
       restart_same_phase();
       return;
     }
