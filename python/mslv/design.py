@@ -343,11 +343,10 @@ class OptimiseResult:
                 f"{self.runs} flights)")
 
 
-_DEFAULT_SCALES = {"alt_m": 1e3, "perigee_alt_m": 1e3, "apogee_alt_m": 1e3, "semi_major_axis_m": 1e3,
-                   "speed_m_s": 1.0, "inertial_speed_m_s": 1.0, "gamma_deg": 0.01, "inclination_deg": 0.01,
-                   "eccentricity": 1e-4, "mass_kg": 1.0, "max_q_Pa": 1e3, "t_final_s": 1.0,
-                   "min_jettison_alt_m": 1e3, "max_axial_accel_g": 0.01,
-                   "max_alpha_deg": 0.01, "max_q_alpha_Pa_deg": 1e3}
+def _constraint_scale(name: str) -> float:
+    """Unit an output's constraint is measured in for the optimisers: 10 default tolerances
+    (1 km for altitudes, 0.1 m/s, 1e-3 deg, 10 Pa, ...)."""
+    return 10.0 * _core.default_target_tolerance(name)
 
 
 class _Problem:
@@ -424,17 +423,13 @@ class _Problem:
         """Worst condition or bound violation, in units of its tolerance (<= 1: satisfied)."""
         worst = 0.0
         for name, value, tol in self.targets:
-            t = tol if tol > 0 else _core_default_tolerance(name)
+            t = tol if tol > 0 else _core.default_target_tolerance(name)
             worst = max(worst, abs(y[self.row(name)] - value) / t)
         for name, lo, hi in self.bounds:
-            t = _core_default_tolerance(name)
+            t = _core.default_target_tolerance(name)
             v = y[self.row(name)]
             worst = max(worst, (lo - v) / t if v < lo else (v - hi) / t if v > hi else 0.0)
         return worst
-
-
-def _core_default_tolerance(name: str) -> float:
-    return _core.default_target_tolerance(name)
 
 
 def _slsqp(prob: _Problem, z0: np.ndarray, max_iterations: int, history: List[Dict[str, Any]],
@@ -448,11 +443,11 @@ def _slsqp(prob: _Problem, z0: np.ndarray, max_iterations: int, history: List[Di
 
     cons = []
     for name, value, _tol in prob.targets:
-        s, r = _DEFAULT_SCALES.get(name, 1.0), prob.row(name)
+        s, r = _constraint_scale(name), prob.row(name)
         cons.append({"type": "eq", "fun": lambda z, r=r, v=value, s=s: (prob.flight(z, True)[0][r] - v) / s,
                      "jac": lambda z, r=r, s=s: prob.flight(z, True)[1][r] / s})
     for name, lo, hi in prob.bounds:
-        s, r = _DEFAULT_SCALES.get(name, 1.0), prob.row(name)
+        s, r = _constraint_scale(name), prob.row(name)
         if np.isfinite(hi):
             cons.append({"type": "ineq", "fun": lambda z, r=r, h=hi, s=s: (h - prob.flight(z, True)[0][r]) / s,
                          "jac": lambda z, r=r, s=s: -prob.flight(z, True)[1][r] / s})
@@ -560,10 +555,10 @@ def optimise(mission: Any, free: FreeSpec, objective: str, *, maximise: bool = T
             y, _ = prob.flight(z, False)
             excess = 0.0
             for name, value, tol in prob.targets:
-                band = 100.0 * (tol if tol > 0 else _core_default_tolerance(name))
+                band = 100.0 * (tol if tol > 0 else _core.default_target_tolerance(name))
                 excess += max(0.0, abs(y[prob.row(name)] - value) / band - 1.0)
             for name, lo, hi in prob.bounds:
-                band = 100.0 * _core_default_tolerance(name)
+                band = 100.0 * _core.default_target_tolerance(name)
                 v = y[prob.row(name)]
                 excess += max(0.0, (lo - v) / band, (v - hi) / band)
             return prob.sign * prob.objective_value(z, y) / obj_scale + 10.0 * excess
