@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import os
 import sys
-
+import threading
 from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
@@ -376,7 +376,7 @@ class _Problem:
         self.cache: Dict[Tuple[float, ...], Any] = {}
         self.runs = 0
         self.cpu_time_s = 0.0
-        self._lock = __import__("threading").Lock()
+        self._lock = threading.Lock()  # the worker threads of differential evolution share the cache
 
     def p(self, z: np.ndarray) -> np.ndarray:
         return np.clip(self.p0 + np.asarray(z, dtype=float) * self.scale, self.lower, self.upper)
