@@ -79,6 +79,7 @@ if(MSLV_BUILD_PYTHON)
     bindings/module.cpp
     bindings/bind_errors.cpp
     bindings/bind_mission.cpp
+    bindings/lifetime.cpp
     bindings/bind_guidance.cpp
     bindings/bind_simulation.cpp
     bindings/bind_io.cpp

@@ -1,33 +1,20 @@
 // Mission configuration (include/mslv/simulation/mission.hpp) as editable Python objects.
 // Attributes of nested structs and list elements are returned by reference into the owning
-// Mission (pybind11 reference_internal), so `mission.vehicle.stages[0].isp_vac_s = 285.0` edits
-// the mission. SI units; angles are radians in the C++ members (`*_rad`), with `*_deg`
-// properties beside them where the mission file uses degrees.
+// Mission, so `mission.vehicle.stages[0].isp_vac_s = 285.0` edits the mission; lifetime.hpp keeps
+// those references valid through every change of the mission's shape. SI units; angles are
+// radians in the C++ members (`*_rad`), with `*_deg` properties beside them where the mission
+// file uses degrees.
 #include <sstream>
 #include <variant>
 
 #include "bindings.hpp"
+#include "lifetime.hpp"
 #include "mslv/core/errors.hpp"
 
 namespace mslv_py {
 namespace {
 
 using namespace mslv;
-
-/// Property over a std::variant member: the getter returns the held alternative by reference
-/// (edits stick), the setter takes any alternative.
-template <class C, class V>
-void def_variant(py::class_<C>& cls, const char* name, V C::*member, const char* doc) {
-  cls.def_property(
-      name,
-      [member](py::object self) -> py::object {
-        C& c = self.cast<C&>();
-        return std::visit(
-            [&](auto& alt) { return py::cast(&alt, py::return_value_policy::reference_internal, self); },
-            c.*member);
-      },
-      [member](C& c, const V& v) { c.*member = v; }, doc);
-}
 
 std::string trigger_repr(const Trigger& t) {
   std::ostringstream os;
@@ -105,15 +92,14 @@ void bind_mission(py::module_& m) {
   layer.def_readwrite("base_alt_m", &ExponentialLayer::base_alt_m, "Lower edge of the layer [m].")
       .def_readwrite("density_kgpm3", &ExponentialLayer::density_kgpm3, "Density extrapolated to alt = 0 [kg/m^3].")
       .def_readwrite("scale_height_m", &ExponentialLayer::scale_height_m, "Scale height [m].");
-  py::bind_vector<std::vector<ExponentialLayer>>(m, "ExponentialLayerList");
-  py::implicitly_convertible<py::list, std::vector<ExponentialLayer>>();
+  bind_list<ExponentialLayer>(m, "ExponentialLayerList", "ExponentialLayer list (list-like; elements by reference).");
 
   py::class_<Us76AtmosphereConfig> us76(m, "Us76AtmosphereConfig", "US Standard Atmosphere 1976 (model = \"us76\").");
   def_kwargs_init(us76);
   py::class_<ExponentialAtmosphereConfig> expo(m, "ExponentialAtmosphereConfig",
                                                "Piecewise exponential density (model = \"exponential\").");
   def_kwargs_init(expo);
-  expo.def_readwrite("layers", &ExponentialAtmosphereConfig::layers, "Density layers (ExponentialLayerList).");
+  def_member(expo, "layers", &ExponentialAtmosphereConfig::layers, "Density layers (ExponentialLayerList).");
   py::class_<TableAtmosphereConfig> tatm(m, "TableAtmosphereConfig", "Tabulated atmosphere (model = \"table\").");
   def_kwargs_init(tatm);
   tatm.def_readwrite("source", &TableAtmosphereConfig::source, "Where the rows came from (for messages).")
@@ -143,14 +129,15 @@ void bind_mission(py::module_& m) {
   py::class_<TableDragConfig> td(m, "TableDragConfig", "C_D(M) (Table1D) or C_D(M, alpha [rad]) (Table2D).");
   def_kwargs_init(td);
   td.def_readwrite("source", &TableDragConfig::source, "Table file (for messages).")
-      .def_readwrite("cd", &TableDragConfig::cd, "Table1D over Mach, or Table2D over (Mach, total alpha [rad]).");
+;
+  def_value(td, "cd", &TableDragConfig::cd, "Table1D over Mach, or Table2D over (Mach, total alpha [rad]) (a copy).");
 
   py::class_<AerodynamicsConfig> aero(m, "AerodynamicsConfig", "Aerodynamics of the stack while a stage flies.");
   def_kwargs_init(aero);
   def_variant(aero, "drag", &AerodynamicsConfig::drag,
               "PaperDragConfig, ConstantDragConfig or TableDragConfig (returned by reference: edits stick).");
-  aero.def_readwrite("lift_slope_per_rad", &AerodynamicsConfig::lift_slope_per_rad,
-                     "dC_L/dalpha against Mach [1/rad] (Table1D; empty = no lift).");
+  def_value(aero, "lift_slope_per_rad", &AerodynamicsConfig::lift_slope_per_rad,
+            "dC_L/dalpha against Mach [1/rad] (Table1D, a copy; empty = no lift).");
 
   py::class_<StageConfig> stage(m, "StageConfig", "One stage ([[vehicle.stage]] in a mission file). SI units.");
   def_kwargs_init(stage);
@@ -169,32 +156,30 @@ void bind_mission(py::module_& m) {
             s.thrust_source.clear();
           },
           "Constant vacuum thrust [N]; None when the stage has a thrust curve (see thrust_curve).")
-      .def_readwrite("thrust_curve", &StageConfig::thrust_vac_N,
-                     "Vacuum thrust [N] against burn time [s] (Table1D; one knot = constant thrust).")
       .def_readwrite("thrust_source", &StageConfig::thrust_source, "Thrust-curve file, if any (for messages).")
       .def_readwrite("nozzle_exit_area_m2", &StageConfig::nozzle_exit_area_m2, "Nozzle exit area A_e [m^2].")
       .def_readwrite("exit_area_factor", &StageConfig::exit_area_factor,
                      "eps_n, the nozzle-exit-area uncertainty factor [-] (file key nozzle_area_factor).")
       .def_readwrite("nozzle_area_factor", &StageConfig::exit_area_factor, "Same as exit_area_factor (file name).")
       .def_readwrite("reference_area_m2", &StageConfig::reference_area_m2, "Aerodynamic reference area S [m^2].")
-      .def_readwrite("aerodynamics", &StageConfig::aerodynamics, "AerodynamicsConfig (by reference).")
       .def_property_readonly("mass_kg", [](const StageConfig& s) { return s.inert_mass_kg + s.propellant_mass_kg; },
                              "Inert + propellant mass [kg].");
-  py::bind_vector<std::vector<StageConfig>>(m, "StageList", "Stages in burn order (list-like; elements by reference).");
-  py::implicitly_convertible<py::list, std::vector<StageConfig>>();
+  def_value(stage, "thrust_curve", &StageConfig::thrust_vac_N,
+            "Vacuum thrust [N] against burn time [s] (Table1D, a copy; one knot = constant thrust).");
+  def_member(stage, "aerodynamics", &StageConfig::aerodynamics, "AerodynamicsConfig (by reference).");
+  bind_list<StageConfig>(m, "StageList", "Stages in burn order (list-like; elements by reference).");
 
   py::class_<JettisonItemConfig> item(m, "JettisonItemConfig", "An item that can be jettisoned (fairing, interstage).");
   def_kwargs_init(item);
   item.def_readwrite("name", &JettisonItemConfig::name, "Name used by phases and jettison events.")
       .def_readwrite("mass_kg", &JettisonItemConfig::mass_kg, "Mass removed when dropped [kg].");
-  py::bind_vector<std::vector<JettisonItemConfig>>(m, "JettisonItemList");
-  py::implicitly_convertible<py::list, std::vector<JettisonItemConfig>>();
+  bind_list<JettisonItemConfig>(m, "JettisonItemList", "JettisonItemConfig list (list-like; elements by reference).");
 
   py::class_<VehicleConfig> veh(m, "VehicleConfig", "Stages, payload and jettisonable items.");
   def_kwargs_init(veh);
-  veh.def_readwrite("stages", &VehicleConfig::stages, "StageList, burn order (stage 1 first).")
-      .def_readwrite("payload_mass_kg", &VehicleConfig::payload_mass_kg, "Payload above the last stage [kg].")
-      .def_readwrite("jettison_items", &VehicleConfig::jettison_items, "JettisonItemList.")
+  def_member(veh, "stages", &VehicleConfig::stages, "StageList, burn order (stage 1 first).");
+  def_member(veh, "jettison_items", &VehicleConfig::jettison_items, "JettisonItemList.");
+  veh.def_readwrite("payload_mass_kg", &VehicleConfig::payload_mass_kg, "Payload above the last stage [kg].")
       .def_property_readonly(
           "liftoff_mass_kg",
           [](const VehicleConfig& v) {
@@ -219,8 +204,7 @@ void bind_mission(py::module_& m) {
       .def_property_readonly("name", [](const Trigger& t) { return std::string(trigger_name(t.kind)); },
                              "File name of the kind.")
       .def("__repr__", &trigger_repr);
-  py::bind_vector<std::vector<Trigger>>(m, "TriggerList");
-  py::implicitly_convertible<py::list, std::vector<Trigger>>();
+  bind_list<Trigger>(m, "TriggerList", "Trigger list (list-like; elements by reference).");
 
   py::class_<VerticalRiseConfig> vr(m, "VerticalRiseConfig", "law = \"vertical\": gamma and heading held.");
   def_kwargs_init(vr);
@@ -255,8 +239,8 @@ void bind_mission(py::module_& m) {
   def_degrees(ap, "alpha_m_deg", &AlphaProgramConfig::alpha_m_rad, "Peak |alpha| [deg].");
   py::class_<AttitudeTableConfig> at(m, "AttitudeTableConfig", "law = \"attitude_table\": pitch (yaw) against time.");
   def_kwargs_init(at);
-  at.def_readwrite("pitch_rad", &AttitudeTableConfig::pitch_rad, "Thrust-axis pitch [rad] against mission time [s].")
-      .def_readwrite("yaw_rad", &AttitudeTableConfig::yaw_rad, "Thrust-axis azimuth [rad]; empty = velocity plane.");
+  def_value(at, "pitch_rad", &AttitudeTableConfig::pitch_rad, "Thrust-axis pitch [rad] against mission time [s] (a copy).");
+  def_value(at, "yaw_rad", &AttitudeTableConfig::yaw_rad, "Thrust-axis azimuth [rad] (a copy); empty = velocity plane.");
   py::class_<LinearTangentConfig> lt(m, "LinearTangentConfig",
                                      "law = \"linear_tangent\": tan(pitch) = (tan(pitch_start) + a tau) / (1 + b tau).");
   def_kwargs_init(lt);
@@ -276,26 +260,25 @@ void bind_mission(py::module_& m) {
               "Steering law config (VerticalRiseConfig, GravityTurnConfig, GammaProgramConfig, AlphaProgramConfig, "
               "AttitudeTableConfig, ExternalSteeringConfig, LinearTangentConfig); returned by reference.");
   phase.def_readwrite("pitch_kick_rad", &PhaseConfig::pitch_kick_rad, "Gamma decrement as the phase begins [rad].")
-      .def_readwrite("end", &PhaseConfig::end, "TriggerList: the first to fire ends the phase.")
       .def_readwrite("separate", &PhaseConfig::separate, "Drop the current stage when the phase ends.")
       .def_readwrite("jettison", &PhaseConfig::jettison, "Items dropped when the phase ends (assign a whole list).")
       .def_readwrite("terminate", &PhaseConfig::terminate, "The flight ends with this phase.");
+  def_member(phase, "end", &PhaseConfig::end, "TriggerList: the first to fire ends the phase.");
   def_degrees(phase, "pitch_kick_deg", &PhaseConfig::pitch_kick_rad, "Gamma decrement as the phase begins [deg].");
-  py::bind_vector<std::vector<PhaseConfig>>(m, "PhaseList", "Phases in flight order (elements by reference).");
-  py::implicitly_convertible<py::list, std::vector<PhaseConfig>>();
+  bind_list<PhaseConfig>(m, "PhaseList", "Phases in flight order (elements by reference).");
 
   py::class_<JettisonEventConfig> je(m, "JettisonEventConfig", "[[flight.jettison]]: drop an item when a trigger fires.");
   def_kwargs_init(je);
   je.def_readwrite("item", &JettisonEventConfig::item, "Name of the item.")
-      .def_readwrite("when", &JettisonEventConfig::when, "Trigger.");
-  py::bind_vector<std::vector<JettisonEventConfig>>(m, "JettisonEventList");
-  py::implicitly_convertible<py::list, std::vector<JettisonEventConfig>>();
+;
+  def_member(je, "when", &JettisonEventConfig::when, "Trigger (by reference).");
+  bind_list<JettisonEventConfig>(m, "JettisonEventList", "JettisonEventConfig list (list-like; elements by reference).");
 
   py::class_<FlightPlan> fp(m, "FlightPlan", "Phases, jettison events and the flight's limits ([flight]).");
   def_kwargs_init(fp);
-  fp.def_readwrite("phases", &FlightPlan::phases, "PhaseList.")
-      .def_readwrite("jettison_events", &FlightPlan::jettison_events, "JettisonEventList.")
-      .def_readwrite("max_time_s", &FlightPlan::max_time_s, "The run stops here [s] (status time_limit).")
+  def_member(fp, "phases", &FlightPlan::phases, "PhaseList.");
+  def_member(fp, "jettison_events", &FlightPlan::jettison_events, "JettisonEventList.");
+  fp.def_readwrite("max_time_s", &FlightPlan::max_time_s, "The run stops here [s] (status time_limit).")
       .def_readwrite("impact_altitude_m", &FlightPlan::impact_altitude_m, "Impact altitude [m].")
       .def_readwrite("min_perigee_altitude_m", &FlightPlan::min_perigee_altitude_m,
                      "Perigee altitude above which the flight counts as orbit [m].");
@@ -329,24 +312,32 @@ void bind_mission(py::module_& m) {
                           "(with *_deg properties where the mission file uses degrees).");
   def_kwargs_init(mis);
   mis.def_readwrite("name", &Mission::name, "Mission label used in outputs.")
-      .def_readwrite("source_file", &Mission::source_file, "File it was loaded from ('' if built in code).")
-      .def_readwrite("earth", &Mission::earth, "EarthConstants.")
-      .def_readwrite("launch", &Mission::launch, "LaunchSite.");
+      .def_readwrite("source_file", &Mission::source_file, "File it was loaded from ('' if built in code).");
+  def_member(mis, "earth", &Mission::earth, "EarthConstants.");
+  def_member(mis, "launch", &Mission::launch, "LaunchSite.");
   def_variant(mis, "atmosphere", &Mission::atmosphere,
               "Us76AtmosphereConfig, ExponentialAtmosphereConfig or TableAtmosphereConfig (by reference).");
   def_variant(mis, "gravity", &Mission::gravity,
               "Igf1980GravityConfig, PointMassGravityConfig, InverseSquareGravityConfig or J2GravityConfig.");
-  mis.def_readwrite("vehicle", &Mission::vehicle, "VehicleConfig.")
-      .def_readwrite("flight", &Mission::flight, "FlightPlan.")
-      .def_readwrite("integrator", &Mission::integrator, "IntegratorSettings.")
-      .def_readwrite("output", &Mission::output, "OutputSettings.")
-      .def_property(
-          "stages", [](Mission& mm) -> std::vector<StageConfig>& { return mm.vehicle.stages; },
-          [](Mission& mm, const std::vector<StageConfig>& v) { mm.vehicle.stages = v; },
-          "Shortcut for vehicle.stages.")
+  def_member(mis, "vehicle", &Mission::vehicle, "VehicleConfig.");
+  def_member(mis, "flight", &Mission::flight, "FlightPlan.");
+  def_member(mis, "integrator", &Mission::integrator, "IntegratorSettings.");
+  def_member(mis, "output", &Mission::output, "OutputSettings.");
+  mis.def_property(
+         "stages", [](Mission& mm) -> std::vector<StageConfig>& { return mm.vehicle.stages; },
+         [](Mission& mm, const std::vector<StageConfig>& v) {
+           std::vector<StageConfig> value = v;
+           detach(mm.vehicle.stages);
+           mm.vehicle.stages = std::move(value);
+         },
+         "Shortcut for vehicle.stages.")
       .def_property(
           "phases", [](Mission& mm) -> std::vector<PhaseConfig>& { return mm.flight.phases; },
-          [](Mission& mm, const std::vector<PhaseConfig>& v) { mm.flight.phases = v; },
+          [](Mission& mm, const std::vector<PhaseConfig>& v) {
+            std::vector<PhaseConfig> value = v;
+            detach(mm.flight.phases);
+            mm.flight.phases = std::move(value);
+          },
           "Shortcut for flight.phases.")
       .def("validate", [](const Mission& mm) { validate(mm); },
            "Checks every value as the file loader does. Raises ConfigError whose key is the mission-file\n"

@@ -10,7 +10,6 @@
 
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
-#include <pybind11/stl_bind.h>
 
 #include "mslv/guidance/external_steering.hpp"
 #include "mslv/simulation/mission.hpp"

@@ -27,6 +27,7 @@ struct Context {
   std::string file;
   fs::path base_dir;
   std::map<std::string, int> lines;  // key path -> line, for validation messages
+  std::vector<std::string> inputs;   // files read: the mission file, then each table
 };
 
 std::string quote_node(const toml::node& n) {
@@ -214,6 +215,7 @@ class Table {
   /// Reads a CSV named by key `k`; its errors carry this key (see table_fail for the place).
   CsvTable csv(const std::string& k, const std::vector<std::string>& required, const std::vector<std::string>& optional = {}) {
     const std::string path = file(k);
+    ctx_.inputs.push_back(path);
     try {
       return read_csv_table(path, required, optional);
     } catch (const ConfigError& e) {
@@ -784,6 +786,7 @@ Mission read_root(const toml::table& root, Context& ctx) {
   if (auto s = t.table("target", design_keys({"free", "max_iterations"}))) read_target(*s, m);
   if (auto s = t.table("optimise", design_keys({"free", "maximise", "minimise", "method", "max_iterations"}))) read_optimise(*s, m);
   t.finish();
+  m.input_files = ctx.inputs;
   try {
     validate(m);
   } catch (const ConfigError& e) {
@@ -821,6 +824,7 @@ Mission load_mission(const std::string& path) {
   ss << in.rdbuf();
   Context ctx;
   ctx.file = path;
+  ctx.inputs.push_back(path);
   ctx.base_dir = fs::path(path).parent_path();
   if (ctx.base_dir.empty()) ctx.base_dir = ".";
   return parse(ss.str(), ctx);

@@ -1,5 +1,6 @@
 #include "mslv/io/output_writers.hpp"
 
+#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -8,8 +9,11 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <random>
+#include <memory>
+#include <mutex>
 
+#include <pthread.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include "mslv/core/constants.hpp"
@@ -56,47 +60,72 @@ std::string csv_text(const std::string& s) {
   return out + "\"";
 }
 
-void atomic_write(const std::string& path, const std::function<void(std::ostream&)>& writer) {
+// Temporaries of writes in progress, for remove_pending_outputs() (called from signal handlers,
+// so a fixed table of C strings and atomic flags: no allocation, no locks).
+constexpr std::size_t kPendingSlots = 64, kPendingPathBytes = 4096;
+struct PendingSlot {
+  std::atomic<bool> used{false};
+  char path[kPendingPathBytes];
+};
+PendingSlot g_pending[kPendingSlots];
+std::mutex g_pending_mutex;  // serialises claiming slots between threads (never taken in a handler)
+
+/// A temporary file beside its target, removed unless renamed into place.
+class Temporary {
+ public:
+  explicit Temporary(const std::filesystem::path& target)
+      : path_(target.parent_path() / ("." + target.filename().string() + ".part-" + std::to_string(::getpid()) + "-" +
+                                      std::to_string(counter_++))) {
+    const std::string s = path_.string();
+    if (s.size() >= kPendingPathBytes) return;  // not tracked by the handler; still removed normally
+    std::lock_guard<std::mutex> lock(g_pending_mutex);
+    for (std::size_t i = 0; i < kPendingSlots; ++i) {
+      if (g_pending[i].used.load(std::memory_order_acquire)) continue;
+      std::memcpy(g_pending[i].path, s.c_str(), s.size() + 1);
+      g_pending[i].used.store(true, std::memory_order_release);
+      slot_ = static_cast<int>(i);
+      break;
+    }
+  }
+  Temporary(const Temporary&) = delete;
+  Temporary& operator=(const Temporary&) = delete;
+  ~Temporary() {
+    if (!renamed_) {
+      std::error_code ec;
+      std::filesystem::remove(path_, ec);
+    }
+    release();
+  }
+  const std::filesystem::path& path() const { return path_; }
+  /// Renames onto `target`; false (errno-style message in `error`) on failure.
+  bool rename_to(const std::filesystem::path& target, std::error_code& error) {
+    std::filesystem::rename(path_, target, error);
+    if (error) return false;
+    renamed_ = true;
+    release();
+    return true;
+  }
+
+ private:
+  void release() {
+    if (slot_ >= 0) g_pending[slot_].used.store(false, std::memory_order_release);
+    slot_ = -1;
+  }
+  static inline std::atomic<unsigned> counter_{0};
+  std::filesystem::path path_;
+  int slot_ = -1;
+  bool renamed_ = false;
+};
+
+/// Whether two paths name one file (the same spelling after resolving links and dots, or the same
+/// existing file under two names).
+bool same_file(const std::string& a, const std::string& b) {
   namespace fs = std::filesystem;
-  const fs::path target(path);
-  // Only regular files are replaced by rename; a device, pipe or socket (/dev/null, /dev/stdout,
-  // a FIFO) is written in place, never renamed over.
-  std::error_code stat_error;
-  const fs::file_status st = fs::status(target, stat_error);
-  if (fs::exists(st) && !fs::is_regular_file(st)) {
-    if (fs::is_directory(st)) throw Error("cannot write " + path + ": it is a directory");
-    std::ofstream out(target, std::ios::binary);
-    if (!out) throw Error("cannot write " + path + ": " + std::strerror(errno));
-    writer(out);
-    out.flush();
-    if (!out) throw Error("error while writing " + path);
-    return;
-  }
-  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".part-" + std::to_string(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot write " + tmp.string() + ": " + std::strerror(errno));
-    try {
-      writer(out);
-      out.flush();
-    } catch (...) {
-      out.close();
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw;
-    }
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw Error("error while writing " + tmp.string());
-    }
-  }
+  std::error_code ec1, ec2;
+  const fs::path ca = fs::weakly_canonical(fs::absolute(a), ec1), cb = fs::weakly_canonical(fs::absolute(b), ec2);
+  if (!ec1 && !ec2 && ca == cb) return true;
   std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw Error("cannot rename " + tmp.string() + " to " + path + ": " + ec.message());
-  }
+  return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec) && !ec;
 }
 
 }  // namespace
@@ -183,14 +212,81 @@ void write_summary_json(std::ostream& o, const Summary& s, const Mission& m) {
   o << "}\n";
 }
 
+void check_outputs(const std::vector<OutputFile>& outputs, const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const OutputFile& o = outputs[i];
+    if (o.path.empty()) throw Error(o.option + ": empty output path");
+    std::error_code ec;
+    const fs::file_status st = fs::status(o.path, ec);
+    if (fs::is_directory(st)) throw Error("cannot write " + o.path + ": it is a directory");
+    if (fs::exists(st) && !fs::is_regular_file(st)) continue;  // a device or pipe (/dev/null): may be shared
+    const fs::path folder = fs::path(o.path).parent_path();
+    if (!folder.empty() && !fs::is_directory(folder, ec))
+      throw Error("cannot write " + o.path + ": folder " + folder.string() + " does not exist");
+    for (std::size_t j = 0; j < i; ++j)
+      if (same_file(o.path, outputs[j].path))
+        throw ConfigError(o.option + " " + o.path + " names the same file as " + outputs[j].option + " " +
+                          outputs[j].path + "; give each output its own file");
+    for (const std::string& in : inputs)
+      if (same_file(o.path, in))
+        throw ConfigError(o.option + " " + o.path + " names an input of the run (" + in +
+                          "); refusing to overwrite it");
+  }
+}
+
+void write_outputs(const std::vector<OutputFile>& outputs, const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
+  check_outputs(outputs, inputs);
+  // Write every regular-file output to its temporary (devices and pipes in place), then rename.
+  std::vector<std::unique_ptr<Temporary>> temporaries(outputs.size());
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const OutputFile& o = outputs[i];
+    const fs::path target(o.path);
+    std::error_code stat_error;
+    const fs::file_status st = fs::status(target, stat_error);
+    const bool in_place = fs::exists(st) && !fs::is_regular_file(st);
+    fs::path file = target;
+    if (!in_place) {
+      temporaries[i] = std::make_unique<Temporary>(target);
+      file = temporaries[i]->path();
+    }
+    errno = 0;
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error("cannot write " + o.path + (errno ? ": " + std::string(std::strerror(errno)) : std::string()));
+    o.write(out);
+    out.flush();
+    if (!out) throw Error("error while writing " + o.path + (errno ? ": " + std::string(std::strerror(errno)) : std::string()));
+  }
+  // Renaming is quick; SIGINT/SIGTERM wait until it is done so that a handler never sees half a set.
+  sigset_t block, previous;
+  sigemptyset(&block);
+  sigaddset(&block, SIGINT);
+  sigaddset(&block, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &block, &previous);
+  std::string failure;
+  for (std::size_t i = 0; i < outputs.size() && failure.empty(); ++i) {
+    std::error_code ec;
+    if (temporaries[i] && !temporaries[i]->rename_to(outputs[i].path, ec))
+      failure = "cannot write " + outputs[i].path + ": " + ec.message();
+  }
+  pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+  if (!failure.empty()) throw Error(failure);
+}
+
+void remove_pending_outputs() noexcept {
+  for (auto& slot : g_pending)
+    if (slot.used.load(std::memory_order_acquire)) ::unlink(slot.path);
+}
+
 void write_trajectory_csv(const std::string& path, const Trajectory& t) {
-  atomic_write(path, [&](std::ostream& o) { write_trajectory_csv(o, t); });
+  write_outputs({{"trajectory", path, [&](std::ostream& o) { write_trajectory_csv(o, t); }}});
 }
 void write_events_csv(const std::string& path, const std::vector<EventRecord>& e) {
-  atomic_write(path, [&](std::ostream& o) { write_events_csv(o, e); });
+  write_outputs({{"events", path, [&](std::ostream& o) { write_events_csv(o, e); }}});
 }
 void write_summary_json(const std::string& path, const Summary& s, const Mission& m) {
-  atomic_write(path, [&](std::ostream& o) { write_summary_json(o, s, m); });
+  write_outputs({{"summary", path, [&](std::ostream& o) { write_summary_json(o, s, m); }}});
 }
 
 }  // namespace mslv

@@ -227,82 +227,60 @@ class ExponentialLayer:
     def scale_height_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class ExponentialLayerList:
+    """
+    ExponentialLayer list (list-like; elements by reference).
+    """
     def __bool__(self) -> bool:
-        """
-        Check whether the list is nonempty
-        """
-    @typing.overload
-    def __delitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        """
-        Delete the list elements at index ``i``
-        """
-    @typing.overload
-    def __delitem__(self, arg0: slice) -> None:
-        """
-        Delete list elements using a slice object
-        """
-    @typing.overload
-    def __getitem__(self, s: slice) -> ExponentialLayerList:
-        """
-        Retrieve list elements using a slice object
-        """
-    @typing.overload
-    def __getitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> ExponentialLayer:
         ...
+    def __delitem__(self, index: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @typing.overload
+    def __getitem__(self, index: typing.SupportsInt | typing.SupportsIndex) -> ExponentialLayer:
+        """
+        The element by reference: edits stick.
+        """
+    @typing.overload
+    def __getitem__(self, slice: slice) -> ExponentialLayerList:
+        """
+        Copies of the elements in `slice`.
+        """
     @typing.overload
     def __init__(self) -> None:
         ...
     @typing.overload
-    def __init__(self, arg0: ExponentialLayerList) -> None:
+    def __init__(self, items: collections.abc.Iterable) -> None:
         """
-        Copy constructor
+        A list of copies of `items`.
         """
-    @typing.overload
-    def __init__(self, arg0: collections.abc.Iterable) -> None:
-        ...
     def __iter__(self) -> collections.abc.Iterator[ExponentialLayer]:
-        ...
+        """
+        Iterates over the elements by reference.
+        """
     def __len__(self) -> int:
         ...
-    @typing.overload
-    def __setitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex, arg1: ExponentialLayer) -> None:
+    def __repr__(self) -> str:
         ...
-    @typing.overload
-    def __setitem__(self, arg0: slice, arg1: ExponentialLayerList) -> None:
+    def __setitem__(self, index: typing.SupportsInt | typing.SupportsIndex, value: ExponentialLayer) -> None:
+        ...
+    def append(self, value: ExponentialLayer) -> None:
         """
-        Assign list elements using a slice object
-        """
-    def append(self, x: ExponentialLayer) -> None:
-        """
-        Add an item to the end of the list
+        Appends a copy of `value`.
         """
     def clear(self) -> None:
         """
-        Clear the contents
+        Removes every element.
         """
-    @typing.overload
-    def extend(self, L: ExponentialLayerList) -> None:
+    def extend(self, items: collections.abc.Iterable) -> None:
         """
-        Extend the list by appending all the items in the given list
+        Appends copies of `items`.
         """
-    @typing.overload
-    def extend(self, L: collections.abc.Iterable) -> None:
+    def insert(self, index: typing.SupportsInt | typing.SupportsIndex, value: ExponentialLayer) -> None:
         """
-        Extend the list by appending all the items in the given list
+        Inserts a copy of `value` before `index`.
         """
-    def insert(self, i: typing.SupportsInt | typing.SupportsIndex, x: ExponentialLayer) -> None:
+    def pop(self, index: typing.SupportsInt | typing.SupportsIndex = -1) -> ExponentialLayer:
         """
-        Insert an item at a given position.
-        """
-    @typing.overload
-    def pop(self) -> ExponentialLayer:
-        """
-        Remove and return the last item
-        """
-    @typing.overload
-    def pop(self, i: typing.SupportsInt | typing.SupportsIndex) -> ExponentialLayer:
-        """
-        Remove and return the item at index ``i``
+        Removes the element at `index` and returns it (a copy, no longer in the list).
         """
 class Us76AtmosphereConfig:
     """
@@ -330,7 +308,7 @@ class ExponentialAtmosphereConfig:
         Density layers (ExponentialLayerList).
         """
     @layers.setter
-    def layers(self, arg0: ExponentialLayerList) -> None:
+    def layers(self, arg1: ExponentialLayerList) -> None:
         ...
 class TableAtmosphereConfig:
     """
@@ -487,10 +465,10 @@ class TableDragConfig:
     @property
     def cd(self) -> Table1D | Table2D:
         """
-        Table1D over Mach, or Table2D over (Mach, total alpha [rad]).
+        Table1D over Mach, or Table2D over (Mach, total alpha [rad]) (a copy).
         """
     @cd.setter
-    def cd(self, arg0: Table1D | Table2D) -> None:
+    def cd(self, arg1: Table1D | Table2D) -> None:
         ...
     @property
     def source(self) -> str:
@@ -521,10 +499,10 @@ class AerodynamicsConfig:
     @property
     def lift_slope_per_rad(self) -> Table1D:
         """
-        dC_L/dalpha against Mach [1/rad] (Table1D; empty = no lift).
+        dC_L/dalpha against Mach [1/rad] (Table1D, a copy; empty = no lift).
         """
     @lift_slope_per_rad.setter
-    def lift_slope_per_rad(self, arg0: Table1D) -> None:
+    def lift_slope_per_rad(self, arg1: Table1D) -> None:
         ...
 class StageConfig:
     """
@@ -542,7 +520,7 @@ class StageConfig:
         AerodynamicsConfig (by reference).
         """
     @aerodynamics.setter
-    def aerodynamics(self, arg0: AerodynamicsConfig) -> None:
+    def aerodynamics(self, arg1: AerodynamicsConfig) -> None:
         ...
     @property
     def exit_area_factor(self) -> float:
@@ -616,10 +594,10 @@ class StageConfig:
     @property
     def thrust_curve(self) -> Table1D:
         """
-        Vacuum thrust [N] against burn time [s] (Table1D; one knot = constant thrust).
+        Vacuum thrust [N] against burn time [s] (Table1D, a copy; one knot = constant thrust).
         """
     @thrust_curve.setter
-    def thrust_curve(self, arg0: Table1D) -> None:
+    def thrust_curve(self, arg1: Table1D) -> None:
         ...
     @property
     def thrust_source(self) -> str:
@@ -642,81 +620,56 @@ class StageList:
     Stages in burn order (list-like; elements by reference).
     """
     def __bool__(self) -> bool:
-        """
-        Check whether the list is nonempty
-        """
-    @typing.overload
-    def __delitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        """
-        Delete the list elements at index ``i``
-        """
-    @typing.overload
-    def __delitem__(self, arg0: slice) -> None:
-        """
-        Delete list elements using a slice object
-        """
-    @typing.overload
-    def __getitem__(self, s: slice) -> StageList:
-        """
-        Retrieve list elements using a slice object
-        """
-    @typing.overload
-    def __getitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> StageConfig:
         ...
+    def __delitem__(self, index: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @typing.overload
+    def __getitem__(self, index: typing.SupportsInt | typing.SupportsIndex) -> StageConfig:
+        """
+        The element by reference: edits stick.
+        """
+    @typing.overload
+    def __getitem__(self, slice: slice) -> StageList:
+        """
+        Copies of the elements in `slice`.
+        """
     @typing.overload
     def __init__(self) -> None:
         ...
     @typing.overload
-    def __init__(self, arg0: StageList) -> None:
+    def __init__(self, items: collections.abc.Iterable) -> None:
         """
-        Copy constructor
+        A list of copies of `items`.
         """
-    @typing.overload
-    def __init__(self, arg0: collections.abc.Iterable) -> None:
-        ...
     def __iter__(self) -> collections.abc.Iterator[StageConfig]:
-        ...
+        """
+        Iterates over the elements by reference.
+        """
     def __len__(self) -> int:
         ...
-    @typing.overload
-    def __setitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex, arg1: StageConfig) -> None:
+    def __repr__(self) -> str:
         ...
-    @typing.overload
-    def __setitem__(self, arg0: slice, arg1: StageList) -> None:
+    def __setitem__(self, index: typing.SupportsInt | typing.SupportsIndex, value: StageConfig) -> None:
+        ...
+    def append(self, value: StageConfig) -> None:
         """
-        Assign list elements using a slice object
-        """
-    def append(self, x: StageConfig) -> None:
-        """
-        Add an item to the end of the list
+        Appends a copy of `value`.
         """
     def clear(self) -> None:
         """
-        Clear the contents
+        Removes every element.
         """
-    @typing.overload
-    def extend(self, L: StageList) -> None:
+    def extend(self, items: collections.abc.Iterable) -> None:
         """
-        Extend the list by appending all the items in the given list
+        Appends copies of `items`.
         """
-    @typing.overload
-    def extend(self, L: collections.abc.Iterable) -> None:
+    def insert(self, index: typing.SupportsInt | typing.SupportsIndex, value: StageConfig) -> None:
         """
-        Extend the list by appending all the items in the given list
+        Inserts a copy of `value` before `index`.
         """
-    def insert(self, i: typing.SupportsInt | typing.SupportsIndex, x: StageConfig) -> None:
+    def pop(self, index: typing.SupportsInt | typing.SupportsIndex = -1) -> StageConfig:
         """
-        Insert an item at a given position.
-        """
-    @typing.overload
-    def pop(self) -> StageConfig:
-        """
-        Remove and return the last item
-        """
-    @typing.overload
-    def pop(self, i: typing.SupportsInt | typing.SupportsIndex) -> StageConfig:
-        """
-        Remove and return the item at index ``i``
+        Removes the element at `index` and returns it (a copy, no longer in the list).
         """
 class JettisonItemConfig:
     """
@@ -745,82 +698,60 @@ class JettisonItemConfig:
     def name(self, arg0: str) -> None:
         ...
 class JettisonItemList:
+    """
+    JettisonItemConfig list (list-like; elements by reference).
+    """
     def __bool__(self) -> bool:
-        """
-        Check whether the list is nonempty
-        """
-    @typing.overload
-    def __delitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        """
-        Delete the list elements at index ``i``
-        """
-    @typing.overload
-    def __delitem__(self, arg0: slice) -> None:
-        """
-        Delete list elements using a slice object
-        """
-    @typing.overload
-    def __getitem__(self, s: slice) -> JettisonItemList:
-        """
-        Retrieve list elements using a slice object
-        """
-    @typing.overload
-    def __getitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> JettisonItemConfig:
         ...
+    def __delitem__(self, index: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @typing.overload
+    def __getitem__(self, index: typing.SupportsInt | typing.SupportsIndex) -> JettisonItemConfig:
+        """
+        The element by reference: edits stick.
+        """
+    @typing.overload
+    def __getitem__(self, slice: slice) -> JettisonItemList:
+        """
+        Copies of the elements in `slice`.
+        """
     @typing.overload
     def __init__(self) -> None:
         ...
     @typing.overload
-    def __init__(self, arg0: JettisonItemList) -> None:
+    def __init__(self, items: collections.abc.Iterable) -> None:
         """
-        Copy constructor
+        A list of copies of `items`.
         """
-    @typing.overload
-    def __init__(self, arg0: collections.abc.Iterable) -> None:
-        ...
     def __iter__(self) -> collections.abc.Iterator[JettisonItemConfig]:
-        ...
+        """
+        Iterates over the elements by reference.
+        """
     def __len__(self) -> int:
         ...
-    @typing.overload
-    def __setitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex, arg1: JettisonItemConfig) -> None:
+    def __repr__(self) -> str:
         ...
-    @typing.overload
-    def __setitem__(self, arg0: slice, arg1: JettisonItemList) -> None:
+    def __setitem__(self, index: typing.SupportsInt | typing.SupportsIndex, value: JettisonItemConfig) -> None:
+        ...
+    def append(self, value: JettisonItemConfig) -> None:
         """
-        Assign list elements using a slice object
-        """
-    def append(self, x: JettisonItemConfig) -> None:
-        """
-        Add an item to the end of the list
+        Appends a copy of `value`.
         """
     def clear(self) -> None:
         """
-        Clear the contents
+        Removes every element.
         """
-    @typing.overload
-    def extend(self, L: JettisonItemList) -> None:
+    def extend(self, items: collections.abc.Iterable) -> None:
         """
-        Extend the list by appending all the items in the given list
+        Appends copies of `items`.
         """
-    @typing.overload
-    def extend(self, L: collections.abc.Iterable) -> None:
+    def insert(self, index: typing.SupportsInt | typing.SupportsIndex, value: JettisonItemConfig) -> None:
         """
-        Extend the list by appending all the items in the given list
+        Inserts a copy of `value` before `index`.
         """
-    def insert(self, i: typing.SupportsInt | typing.SupportsIndex, x: JettisonItemConfig) -> None:
+    def pop(self, index: typing.SupportsInt | typing.SupportsIndex = -1) -> JettisonItemConfig:
         """
-        Insert an item at a given position.
-        """
-    @typing.overload
-    def pop(self) -> JettisonItemConfig:
-        """
-        Remove and return the last item
-        """
-    @typing.overload
-    def pop(self, i: typing.SupportsInt | typing.SupportsIndex) -> JettisonItemConfig:
-        """
-        Remove and return the item at index ``i``
+        Removes the element at `index` and returns it (a copy, no longer in the list).
         """
 class VehicleConfig:
     """
@@ -838,7 +769,7 @@ class VehicleConfig:
         JettisonItemList.
         """
     @jettison_items.setter
-    def jettison_items(self, arg0: JettisonItemList) -> None:
+    def jettison_items(self, arg1: JettisonItemList) -> None:
         ...
     @property
     def liftoff_mass_kg(self) -> float:
@@ -859,7 +790,7 @@ class VehicleConfig:
         StageList, burn order (stage 1 first).
         """
     @stages.setter
-    def stages(self, arg0: StageList) -> None:
+    def stages(self, arg1: StageList) -> None:
         ...
 class Trigger:
     """
@@ -974,82 +905,60 @@ class Trigger:
     def value(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class TriggerList:
+    """
+    Trigger list (list-like; elements by reference).
+    """
     def __bool__(self) -> bool:
-        """
-        Check whether the list is nonempty
-        """
-    @typing.overload
-    def __delitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        """
-        Delete the list elements at index ``i``
-        """
-    @typing.overload
-    def __delitem__(self, arg0: slice) -> None:
-        """
-        Delete list elements using a slice object
-        """
-    @typing.overload
-    def __getitem__(self, s: slice) -> TriggerList:
-        """
-        Retrieve list elements using a slice object
-        """
-    @typing.overload
-    def __getitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> Trigger:
         ...
+    def __delitem__(self, index: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @typing.overload
+    def __getitem__(self, index: typing.SupportsInt | typing.SupportsIndex) -> Trigger:
+        """
+        The element by reference: edits stick.
+        """
+    @typing.overload
+    def __getitem__(self, slice: slice) -> TriggerList:
+        """
+        Copies of the elements in `slice`.
+        """
     @typing.overload
     def __init__(self) -> None:
         ...
     @typing.overload
-    def __init__(self, arg0: TriggerList) -> None:
+    def __init__(self, items: collections.abc.Iterable) -> None:
         """
-        Copy constructor
+        A list of copies of `items`.
         """
-    @typing.overload
-    def __init__(self, arg0: collections.abc.Iterable) -> None:
-        ...
     def __iter__(self) -> collections.abc.Iterator[Trigger]:
-        ...
+        """
+        Iterates over the elements by reference.
+        """
     def __len__(self) -> int:
         ...
-    @typing.overload
-    def __setitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex, arg1: Trigger) -> None:
+    def __repr__(self) -> str:
         ...
-    @typing.overload
-    def __setitem__(self, arg0: slice, arg1: TriggerList) -> None:
+    def __setitem__(self, index: typing.SupportsInt | typing.SupportsIndex, value: Trigger) -> None:
+        ...
+    def append(self, value: Trigger) -> None:
         """
-        Assign list elements using a slice object
-        """
-    def append(self, x: Trigger) -> None:
-        """
-        Add an item to the end of the list
+        Appends a copy of `value`.
         """
     def clear(self) -> None:
         """
-        Clear the contents
+        Removes every element.
         """
-    @typing.overload
-    def extend(self, L: TriggerList) -> None:
+    def extend(self, items: collections.abc.Iterable) -> None:
         """
-        Extend the list by appending all the items in the given list
+        Appends copies of `items`.
         """
-    @typing.overload
-    def extend(self, L: collections.abc.Iterable) -> None:
+    def insert(self, index: typing.SupportsInt | typing.SupportsIndex, value: Trigger) -> None:
         """
-        Extend the list by appending all the items in the given list
+        Inserts a copy of `value` before `index`.
         """
-    def insert(self, i: typing.SupportsInt | typing.SupportsIndex, x: Trigger) -> None:
+    def pop(self, index: typing.SupportsInt | typing.SupportsIndex = -1) -> Trigger:
         """
-        Insert an item at a given position.
-        """
-    @typing.overload
-    def pop(self) -> Trigger:
-        """
-        Remove and return the last item
-        """
-    @typing.overload
-    def pop(self, i: typing.SupportsInt | typing.SupportsIndex) -> Trigger:
-        """
-        Remove and return the item at index ``i``
+        Removes the element at `index` and returns it (a copy, no longer in the list).
         """
 class VerticalRiseConfig:
     """
@@ -1208,18 +1117,18 @@ class AttitudeTableConfig:
     @property
     def pitch_rad(self) -> Table1D:
         """
-        Thrust-axis pitch [rad] against mission time [s].
+        Thrust-axis pitch [rad] against mission time [s] (a copy).
         """
     @pitch_rad.setter
-    def pitch_rad(self, arg0: Table1D) -> None:
+    def pitch_rad(self, arg1: Table1D) -> None:
         ...
     @property
     def yaw_rad(self) -> Table1D:
         """
-        Thrust-axis azimuth [rad]; empty = velocity plane.
+        Thrust-axis azimuth [rad] (a copy); empty = velocity plane.
         """
     @yaw_rad.setter
-    def yaw_rad(self, arg0: Table1D) -> None:
+    def yaw_rad(self, arg1: Table1D) -> None:
         ...
 class LinearTangentConfig:
     """
@@ -1287,7 +1196,7 @@ class PhaseConfig:
         TriggerList: the first to fire ends the phase.
         """
     @end.setter
-    def end(self, arg0: TriggerList) -> None:
+    def end(self, arg1: TriggerList) -> None:
         ...
     @property
     def jettison(self) -> list[str]:
@@ -1358,81 +1267,56 @@ class PhaseList:
     Phases in flight order (elements by reference).
     """
     def __bool__(self) -> bool:
-        """
-        Check whether the list is nonempty
-        """
-    @typing.overload
-    def __delitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        """
-        Delete the list elements at index ``i``
-        """
-    @typing.overload
-    def __delitem__(self, arg0: slice) -> None:
-        """
-        Delete list elements using a slice object
-        """
-    @typing.overload
-    def __getitem__(self, s: slice) -> PhaseList:
-        """
-        Retrieve list elements using a slice object
-        """
-    @typing.overload
-    def __getitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> PhaseConfig:
         ...
+    def __delitem__(self, index: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @typing.overload
+    def __getitem__(self, index: typing.SupportsInt | typing.SupportsIndex) -> PhaseConfig:
+        """
+        The element by reference: edits stick.
+        """
+    @typing.overload
+    def __getitem__(self, slice: slice) -> PhaseList:
+        """
+        Copies of the elements in `slice`.
+        """
     @typing.overload
     def __init__(self) -> None:
         ...
     @typing.overload
-    def __init__(self, arg0: PhaseList) -> None:
+    def __init__(self, items: collections.abc.Iterable) -> None:
         """
-        Copy constructor
+        A list of copies of `items`.
         """
-    @typing.overload
-    def __init__(self, arg0: collections.abc.Iterable) -> None:
-        ...
     def __iter__(self) -> collections.abc.Iterator[PhaseConfig]:
-        ...
+        """
+        Iterates over the elements by reference.
+        """
     def __len__(self) -> int:
         ...
-    @typing.overload
-    def __setitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex, arg1: PhaseConfig) -> None:
+    def __repr__(self) -> str:
         ...
-    @typing.overload
-    def __setitem__(self, arg0: slice, arg1: PhaseList) -> None:
+    def __setitem__(self, index: typing.SupportsInt | typing.SupportsIndex, value: PhaseConfig) -> None:
+        ...
+    def append(self, value: PhaseConfig) -> None:
         """
-        Assign list elements using a slice object
-        """
-    def append(self, x: PhaseConfig) -> None:
-        """
-        Add an item to the end of the list
+        Appends a copy of `value`.
         """
     def clear(self) -> None:
         """
-        Clear the contents
+        Removes every element.
         """
-    @typing.overload
-    def extend(self, L: PhaseList) -> None:
+    def extend(self, items: collections.abc.Iterable) -> None:
         """
-        Extend the list by appending all the items in the given list
+        Appends copies of `items`.
         """
-    @typing.overload
-    def extend(self, L: collections.abc.Iterable) -> None:
+    def insert(self, index: typing.SupportsInt | typing.SupportsIndex, value: PhaseConfig) -> None:
         """
-        Extend the list by appending all the items in the given list
+        Inserts a copy of `value` before `index`.
         """
-    def insert(self, i: typing.SupportsInt | typing.SupportsIndex, x: PhaseConfig) -> None:
+    def pop(self, index: typing.SupportsInt | typing.SupportsIndex = -1) -> PhaseConfig:
         """
-        Insert an item at a given position.
-        """
-    @typing.overload
-    def pop(self) -> PhaseConfig:
-        """
-        Remove and return the last item
-        """
-    @typing.overload
-    def pop(self, i: typing.SupportsInt | typing.SupportsIndex) -> PhaseConfig:
-        """
-        Remove and return the item at index ``i``
+        Removes the element at `index` and returns it (a copy, no longer in the list).
         """
 class JettisonEventConfig:
     """
@@ -1455,88 +1339,66 @@ class JettisonEventConfig:
     @property
     def when(self) -> Trigger:
         """
-        Trigger.
+        Trigger (by reference).
         """
     @when.setter
-    def when(self, arg0: Trigger) -> None:
+    def when(self, arg1: Trigger) -> None:
         ...
 class JettisonEventList:
+    """
+    JettisonEventConfig list (list-like; elements by reference).
+    """
     def __bool__(self) -> bool:
-        """
-        Check whether the list is nonempty
-        """
-    @typing.overload
-    def __delitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        """
-        Delete the list elements at index ``i``
-        """
-    @typing.overload
-    def __delitem__(self, arg0: slice) -> None:
-        """
-        Delete list elements using a slice object
-        """
-    @typing.overload
-    def __getitem__(self, s: slice) -> JettisonEventList:
-        """
-        Retrieve list elements using a slice object
-        """
-    @typing.overload
-    def __getitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> JettisonEventConfig:
         ...
+    def __delitem__(self, index: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @typing.overload
+    def __getitem__(self, index: typing.SupportsInt | typing.SupportsIndex) -> JettisonEventConfig:
+        """
+        The element by reference: edits stick.
+        """
+    @typing.overload
+    def __getitem__(self, slice: slice) -> JettisonEventList:
+        """
+        Copies of the elements in `slice`.
+        """
     @typing.overload
     def __init__(self) -> None:
         ...
     @typing.overload
-    def __init__(self, arg0: JettisonEventList) -> None:
+    def __init__(self, items: collections.abc.Iterable) -> None:
         """
-        Copy constructor
+        A list of copies of `items`.
         """
-    @typing.overload
-    def __init__(self, arg0: collections.abc.Iterable) -> None:
-        ...
     def __iter__(self) -> collections.abc.Iterator[JettisonEventConfig]:
-        ...
+        """
+        Iterates over the elements by reference.
+        """
     def __len__(self) -> int:
         ...
-    @typing.overload
-    def __setitem__(self, arg0: typing.SupportsInt | typing.SupportsIndex, arg1: JettisonEventConfig) -> None:
+    def __repr__(self) -> str:
         ...
-    @typing.overload
-    def __setitem__(self, arg0: slice, arg1: JettisonEventList) -> None:
+    def __setitem__(self, index: typing.SupportsInt | typing.SupportsIndex, value: JettisonEventConfig) -> None:
+        ...
+    def append(self, value: JettisonEventConfig) -> None:
         """
-        Assign list elements using a slice object
-        """
-    def append(self, x: JettisonEventConfig) -> None:
-        """
-        Add an item to the end of the list
+        Appends a copy of `value`.
         """
     def clear(self) -> None:
         """
-        Clear the contents
+        Removes every element.
         """
-    @typing.overload
-    def extend(self, L: JettisonEventList) -> None:
+    def extend(self, items: collections.abc.Iterable) -> None:
         """
-        Extend the list by appending all the items in the given list
+        Appends copies of `items`.
         """
-    @typing.overload
-    def extend(self, L: collections.abc.Iterable) -> None:
+    def insert(self, index: typing.SupportsInt | typing.SupportsIndex, value: JettisonEventConfig) -> None:
         """
-        Extend the list by appending all the items in the given list
+        Inserts a copy of `value` before `index`.
         """
-    def insert(self, i: typing.SupportsInt | typing.SupportsIndex, x: JettisonEventConfig) -> None:
+    def pop(self, index: typing.SupportsInt | typing.SupportsIndex = -1) -> JettisonEventConfig:
         """
-        Insert an item at a given position.
-        """
-    @typing.overload
-    def pop(self) -> JettisonEventConfig:
-        """
-        Remove and return the last item
-        """
-    @typing.overload
-    def pop(self, i: typing.SupportsInt | typing.SupportsIndex) -> JettisonEventConfig:
-        """
-        Remove and return the item at index ``i``
+        Removes the element at `index` and returns it (a copy, no longer in the list).
         """
 class FlightPlan:
     """
@@ -1562,7 +1424,7 @@ class FlightPlan:
         JettisonEventList.
         """
     @jettison_events.setter
-    def jettison_events(self, arg0: JettisonEventList) -> None:
+    def jettison_events(self, arg1: JettisonEventList) -> None:
         ...
     @property
     def max_time_s(self) -> float:
@@ -1586,7 +1448,7 @@ class FlightPlan:
         PhaseList.
         """
     @phases.setter
-    def phases(self, arg0: PhaseList) -> None:
+    def phases(self, arg1: PhaseList) -> None:
         ...
 class IntegratorSettings:
     """
@@ -1806,7 +1668,7 @@ class Mission:
         EarthConstants.
         """
     @earth.setter
-    def earth(self, arg0: EarthConstants) -> None:
+    def earth(self, arg1: EarthConstants) -> None:
         ...
     @property
     def flight(self) -> FlightPlan:
@@ -1814,7 +1676,7 @@ class Mission:
         FlightPlan.
         """
     @flight.setter
-    def flight(self, arg0: FlightPlan) -> None:
+    def flight(self, arg1: FlightPlan) -> None:
         ...
     @property
     def gravity(self) -> typing.Any:
@@ -1830,7 +1692,7 @@ class Mission:
         IntegratorSettings.
         """
     @integrator.setter
-    def integrator(self, arg0: IntegratorSettings) -> None:
+    def integrator(self, arg1: IntegratorSettings) -> None:
         ...
     @property
     def launch(self) -> LaunchSite:
@@ -1838,7 +1700,7 @@ class Mission:
         LaunchSite.
         """
     @launch.setter
-    def launch(self, arg0: LaunchSite) -> None:
+    def launch(self, arg1: LaunchSite) -> None:
         ...
     @property
     def name(self) -> str:
@@ -1854,7 +1716,7 @@ class Mission:
         OutputSettings.
         """
     @output.setter
-    def output(self, arg0: OutputSettings) -> None:
+    def output(self, arg1: OutputSettings) -> None:
         ...
     @property
     def phases(self) -> PhaseList:
@@ -1886,7 +1748,7 @@ class Mission:
         VehicleConfig.
         """
     @vehicle.setter
-    def vehicle(self, arg0: VehicleConfig) -> None:
+    def vehicle(self, arg1: VehicleConfig) -> None:
         ...
 class SteeringInput:
     """

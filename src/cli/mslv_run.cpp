@@ -1,10 +1,13 @@
 // mslv-run: run a mission file, write trajectory CSV, events CSV and summary JSON.
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+
+#include <unistd.h>
 
 #include "mslv/io/mission_loader.hpp"
 #include "mslv/io/output_writers.hpp"
@@ -12,7 +15,28 @@
 
 namespace {
 constexpr int kExitOk = 0, kExitBadInput = 2, kExitSimulationFailed = 3;
+
+/// SIGINT/SIGTERM: remove the temporaries of outputs being written, say so, exit 128 + signal.
+/// Only async-signal-safe calls.
+extern "C" void on_stop_signal(int sig) {
+  mslv::remove_pending_outputs();
+  static const char kInt[] = "mslv-run: interrupted (SIGINT); no output file was left half-written\n";
+  static const char kTerm[] = "mslv-run: terminated (SIGTERM); no output file was left half-written\n";
+  const char* msg = sig == SIGINT ? kInt : kTerm;
+  const std::size_t len = sig == SIGINT ? sizeof kInt - 1 : sizeof kTerm - 1;
+  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, msg, len);
+  ::_exit(128 + sig);
 }
+
+/// Installed whatever the inherited disposition (a shell's `cmd &` starts children with SIGINT ignored).
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Simulate a launch-vehicle ascent from a mission file (TOML) and write CSV/JSON.\n"
@@ -39,6 +63,7 @@ int main(int argc, char** argv) {
   app.add_option("--dt", dt, "Output grid spacing in seconds (overrides output.dt_s)")->check(positive_seconds);
   app.add_flag("-q,--quiet", quiet, "Do not print the summary line on standard error");
   app.set_version_flag("--version", std::string("mslv-run ") + MSLV_VERSION);
+  install_stop_handlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -56,12 +81,19 @@ int main(int argc, char** argv) {
   }
   try {
     mslv::Simulation sim(mission);
+    std::vector<mslv::OutputFile> outputs;
+    if (!traj_path.empty())
+      outputs.push_back({"-o/--output", traj_path, [&](std::ostream& o) { mslv::write_trajectory_csv(o, sim.trajectory()); }});
+    if (!events_path.empty())
+      outputs.push_back({"--events", events_path, [&](std::ostream& o) { mslv::write_events_csv(o, sim.events()); }});
+    if (!summary_path.empty())
+      outputs.push_back({"--summary", summary_path,
+                         [&](std::ostream& o) { mslv::write_summary_json(o, sim.summary(), mission); }});
+    mslv::check_outputs(outputs, mission.input_files);  // before the run, not after it
     sim.run();
     const mslv::Summary s = sim.summary();
+    mslv::write_outputs(outputs, mission.input_files);
     if (traj_path.empty()) mslv::write_trajectory_csv(std::cout, sim.trajectory());
-    else mslv::write_trajectory_csv(traj_path, sim.trajectory());
-    if (!events_path.empty()) mslv::write_events_csv(events_path, sim.events());
-    if (!summary_path.empty()) mslv::write_summary_json(summary_path, s, mission);
     if (!quiet) {
       std::fprintf(stderr, "mslv-run: %s: %s (t = %.3f s, %ld steps, %.2f ms CPU)\n", mission.name.c_str(),
                    s.message.c_str(), s.t_final_s, s.integrator.steps, 1e3 * s.cpu_time_s);

@@ -12,7 +12,8 @@ from conftest import DEFAULT_MISSION
 
 # A coast in a 400 km orbit for 3 years of mission time: minutes of integration.
 SCRIPT = textwrap.dedent(f"""
-    import sys, time, mslv
+    import signal, sys, time, mslv
+    signal.signal(signal.SIGINT, signal.default_int_handler)  # even if started with SIGINT ignored (nohup, cmd &)
     m = mslv.load_mission({str(DEFAULT_MISSION)!r})
     m.launch.altitude_m = 400e3
     m.launch.speed_mps = 7200.0

@@ -239,6 +239,7 @@ struct OptimiseConfig {
 struct Mission {
   std::string name = "mission";
   std::string source_file;      ///< file it was loaded from, empty if built in code
+  std::vector<std::string> input_files;  ///< files the loader read (mission file, then tables): never overwritten
   EarthConstants earth;
   LaunchSite launch;
   AtmosphereConfig atmosphere = Us76AtmosphereConfig{};
