@@ -2,9 +2,10 @@
 # Installs what the build needs (Debian 12 / Ubuntu packages) when it is missing, then
 # configures and builds into build/. Called by scripts/run-default.sh and scripts/test.sh.
 #
-#   setup.sh [--packages-only] [--venv DIR [--extras EXTRAS]]
+#   setup.sh [--packages-only] [--test-tools] [--venv DIR [--extras EXTRAS]]
 #
 # --packages-only  install the Debian packages, skip the C++ build in build/
+# --test-tools     also install what the tests need beyond the build (valgrind)
 # --venv DIR       also make DIR a Python venv with the mslv package pip-installed into it
 #                  (created if missing; reinstalled only when the sources changed). pip builds
 #                  in build-py/<name of DIR>, kept between runs.
@@ -14,11 +15,13 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${MSLV_BUILD_DIR:-$ROOT/build}"
 
 BUILD_CPP=1
+TEST_TOOLS=0
 VENV=""
 EXTRAS=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --packages-only) BUILD_CPP=0 ;;
+    --test-tools) TEST_TOOLS=1 ;;
     --venv) VENV="$2"; shift ;;
     --extras) EXTRAS="$2"; shift ;;
     *) echo "setup.sh: unknown option $1" >&2; exit 2 ;;
@@ -28,6 +31,7 @@ done
 
 PACKAGES=(g++ cmake ninja-build libeigen3-dev libsundials-dev libtomlplusplus-dev catch2 libcli11-dev
           python3 python3-venv python3-dev)
+if [ "$TEST_TOOLS" = 1 ]; then PACKAGES+=(valgrind); fi
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -5,7 +5,7 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${MSLV_BUILD_DIR:-$ROOT/build}"
-"$ROOT/scripts/setup.sh"
+"$ROOT/scripts/setup.sh" --test-tools
 ctest --test-dir "$BUILD_DIR" --output-on-failure
 
 WORK="$(mktemp -d "${TMPDIR:-/tmp}/mslv-pytest.XXXXXX")"

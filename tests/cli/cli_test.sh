@@ -52,4 +52,42 @@ reader=$!
 wait $reader
 [ -p "$WORK/pipe" ] || fail "the FIFO was replaced by a file"
 head -1 "$WORK/from_pipe.csv" | grep -q '^t_s,' || fail "nothing arrived through the FIFO"
+# outputs that alias each other or an input: refused before the run, nothing written or changed
+M="$WORK/m/mission.toml"; mkdir -p "$WORK/m"; cp "$DATA/missions/mslv_default.toml" "$M"
+sed -i "s|file = \"\.\./aero/|file = \"$DATA/aero/|" "$M"
+sum_before=$(md5sum "$M" | cut -d' ' -f1)
+"$BIN" "$M" -o "$WORK/same.csv" --events "$WORK/./same.csv" 2> "$WORK/alias_err.txt"; rc=$?
+[ $rc -eq 2 ] || fail "-o X --events X exit $rc (want 2)"
+grep -q -- '--events .*same.csv names the same file as -o/--output' "$WORK/alias_err.txt" || fail "alias message: $(cat "$WORK/alias_err.txt")"
+[ -e "$WORK/same.csv" ] && fail "aliased output written"
+"$BIN" "$M" -o "$WORK/s1.json" --summary "$WORK/m/../s1.json" 2> /dev/null; rc=$?; [ $rc -eq 2 ] || fail "-o X --summary X exit $rc"
+"$BIN" "$M" -o "$M" 2> "$WORK/input_err.txt"; rc=$?
+[ $rc -eq 2 ] || fail "-o MISSION exit $rc (want 2)"
+grep -q 'names an input of the run' "$WORK/input_err.txt" || fail "input message: $(cat "$WORK/input_err.txt")"
+[ "$(md5sum "$M" | cut -d' ' -f1)" = "$sum_before" ] || fail "the mission file was changed"
+table=$(grep -o 'file = "[^"]*"' "$M" | head -1 | sed 's/file = "\(.*\)"/\1/')
+[ -n "$table" ] || fail "the default mission names no table file"
+cp "$table" "$WORK/table_copy.csv"
+"$BIN" "$M" --events "$table" 2> /dev/null; rc=$?; [ $rc -eq 2 ] || fail "--events TABLE exit $rc (want 2)"
+cmp -s "$table" "$WORK/table_copy.csv" || fail "the table file was changed"
+# a later output that cannot be written: no earlier output appears; the message names the path given
+"$BIN" "$M" -o "$WORK/first.csv" --summary "$WORK/nodir/s.json" 2> "$WORK/later_err.txt"; rc=$?
+[ $rc -eq 2 ] || fail "unwritable --summary exit $rc (want 2)"
+grep -q "cannot write $WORK/nodir/s.json" "$WORK/later_err.txt" || fail "later-output message: $(cat "$WORK/later_err.txt")"
+[ -e "$WORK/first.csv" ] && fail "an earlier output was written although a later one failed"
+
+# SIGINT / SIGTERM while outputs are being written: temporaries removed, exit 130 / 143, a message
+for sig in INT TERM; do
+  rm -f "$WORK/stuck"; mkfifo "$WORK/stuck"   # --events: a FIFO nobody reads, so the write blocks there
+  "$BIN" "$M" -o "$WORK/sig.csv" --events "$WORK/stuck" -q 2> "$WORK/sig_err.txt" &
+  pid=$!
+  for _ in $(seq 300); do ls -a "$WORK" | grep -q '^\.sig\.csv\.part-' && break; sleep 0.1; done
+  ls -a "$WORK" | grep -q '^\.sig\.csv\.part-' || fail "SIG$sig: no temporary seen"
+  kill -s $sig $pid; wait $pid; rc=$?
+  want=$([ $sig = INT ] && echo 130 || echo 143)
+  [ $rc -eq $want ] || fail "SIG$sig exit $rc (want $want)"
+  grep -q 'no output file was left half-written' "$WORK/sig_err.txt" || fail "SIG$sig message: $(cat "$WORK/sig_err.txt")"
+  ls -a "$WORK" | grep -q '\.part-' && fail "SIG$sig left a temporary"
+  [ -e "$WORK/sig.csv" ] && fail "SIG$sig left an output"
+done
 echo "cli tests passed"
