@@ -1,5 +1,6 @@
 // Mission files and output writers (include/mslv/io/). The writers are the C++ ones, so files
 // written from Python are byte-identical to mslv-run's.
+#include <optional>
 #include <sstream>
 
 #include "bindings.hpp"
@@ -32,6 +33,26 @@ void bind_io(py::module_& m) {
           mslv::write_summary_json(path, s.sim->summary(), s.sim->mission());
         },
         py::arg("path"), py::arg("simulation"), "Writes the summary JSON atomically (as mslv-run --summary).");
+  m.def(
+      "write_outputs",
+      [](const PySimulation& s, const std::optional<std::string>& trajectory, const std::optional<std::string>& events,
+         const std::optional<std::string>& summary, const std::vector<std::string>& inputs) {
+        std::vector<mslv::OutputFile> outputs;
+        const mslv::Simulation& sim = *s.sim;
+        if (trajectory)
+          outputs.push_back({"trajectory", *trajectory, [&](std::ostream& o) { mslv::write_trajectory_csv(o, sim.trajectory()); }});
+        if (events) outputs.push_back({"events", *events, [&](std::ostream& o) { mslv::write_events_csv(o, sim.events()); }});
+        if (summary)
+          outputs.push_back(
+              {"summary", *summary, [&](std::ostream& o) { mslv::write_summary_json(o, sim.summary(), sim.mission()); }});
+        py::gil_scoped_release release;
+        mslv::write_outputs(outputs, inputs);
+      },
+      py::arg("simulation"), py::kw_only(), py::arg("trajectory") = py::none(), py::arg("events") = py::none(),
+      py::arg("summary") = py::none(), py::arg("inputs") = std::vector<std::string>{},
+      "Writes the given outputs all or nothing (mslv-run's -o, --events, --summary): refuses two outputs\n"
+      "naming one file or an output naming one of `inputs` before writing; renames the files into place\n"
+      "only when every one is complete.");
   m.def("trajectory_csv",
         [](const PySimulation& s) {
           std::ostringstream os;

@@ -312,7 +312,9 @@ void bind_mission(py::module_& m) {
                           "(with *_deg properties where the mission file uses degrees).");
   def_kwargs_init(mis);
   mis.def_readwrite("name", &Mission::name, "Mission label used in outputs.")
-      .def_readwrite("source_file", &Mission::source_file, "File it was loaded from ('' if built in code).");
+      .def_readwrite("source_file", &Mission::source_file, "File it was loaded from ('' if built in code).")
+      .def_readwrite("input_files", &Mission::input_files,
+                     "Files the loader read: the mission file, then each table (outputs never overwrite them).");
   def_member(mis, "earth", &Mission::earth, "EarthConstants.");
   def_member(mis, "launch", &Mission::launch, "LaunchSite.");
   def_variant(mis, "atmosphere", &Mission::atmosphere,

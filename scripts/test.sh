@@ -12,4 +12,4 @@ WORK="$(mktemp -d "${TMPDIR:-/tmp}/mslv-pytest.XXXXXX")"
 trap 'rm -rf "$WORK"' EXIT
 "$ROOT/scripts/setup.sh" --packages-only --venv "$WORK/venv" --extras "test,pandas"
 cd "$ROOT"
-MSLV_BUILD_DIR="$BUILD_DIR" MSLV_CPP_RUN="$BUILD_DIR/mslv-run" "$WORK/venv/bin/python" -m pytest -p no:cacheprovider -q tests/python tests/bench
+MSLV_BUILD_DIR="$BUILD_DIR" MSLV_CPP_RUN="$BUILD_DIR/mslv-run" "$WORK/venv/bin/python" -m pytest -p no:cacheprovider -q -rs tests/python tests/bench

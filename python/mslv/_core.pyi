@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AerodynamicsConfig', 'AlphaProgramConfig', 'AtmosphereSample', 'AttitudeTableConfig', 'ConstantDragConfig', 'EarthConstants', 'EventRecord', 'ExponentialAtmosphereConfig', 'ExponentialLayer', 'ExponentialLayerList', 'ExternalSteeringConfig', 'FlightConditions', 'FlightPlan', 'GammaProgramConfig', 'GravitySample', 'GravityTurnConfig', 'Igf1980GravityConfig', 'IntegratorSettings', 'InverseSquareGravityConfig', 'J2GravityConfig', 'JettisonEventConfig', 'JettisonEventList', 'JettisonItemConfig', 'JettisonItemList', 'KinematicState', 'LaunchSite', 'LinearTangentConfig', 'Mission', 'OutputSettings', 'PaperDragConfig', 'PhaseConfig', 'PhaseList', 'PointMassGravityConfig', 'Simulation', 'StageConfig', 'StageList', 'State', 'Status', 'SteeringCommand', 'SteeringInput', 'Table1D', 'Table2D', 'TableAtmosphereConfig', 'TableDragConfig', 'Trigger', 'TriggerList', 'Us76AtmosphereConfig', 'VehicleConfig', 'VerticalRiseConfig', 'compute_sensitivities', 'default_target_tolerance', 'design_problems', 'events_csv', 'flight_output_names', 'flight_outputs', 'get_parameter', 'load_mission', 'load_mission_string', 'mission_parameters', 'set_parameter', 'solve_targets', 'trajectory_csv', 'validate', 'write_events_csv', 'write_summary_json', 'write_trajectory_csv']
+__all__: list[str] = ['AerodynamicsConfig', 'AlphaProgramConfig', 'AtmosphereSample', 'AttitudeTableConfig', 'ConstantDragConfig', 'EarthConstants', 'EventRecord', 'ExponentialAtmosphereConfig', 'ExponentialLayer', 'ExponentialLayerList', 'ExternalSteeringConfig', 'FlightConditions', 'FlightPlan', 'GammaProgramConfig', 'GravitySample', 'GravityTurnConfig', 'Igf1980GravityConfig', 'IntegratorSettings', 'InverseSquareGravityConfig', 'J2GravityConfig', 'JettisonEventConfig', 'JettisonEventList', 'JettisonItemConfig', 'JettisonItemList', 'KinematicState', 'LaunchSite', 'LinearTangentConfig', 'Mission', 'OutputSettings', 'PaperDragConfig', 'PhaseConfig', 'PhaseList', 'PointMassGravityConfig', 'Simulation', 'StageConfig', 'StageList', 'State', 'Status', 'SteeringCommand', 'SteeringInput', 'Table1D', 'Table2D', 'TableAtmosphereConfig', 'TableDragConfig', 'Trigger', 'TriggerList', 'Us76AtmosphereConfig', 'VehicleConfig', 'VerticalRiseConfig', 'compute_sensitivities', 'default_target_tolerance', 'design_problems', 'events_csv', 'flight_output_names', 'flight_outputs', 'get_parameter', 'load_mission', 'load_mission_string', 'mission_parameters', 'set_parameter', 'solve_targets', 'trajectory_csv', 'validate', 'write_events_csv', 'write_outputs', 'write_summary_json', 'write_trajectory_csv']
 class Table1D:
     """
     y(x) by linear interpolation, held constant beyond the end knots.
@@ -1687,6 +1687,14 @@ class Mission:
     def gravity(self, arg1: Igf1980GravityConfig | PointMassGravityConfig | InverseSquareGravityConfig | J2GravityConfig) -> None:
         ...
     @property
+    def input_files(self) -> list[str]:
+        """
+        Files the loader read: the mission file, then each table (outputs never overwrite them).
+        """
+    @input_files.setter
+    def input_files(self, arg0: collections.abc.Sequence[str]) -> None:
+        ...
+    @property
     def integrator(self) -> IntegratorSettings:
         """
         IntegratorSettings.
@@ -2529,6 +2537,12 @@ def validate(mission: Mission) -> None:
 def write_events_csv(path: str, simulation: Simulation) -> None:
     """
     Writes the event table CSV atomically (as mslv-run --events).
+    """
+def write_outputs(simulation: Simulation, *, trajectory: str | None = None, events: str | None = None, summary: str | None = None, inputs: collections.abc.Sequence[str] = []) -> None:
+    """
+    Writes the given outputs all or nothing (mslv-run's -o, --events, --summary): refuses two outputs
+    naming one file or an output naming one of `inputs` before writing; renames the files into place
+    only when every one is complete.
     """
 def write_summary_json(path: str, simulation: Simulation) -> None:
     """

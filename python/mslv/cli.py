@@ -8,7 +8,9 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import sys
+import threading
 import time
 from typing import List, Optional
 
@@ -162,6 +164,10 @@ def _design(args: argparse.Namespace) -> int:
         return EXIT_BAD_INPUT
     try:
         mission = load_mission(args.mission)
+        solved_path = os.path.join(args.output, "mission.toml")
+        if any(os.path.exists(solved_path) and os.path.samefile(solved_path, f) for f in mission.input_files):
+            _err(f"error: {solved_path} is an input of this run; give another -o folder")
+            return EXIT_BAD_INPUT
         problem = design._core.design_problems(mission).get(args.command)
         if problem is None:
             _err(f"error: {args.mission}: no [{args.command}] section (see docs/targeting.md)")
@@ -193,7 +199,7 @@ def _design(args: argparse.Namespace) -> int:
         return EXIT_SIMULATION_FAILED
     try:
         os.makedirs(args.output, exist_ok=True)
-        res.save(os.path.join(args.output, "mission.toml"))
+        res.save(solved_path)
         sim = Simulation(res.mission)
         sim.run()
         result = Result(sim)
@@ -213,14 +219,34 @@ def _design(args: argparse.Namespace) -> int:
     return EXIT_OK if solved else EXIT_NOT_SOLVED
 
 
+class _Terminated(Exception):
+    """SIGTERM, raised in the main thread like KeyboardInterrupt for SIGINT."""
+
+
+def _on_sigterm(signum: int, frame: object) -> None:
+    raise _Terminated()
+
+
 def main(argv: Optional[List[str]] = None) -> int:
-    """Entry point of the ``mslv`` console command; returns the exit code."""
+    """Entry point of the ``mslv`` console command; returns the exit code (130 after SIGINT, 143
+    after SIGTERM: the run stops, output files being written are removed, finished ones stay)."""
     args = _parser().parse_args(argv)
+    # Installed whatever was inherited (a shell's `cmd &` starts children with SIGINT ignored).
+    main_thread = threading.current_thread() is threading.main_thread()
+    if main_thread:
+        previous = (signal.signal(signal.SIGINT, signal.default_int_handler), signal.signal(signal.SIGTERM, _on_sigterm))
     try:
         return {"run": _run, "plot": _plot, "info": _info, "target": _design, "optimise": _design}[args.command](args)
     except KeyboardInterrupt:
-        _err("interrupted")
+        _err("interrupted (SIGINT); no output file was left half-written")
         return 130
+    except _Terminated:
+        _err("terminated (SIGTERM); no output file was left half-written")
+        return 143
+    finally:
+        if main_thread:
+            signal.signal(signal.SIGINT, previous[0])
+            signal.signal(signal.SIGTERM, previous[1])
 
 
 if __name__ == "__main__":  # pragma: no cover

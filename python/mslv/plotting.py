@@ -307,6 +307,12 @@ def plot_all(source: Any, directory: "os.PathLike[str] | str", fmt: str = "png",
     for name in ["overview", *PLOTS]:
         fig = figure(name, cols, ev_tuples)
         path = os.path.join(d, f"{name}.{fmt}")
-        fig.savefig(path, format=fmt, dpi=dpi)
+        part = os.path.join(d, f".{name}.{fmt}.part-{os.getpid()}")
+        try:  # a temporary renamed when complete: an interrupted plot never looks finished
+            fig.savefig(part, format=fmt, dpi=dpi)
+            os.replace(part, path)
+        finally:
+            if os.path.exists(part):
+                os.remove(part)
         paths.append(path)
     return paths

@@ -126,7 +126,8 @@ class Result:
 
     def write(self, directory: "os.PathLike[str] | str", *, plots: bool = False, fmt: str = "png") -> Dict[str, str]:
         """Writes trajectory.csv, events.csv and summary.json (the C++ writers, byte-identical
-        to mslv-run) into `directory`, and the plots into `directory`/plots when `plots`.
+        to mslv-run) into `directory`, all or nothing (never over the mission or its tables), and
+        the plots into `directory`/plots when `plots`.
 
         Returns a dict of what was written: name -> path.
         """
@@ -134,9 +135,8 @@ class Result:
         os.makedirs(d, exist_ok=True)
         paths = {"trajectory": os.path.join(d, "trajectory.csv"), "events": os.path.join(d, "events.csv"),
                  "summary": os.path.join(d, "summary.json")}
-        _core.write_trajectory_csv(paths["trajectory"], self.simulation)
-        _core.write_events_csv(paths["events"], self.simulation)
-        _core.write_summary_json(paths["summary"], self.simulation)
+        _core.write_outputs(self.simulation, trajectory=paths["trajectory"], events=paths["events"],
+                            summary=paths["summary"], inputs=list(self.simulation.mission.input_files))
         if plots:
             from .plotting import plot_all
             for p in plot_all(self, os.path.join(d, "plots"), fmt=fmt):

@@ -24,8 +24,8 @@ import sys
 
 import pytest
 
-np = pytest.importorskip("numpy", reason="the scipy baseline needs numpy (pip install numpy scipy)")
-pytest.importorskip("scipy", reason="the scipy baseline needs scipy (pip install numpy scipy)")
+import numpy as np  # required (the test extra installs numpy and scipy): a missing one fails, never skips
+import scipy  # noqa: F401
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 BUILD = os.environ.get("MSLV_BUILD_DIR", os.path.join(ROOT, "build"))
@@ -47,7 +47,7 @@ sb = _load_baseline()
 
 def _need(exe):
     if not os.access(exe, os.X_OK):
-        pytest.skip(f"{exe} not built (cmake --build build; or set MSLV_BUILD_DIR)")
+        pytest.fail(f"{exe} not built (cmake --build build; or set MSLV_BUILD_DIR)")
 
 
 def mission_path(name):

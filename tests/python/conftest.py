@@ -61,7 +61,10 @@ def mslv_run_cmd() -> str:
 
 
 @pytest.fixture(scope="session")
-def cpp_build_mslv_run() -> "str | None":
-    """mslv-run of the plain CMake build, when scripts/test.sh says where it is."""
+def cpp_build_mslv_run() -> str:
+    """mslv-run of the plain CMake build (scripts/test.sh sets MSLV_CPP_RUN). Required: the
+    comparison with it is never dropped silently."""
     p = os.environ.get("MSLV_CPP_RUN")
-    return p if p and os.path.exists(p) else None
+    if not p or not os.path.exists(p):
+        pytest.fail(f"MSLV_CPP_RUN must name the mslv-run of the CMake build (got {p!r}); scripts/test.sh sets it")
+    return p

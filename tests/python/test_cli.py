@@ -28,7 +28,7 @@ def test_run_writes_the_same_bytes_as_mslv_run(tmp_path, mslv_cmd, mslv_run_cmd,
     r = _run([mslv_cmd, "run", path, "-o", py_dir, "--no-plots"])
     assert r.returncode == 0, r.stderr
     assert "orbit reached" in r.stderr
-    runners = [mslv_run_cmd] + ([cpp_build_mslv_run] if cpp_build_mslv_run else [])
+    runners = [mslv_run_cmd, cpp_build_mslv_run]
     for k, exe in enumerate(runners):
         d = tmp_path / f"cpp{k}"
         d.mkdir()
@@ -63,7 +63,7 @@ def test_plot_a_saved_run(tmp_path, mslv_cmd, mslv_run_cmd):
     assert len(svgs) == 15
     thrust = (tmp_path / "plots" / "thrust.svg").read_text()
     assert "S1 separation" in thrust  # the event labels come from events.csv beside the trajectory
-    assert "thrust [kN]" in thrust or "thrust" in thrust
+    assert "thrust [kN]" in thrust  # the axis label (svg keeps text as text)
 
 
 def test_info_prints_stage_figures(mslv_cmd):
@@ -117,3 +117,22 @@ def test_version(mslv_cmd):
     assert r.returncode == 0 and r.stdout.strip() == f"mslv {mslv.__version__}" == "mslv 0.1.0"
     from importlib.metadata import version
     assert version("mslv") == mslv.__version__
+
+
+def test_outputs_never_overwrite_an_input(tmp_path, mslv_cmd):
+    # The mission's drag table is named trajectory.csv and lives in the output folder; the solved
+    # mission of `target` would be DIR/mission.toml, the input itself. Both are refused, unchanged.
+    table = tmp_path / "trajectory.csv"
+    table.write_bytes((DATA / "aero" / "mv_cd.csv").read_bytes())
+    mission = tmp_path / "mission.toml"
+    mission.write_text(DEFAULT_MISSION.read_text().replace('"../aero/mv_cd.csv"', '"trajectory.csv"'))
+    before = (mission.read_bytes(), table.read_bytes())
+    r = _run([mslv_cmd, "run", mission, "-o", tmp_path, "--no-plots"])
+    assert r.returncode == 2, r.stderr
+    assert "names an input of the run" in r.stderr and "trajectory.csv" in r.stderr
+    assert not (tmp_path / "events.csv").exists() and not (tmp_path / "summary.json").exists()
+    r = _run([mslv_cmd, "target", mission, "-o", tmp_path, "--no-plots", "-q"])
+    assert r.returncode == 2, r.stderr
+    assert "is an input of this run" in r.stderr
+    assert (mission.read_bytes(), table.read_bytes()) == before
+    assert not list(tmp_path.glob(".*part*"))

@@ -49,7 +49,7 @@ def test_trajectory_is_numpy_by_column(default_result):
 
 
 def test_to_pandas(default_result):
-    pd = pytest.importorskip("pandas")
+    import pandas as pd  # required: scripts/test.sh installs the pandas extra
     df = default_result.to_pandas()
     assert isinstance(df, pd.DataFrame)
     assert list(df.columns) == default_result.trajectory.names
