@@ -45,6 +45,7 @@ add_library(mslv
   src/sensitivity.cpp
   src/targeting.cpp
   src/csv_table.cpp
+  src/input_file.cpp
   src/output_writers.cpp)
 add_library(mslv::mslv ALIAS mslv)
 set_target_properties(mslv PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME mslv)

@@ -10,15 +10,28 @@
 namespace mslv_py {
 
 void bind_io(py::module_& m) {
-  m.def("load_mission", [](const std::string& path) { return mslv::load_mission(path); }, py::arg("path"),
-        "Loads and validates a mission file (TOML). Relative table paths resolve against the file's\n"
-        "folder. Raises ConfigError (file, line, key) naming the bad value and what is allowed.");
-  m.def("load_mission_string",
-        [](const std::string& text, const std::string& base_dir, const std::string& name) {
-          return mslv::load_mission_string(text, base_dir, name);
-        },
-        py::arg("text"), py::arg("base_dir") = ".", py::arg("name") = "<string>",
-        "Same as load_mission, from TOML text; base_dir resolves relative table paths, name labels messages.");
+  m.def(
+      "load_mission",
+      [](const std::string& path, bool confine_tables) {
+        mslv::LoadOptions options;
+        options.confine_tables = confine_tables;
+        return mslv::load_mission(path, options);
+      },
+      py::arg("path"), py::kw_only(), py::arg("confine_tables") = false,
+      "Loads and validates a mission file (TOML). Relative table paths resolve against the file's\n"
+      "folder; with confine_tables they must lie inside it. Raises ConfigError (file, line, key)\n"
+      "naming the bad value and what is allowed.");
+  m.def(
+      "load_mission_string",
+      [](const std::string& text, const std::string& base_dir, const std::string& name, bool confine_tables) {
+        mslv::LoadOptions options;
+        options.confine_tables = confine_tables;
+        return mslv::load_mission_string(text, base_dir, name, options);
+      },
+      py::arg("text"), py::arg("base_dir") = ".", py::arg("name") = "<string>", py::kw_only(),
+      py::arg("confine_tables") = true,
+      "Same as load_mission, from TOML text; base_dir resolves relative table paths (and confines\n"
+      "them, unless confine_tables=False), name labels messages.");
   m.def("validate", [](const mslv::Mission& mission) { mslv::validate(mission); }, py::arg("mission"),
         "Checks a mission as the loader does. Raises ConfigError with the mission-file key path.");
 

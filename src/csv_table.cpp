@@ -5,10 +5,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "input_file.hpp"
 #include "mslv/core/errors.hpp"
 
 namespace mslv {
@@ -30,9 +29,14 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+/// Names for a message: each as a short escaped excerpt, at most 12 of them (a foreign file's
+/// first line is never echoed whole).
 std::string join(const std::vector<std::string>& v) {
   std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i == 12) return s + ", ... (" + std::to_string(v.size()) + " in all)";
+    s += (s.empty() ? "" : ", ") + excerpt(v[i], 32);
+  }
   return s;
 }
 
@@ -46,14 +50,11 @@ const std::vector<double>& CsvTable::column(const std::string& name) const {
 
 CsvTable read_csv_table(const std::string& path, const std::vector<std::string>& required,
                         const std::vector<std::string>& optional) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw ConfigError("table file not found", path);
-  if (std::filesystem::is_directory(path, ec)) throw ConfigError("is a directory, not a table file", path);
-  errno = 0;
-  std::ifstream in(path);
-  if (!in)
-    throw ConfigError("cannot open table file" + (errno ? ": " + std::string(std::strerror(errno)) : std::string()),
-                      path);
+  const std::string text = read_input_file(path, kMaxTableFileBytes, "table file");
+  if (const auto nul = text.find('\0'); nul != std::string::npos)
+    throw ConfigError("not a text table (a NUL byte)", path, "",
+                      1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n')));
+  std::istringstream in(text);
   CsvTable t;
   t.path = path;
   std::string line;
@@ -71,7 +72,7 @@ CsvTable read_csv_table(const std::string& path, const std::vector<std::string>&
       for (std::size_t i = 0; i < t.names.size(); ++i)
         for (std::size_t j = 0; j < i; ++j)
           if (t.names[i] == t.names[j])
-            throw ConfigError("header names column '" + t.names[i] + "' twice", path, "", lineno);
+            throw ConfigError("header names column '" + excerpt(t.names[i], 32) + "' twice", path, "", lineno);
       for (const auto& r : required)
         if (std::find(t.names.begin(), t.names.end(), r) == t.names.end())
           throw ConfigError("header lacks column '" + r + "' (needs " + join(required) +
@@ -80,7 +81,7 @@ CsvTable read_csv_table(const std::string& path, const std::vector<std::string>&
       for (const auto& n : t.names)
         if (std::find(required.begin(), required.end(), n) == required.end() &&
             std::find(optional.begin(), optional.end(), n) == optional.end())
-          throw ConfigError("unexpected column '" + n + "' (allowed: " + join(required) +
+          throw ConfigError("unexpected column '" + excerpt(n, 32) + "' (allowed: " + join(required) +
                                 (optional.empty() ? "" : ", " + join(optional)) + ")", path, "", lineno);
       t.columns.assign(t.names.size(), {});
       continue;
@@ -93,7 +94,8 @@ CsvTable read_csv_table(const std::string& path, const std::vector<std::string>&
       errno = 0;
       const double v = std::strtod(cells[i].c_str(), &end);
       if (cells[i].empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-        throw ConfigError("column '" + t.names[i] + "': '" + cells[i] + "' is not a finite number", path, "", lineno);
+        throw ConfigError("column '" + excerpt(t.names[i], 32) + "': '" + excerpt(cells[i], 32) + "' is not a finite number",
+                          path, "", lineno);
       t.columns[i].push_back(v);
     }
     t.lines.push_back(lineno);

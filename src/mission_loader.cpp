@@ -3,8 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <set>
@@ -14,6 +15,7 @@
 
 #include "mslv/core/errors.hpp"
 #include "mslv/analysis/sensitivity.hpp"
+#include "input_file.hpp"
 #include "mslv/io/csv_table.hpp"
 #include "mslv/simulation/mission_parameters.hpp"
 #include "suggestion.hpp"
@@ -28,12 +30,13 @@ struct Context {
   fs::path base_dir;
   std::map<std::string, int> lines;  // key path -> line, for validation messages
   std::vector<std::string> inputs;   // files read: the mission file, then each table
+  LoadOptions options;
 };
 
 std::string quote_node(const toml::node& n) {
   if (n.is_table()) return "a table";
   if (n.is_array()) return "an array";
-  if (n.is_string()) return "string \"" + n.value<std::string>().value_or("") + "\"";
+  if (n.is_string()) return "string \"" + excerpt(n.value<std::string>().value_or(""), 60) + "\"";
   std::ostringstream os;
   n.visit([&](auto&& v) { os << v; });
   return (n.is_boolean() ? "boolean " : "") + os.str();
@@ -210,7 +213,19 @@ class Table {
     if (!s) missing(k, "a file name");
     if (s->empty()) fail(k, "empty file name");
     const fs::path p(*s);
-    return (p.is_absolute() ? p : ctx_.base_dir / p).lexically_normal().string();
+    const fs::path resolved = (p.is_absolute() ? p : ctx_.base_dir / p).lexically_normal();
+    if (ctx_.options.confine_tables) {
+      // Inside the mission's folder after resolving "..", links and the like.
+      std::error_code e1, e2;
+      const fs::path real = fs::weakly_canonical(fs::absolute(resolved), e1);
+      fs::path base = fs::weakly_canonical(fs::absolute(ctx_.base_dir), e2);
+      if (base.filename().empty()) base = base.parent_path();  // "dir/" -> "dir"
+      const auto mis = std::mismatch(base.begin(), base.end(), real.begin(), real.end());
+      if (e1 || e2 || mis.first != base.end())
+        fail(k, "table path \"" + excerpt(*s, 60) + "\" is outside the mission's folder " + base.string() +
+                    " (tables of an untrusted mission must be inside it)");
+    }
+    return resolved.string();
   }
   /// Reads a CSV named by key `k`; its errors carry this key (see table_fail for the place).
   CsvTable csv(const std::string& k, const std::vector<std::string>& required, const std::vector<std::string>& optional = {}) {
@@ -803,7 +818,82 @@ Mission read_root(const toml::table& root, Context& ctx) {
   return m;
 }
 
+/// Offset of the first non-ASCII byte outside a string or a comment, or npos. TOML allows none
+/// there (bare keys, numbers, booleans and dates are ASCII), and toml++ 3.3 reaches undefined
+/// behaviour (__builtin_unreachable) on some, e.g. a bare key "\xd0\x9d": they are refused first.
+std::size_t non_ascii_outside_strings(const std::string& text) {
+  enum class In { kCode, kComment, kBasic, kLiteral, kMultiBasic, kMultiLiteral } in = In::kCode;
+  const std::size_t n = text.size();
+  auto at = [&](std::size_t i, const char* s) { return text.compare(i, std::strlen(s), s) == 0; };
+  for (std::size_t i = 0; i < n; ++i) {
+    const char c = text[i];
+    switch (in) {
+      case In::kCode:
+        if (static_cast<unsigned char>(c) >= 0x80) return i;
+        if (c == '#') {
+          in = In::kComment;
+        } else if (at(i, "\"\"\"")) {
+          in = In::kMultiBasic;
+          i += 2;
+        } else if (at(i, "'''")) {
+          in = In::kMultiLiteral;
+          i += 2;
+        } else if (c == '"') {
+          in = In::kBasic;
+        } else if (c == '\'') {
+          in = In::kLiteral;
+        }
+        break;
+      case In::kComment:
+        if (c == '\n') in = In::kCode;
+        break;
+      case In::kBasic:
+        if (c == '\\') ++i;
+        else if (c == '"' || c == '\n') in = In::kCode;  // a newline: unterminated, the parser says so
+        break;
+      case In::kLiteral:
+        if (c == '\'' || c == '\n') in = In::kCode;
+        break;
+      case In::kMultiBasic:
+        if (c == '\\') {
+          ++i;
+        } else if (at(i, "\"\"\"")) {
+          i += 2;
+          while (i + 1 < n && text[i + 1] == '"') ++i;  // up to two quotes may end the content
+          in = In::kCode;
+        }
+        break;
+      case In::kMultiLiteral:
+        if (at(i, "'''")) {
+          i += 2;
+          while (i + 1 < n && text[i + 1] == '\'') ++i;
+          in = In::kCode;
+        }
+        break;
+    }
+  }
+  return std::string::npos;
+}
+
+/// Line (1-based) and column (1-based, in bytes) of `offset` in `text`.
+std::pair<int, std::size_t> line_and_column(const std::string& text, std::size_t offset) {
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+  const auto nl = offset == 0 ? std::string::npos : text.rfind('\n', offset - 1);
+  return {line, offset - (nl == std::string::npos ? 0 : nl + 1) + 1};
+}
+
 Mission parse(const std::string& text, Context& ctx) {
+  // toml++ has undefined behaviour on some malformed input, so the encoding is checked first.
+  auto refuse = [&](std::size_t offset, const std::string& what) {
+    const auto [line, column] = line_and_column(text, offset);
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[offset]));
+    throw ConfigError(what + " (byte " + byte + " at column " + std::to_string(column) + ")", ctx.file, "", line);
+  };
+  if (const auto bad = invalid_utf8_offset(text); bad != std::string::npos)
+    refuse(bad, "not valid UTF-8; a mission file must be UTF-8 text");
+  if (const auto bad = non_ascii_outside_strings(text); bad != std::string::npos)
+    refuse(bad, "a non-ASCII character outside a string or comment; TOML keys and values other than strings are ASCII");
   toml::table root;
   try {
     root = toml::parse(text, ctx.file);
@@ -817,21 +907,25 @@ Mission parse(const std::string& text, Context& ctx) {
 
 }  // namespace
 
-Mission load_mission(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError("cannot open mission file", path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
+Mission load_mission(const std::string& path, const LoadOptions& options) {
+  const std::string text = read_input_file(path, kMaxMissionFileBytes, "mission file");
   Context ctx;
+  ctx.options = options;
   ctx.file = path;
   ctx.inputs.push_back(path);
   ctx.base_dir = fs::path(path).parent_path();
   if (ctx.base_dir.empty()) ctx.base_dir = ".";
-  return parse(ss.str(), ctx);
+  return parse(text, ctx);
 }
 
-Mission load_mission_string(const std::string& toml_text, const std::string& base_dir, const std::string& name) {
+Mission load_mission_string(const std::string& toml_text, const std::string& base_dir, const std::string& name,
+                            const LoadOptions& options) {
+  if (toml_text.size() > kMaxMissionFileBytes)
+    throw ConfigError("mission text is " + std::to_string(toml_text.size()) + " bytes; the limit is " +
+                          std::to_string(kMaxMissionFileBytes),
+                      name);
   Context ctx;
+  ctx.options = options;
   ctx.file = name;
   ctx.base_dir = base_dir;
   return parse(toml_text, ctx);

@@ -61,13 +61,15 @@ def data_path(*parts: str) -> str:
     return os.path.join(os.path.dirname(__file__), "data", *parts)
 
 
-def load_mission(path: "Union[str, os.PathLike[str]]") -> Mission:
+def load_mission(path: "Union[str, os.PathLike[str]]", *, confine_tables: bool = False) -> Mission:
     """Loads and validates a mission file (TOML; schema in docs/mission-format.md).
 
     Parameters
     ----------
     path : str or path-like
         Mission file. Relative table paths in it resolve against its folder.
+    confine_tables : bool
+        Table paths must lie inside the mission's folder (for missions from untrusted sources).
 
     Returns
     -------
@@ -78,10 +80,11 @@ def load_mission(path: "Union[str, os.PathLike[str]]") -> Mission:
     ConfigError
         With ``file``, ``line`` and ``key`` of the bad value; the message says what is allowed.
     """
-    return _core.load_mission(os.fspath(path))
+    return _core.load_mission(os.fspath(path), confine_tables=confine_tables)
 
 
-def load_mission_string(text: str, base_dir: "Union[str, os.PathLike[str]]" = ".", name: str = "<string>") -> Mission:
+def load_mission_string(text: str, base_dir: "Union[str, os.PathLike[str]]" = ".", name: str = "<string>", *,
+                        confine_tables: bool = True) -> Mission:
     """Loads and validates a mission from TOML text.
 
     Parameters
@@ -92,8 +95,11 @@ def load_mission_string(text: str, base_dir: "Union[str, os.PathLike[str]]" = ".
         Folder that relative table paths resolve against.
     name : str
         Labels error messages; its stem is the default mission name.
+    confine_tables : bool
+        Table paths must lie inside `base_dir` (the default: text often comes from elsewhere).
+        Pass False for text you trust that names tables anywhere.
     """
-    return _core.load_mission_string(text, os.fspath(base_dir), name)
+    return _core.load_mission_string(text, os.fspath(base_dir), name, confine_tables=confine_tables)
 
 
 def mission_to_toml(mission: Mapping[str, Any]) -> str:
@@ -102,13 +108,14 @@ def mission_to_toml(mission: Mapping[str, Any]) -> str:
 
 
 def mission_from_dict(mission: Mapping[str, Any], base_dir: "Union[str, os.PathLike[str]]" = ".",
-                      name: str = "<dict>") -> Mission:
+                      name: str = "<dict>", *, confine_tables: bool = True) -> Mission:
     """Builds a mission from a dictionary laid out like a mission file.
 
     The dict is written as TOML and loaded with :func:`load_mission_string`, so it gets the same
     checks and messages as a file: keys and units as in docs/mission-format.md
     (``{"vehicle": {"stage": [{"isp_vac_s": 280.0, ...}]}, "flight": {"phase": [...]}}``).
-    ``None`` values are left out (the default applies).
+    ``None`` values are left out (the default applies). Table paths must lie inside `base_dir`
+    unless `confine_tables` is False (as :func:`load_mission_string`).
 
     Raises
     ------
@@ -117,7 +124,7 @@ def mission_from_dict(mission: Mapping[str, Any], base_dir: "Union[str, os.PathL
     TypeError
         For a value TOML cannot hold.
     """
-    return load_mission_string(_toml.dumps(mission), base_dir, name)
+    return load_mission_string(_toml.dumps(mission), base_dir, name, confine_tables=confine_tables)
 
 
 def _as_mission(mission: MissionLike) -> Mission:

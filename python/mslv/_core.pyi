@@ -2505,14 +2505,16 @@ def get_parameter(mission: Mission, path: str) -> float:
     """
     Value of the field at key path `path`, in the path's unit. Raises ConfigError for a bad path.
     """
-def load_mission(path: str) -> Mission:
+def load_mission(path: str, *, confine_tables: bool = False) -> Mission:
     """
     Loads and validates a mission file (TOML). Relative table paths resolve against the file's
-    folder. Raises ConfigError (file, line, key) naming the bad value and what is allowed.
+    folder; with confine_tables they must lie inside it. Raises ConfigError (file, line, key)
+    naming the bad value and what is allowed.
     """
-def load_mission_string(text: str, base_dir: str = '.', name: str = '<string>') -> Mission:
+def load_mission_string(text: str, base_dir: str = '.', name: str = '<string>', *, confine_tables: bool = True) -> Mission:
     """
-    Same as load_mission, from TOML text; base_dir resolves relative table paths, name labels messages.
+    Same as load_mission, from TOML text; base_dir resolves relative table paths (and confines
+    them, unless confine_tables=False), name labels messages.
     """
 def mission_parameters(mission: Mission) -> list:
     """

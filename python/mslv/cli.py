@@ -35,6 +35,7 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--format", choices=("png", "svg", "pdf"), default="png", help="plot file format (default png)")
     r.add_argument("--no-plots", action="store_true", help="write only the CSV and JSON files")
     r.add_argument("-q", "--quiet", action="store_true", help="do not print the summary line")
+    r.add_argument("--untrusted", action="store_true", help="the mission comes from an untrusted source: its table files must lie inside its folder")
 
     pl = sub.add_parser("plot", help="plot a saved trajectory CSV",
                         description="Plots TRAJ.csv (events from --events, or events.csv beside it).")
@@ -54,6 +55,7 @@ def _parser() -> argparse.ArgumentParser:
         d.add_argument("-o", "--output", default="out", metavar="DIR", help="output folder (default: out)")
         d.add_argument("--no-plots", action="store_true", help="write only the mission, CSV and JSON files")
         d.add_argument("-q", "--quiet", action="store_true", help="do not print the iterations")
+        d.add_argument("--untrusted", action="store_true", help="the mission comes from an untrusted source: its table files must lie inside its folder")
         if name == "target":
             d.add_argument("--jacobian", choices=("exact", "finite_difference"), default="exact",
                            help="exact sensitivities (default) or forward differences, for comparison")
@@ -66,6 +68,7 @@ def _parser() -> argparse.ArgumentParser:
     i = sub.add_parser("info", help="print the validated vehicle without simulating",
                        description="Validates MISSION and prints stage masses, T/W and ideal delta-v per stage.")
     i.add_argument("mission", help="mission file (TOML)")
+    i.add_argument("--untrusted", action="store_true", help="the mission comes from an untrusted source: its table files must lie inside its folder")
     return p
 
 
@@ -83,7 +86,7 @@ def _run(args: argparse.Namespace) -> int:
         _err(f"error: mission file not found: {args.mission}")
         return EXIT_BAD_INPUT
     try:
-        mission = load_mission(args.mission)
+        mission = load_mission(args.mission, confine_tables=args.untrusted)
         if args.dt is not None:
             mission.output.dt_s = args.dt
     except ConfigError as e:
@@ -148,7 +151,7 @@ def _info(args: argparse.Namespace) -> int:
         _err(f"error: mission file not found: {args.mission}")
         return EXIT_BAD_INPUT
     try:
-        print(format_vehicle_info(load_mission(args.mission)))
+        print(format_vehicle_info(load_mission(args.mission, confine_tables=args.untrusted)))
     except ConfigError as e:
         _err(f"error: {e}")
         return EXIT_BAD_INPUT
@@ -163,7 +166,7 @@ def _design(args: argparse.Namespace) -> int:
         _err(f"error: mission file not found: {args.mission}")
         return EXIT_BAD_INPUT
     try:
-        mission = load_mission(args.mission)
+        mission = load_mission(args.mission, confine_tables=args.untrusted)
         solved_path = os.path.join(args.output, "mission.toml")
         if any(os.path.exists(solved_path) and os.path.samefile(solved_path, f) for f in mission.input_files):
             _err(f"error: {solved_path} is an input of this run; give another -o folder")

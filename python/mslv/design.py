@@ -296,7 +296,7 @@ def save_mission(mission: "_core.Mission", path: "Union[str, os.PathLike[str]]",
     _rebase_files(doc, os.path.dirname(os.path.abspath(src)), dst_dir)
     text = _toml.dumps(doc)
     from . import load_mission_string
-    check = load_mission_string(text, dst_dir, dst)  # raises ConfigError before anything is written
+    check = load_mission_string(text, dst_dir, dst, confine_tables=False)  # raises ConfigError before anything is written
     for key, value in changed.items():
         if abs(get_parameter(check, key) - value) > 1e-9 * max(1.0, abs(value)):
             raise ValueError(f"{key}: the written file reads back {get_parameter(check, key)}, not {value}")

@@ -62,6 +62,9 @@ int main(int argc, char** argv) {
       "SECONDS > 0");
   app.add_option("--dt", dt, "Output grid spacing in seconds (overrides output.dt_s)")->check(positive_seconds);
   app.add_flag("-q,--quiet", quiet, "Do not print the summary line on standard error");
+  bool untrusted = false;
+  app.add_flag("--untrusted", untrusted,
+               "The mission comes from an untrusted source: its table files must lie inside its folder");
   app.set_version_flag("--version", std::string("mslv-run ") + MSLV_VERSION);
   install_stop_handlers();
   try {
@@ -73,7 +76,9 @@ int main(int argc, char** argv) {
 
   mslv::Mission mission;
   try {
-    mission = mslv::load_mission(mission_path);
+    mslv::LoadOptions options;
+    options.confine_tables = untrusted;
+    mission = mslv::load_mission(mission_path, options);
     if (dt > 0.0) mission.output.dt_s = dt;
   } catch (const mslv::ConfigError& e) {
     std::cerr << "mslv-run: error: " << e.what() << '\n';
