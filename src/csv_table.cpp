@@ -1,6 +1,7 @@
 #include "mslv/io/csv_table.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -29,15 +30,33 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-/// Names for a message: each as a short escaped excerpt, at most 12 of them (a foreign file's
-/// first line is never echoed whole).
+/// Whether a header cell reads as a column name: a short identifier. Anything else (the first
+/// line of a file that is not a table) is never echoed, only counted.
+bool identifier(const std::string& s) {
+  if (s.empty() || s.size() > 32 || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+/// Names for a message: the identifiers among them (at most 12), the others counted.
 std::string join(const std::vector<std::string>& v) {
   std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    if (i == 12) return s + ", ... (" + std::to_string(v.size()) + " in all)";
-    s += (s.empty() ? "" : ", ") + excerpt(v[i], 32);
+  std::size_t shown = 0, hidden = 0;
+  for (const auto& name : v) {
+    if (!identifier(name) || shown == 12) {
+      ++hidden;
+      continue;
+    }
+    s += (s.empty() ? "" : ", ") + name;
+    ++shown;
   }
+  if (hidden > 0)
+    s += (s.empty() ? "" : ", and ") + std::to_string(hidden) + (hidden == 1 ? " cell" : " cells") + " not shown";
   return s;
+}
+
+/// A header cell for a message: itself when it reads as a name, else its position.
+std::string column_label(const std::vector<std::string>& names, std::size_t i) {
+  return identifier(names[i]) ? "'" + names[i] + "'" : "number " + std::to_string(i + 1);
 }
 
 }  // namespace
@@ -72,16 +91,16 @@ CsvTable read_csv_table(const std::string& path, const std::vector<std::string>&
       for (std::size_t i = 0; i < t.names.size(); ++i)
         for (std::size_t j = 0; j < i; ++j)
           if (t.names[i] == t.names[j])
-            throw ConfigError("header names column '" + excerpt(t.names[i], 32) + "' twice", path, "", lineno);
+            throw ConfigError("header names column " + column_label(t.names, i) + " twice", path, "", lineno);
       for (const auto& r : required)
         if (std::find(t.names.begin(), t.names.end(), r) == t.names.end())
           throw ConfigError("header lacks column '" + r + "' (needs " + join(required) +
                                 (optional.empty() ? "" : "; optional " + join(optional)) + "; found " + join(t.names) + ")",
                             path, "", lineno);
-      for (const auto& n : t.names)
-        if (std::find(required.begin(), required.end(), n) == required.end() &&
-            std::find(optional.begin(), optional.end(), n) == optional.end())
-          throw ConfigError("unexpected column '" + excerpt(n, 32) + "' (allowed: " + join(required) +
+      for (std::size_t i = 0; i < t.names.size(); ++i)
+        if (std::find(required.begin(), required.end(), t.names[i]) == required.end() &&
+            std::find(optional.begin(), optional.end(), t.names[i]) == optional.end())
+          throw ConfigError("unexpected column " + column_label(t.names, i) + " (allowed: " + join(required) +
                                 (optional.empty() ? "" : ", " + join(optional)) + ")", path, "", lineno);
       t.columns.assign(t.names.size(), {});
       continue;
@@ -94,7 +113,7 @@ CsvTable read_csv_table(const std::string& path, const std::vector<std::string>&
       errno = 0;
       const double v = std::strtod(cells[i].c_str(), &end);
       if (cells[i].empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-        throw ConfigError("column '" + excerpt(t.names[i], 32) + "': '" + excerpt(cells[i], 32) + "' is not a finite number",
+        throw ConfigError("column " + column_label(t.names, i) + ": '" + excerpt(cells[i], 32) + "' is not a finite number",
                           path, "", lineno);
       t.columns[i].push_back(v);
     }

@@ -25,6 +25,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// Largest diameter whose area stays within validate()'s 1000 m^2 (so a derived area never
+/// fails against a key the file does not contain).
+constexpr double kMaxDiameter_m = 35.0;
+
 struct Context {
   std::string file;
   fs::path base_dir;
@@ -309,6 +313,11 @@ void each_row(const Table& t, const std::string& k, const CsvTable& csv, const s
 }
 bool is_non_negative(double v) { return v >= 0.0; }
 bool is_positive(double v) { return v > 0.0; }
+// The ranges validate() applies to the same values, checked here per row so that the message
+// names the table's line.
+bool is_drag_coefficient(double v) { return v >= 0.0 && v <= 100.0; }
+bool is_lift_slope(double v) { return v >= -100.0 && v <= 100.0; }
+bool is_thrust(double v) { return v >= 0.0 && v <= 1e9; }
 
 /// y(x) from two columns of the table named by `k`; x must increase strictly.
 Table1D table1d(const Table& t, const std::string& k, const CsvTable& csv, const std::string& x, const std::string& y) {
@@ -410,7 +419,7 @@ AerodynamicsConfig read_aero(Table t) {
     const CsvTable csv = t.csv("file", {"mach", "cd"}, {"alpha_deg"});
     c.source = csv.path;
     each_row(t, "file", csv, "mach", is_non_negative, ">= 0");
-    each_row(t, "file", csv, "cd", is_non_negative, ">= 0");
+    each_row(t, "file", csv, "cd", is_drag_coefficient, "between 0 and 100");
     const auto& names = csv.names;
     if (std::find(names.begin(), names.end(), "alpha_deg") == names.end()) {
       c.cd = table1d(t, "file", csv, "mach", "cd");
@@ -459,6 +468,7 @@ AerodynamicsConfig read_aero(Table t) {
   if (slope_file && slope_value) t.fail("lift_slope_per_rad", "give lift_slope_per_rad or lift_slope_file, not both");
   if (slope_file) {
     const CsvTable csv = t.csv("lift_slope_file", {"mach", "cl_alpha_per_rad"});
+    each_row(t, "lift_slope_file", csv, "cl_alpha_per_rad", is_lift_slope, "between -100 and 100 1/rad");
     a.lift_slope_per_rad = table1d(t, "lift_slope_file", csv, "mach", "cl_alpha_per_rad");
   } else if (auto v = t.maybe_number("lift_slope_per_rad", "1/rad")) {
     a.lift_slope_per_rad = Table1D({0.0}, {*v});
@@ -478,7 +488,7 @@ StageConfig read_stage(Table t, std::size_t index) {
   if (has_curve) {
     const CsvTable csv = t.csv("thrust_curve", {"time_s", "thrust_vac_N"});
     each_row(t, "thrust_curve", csv, "time_s", is_non_negative, ">= 0 (burn time since ignition)");
-    each_row(t, "thrust_curve", csv, "thrust_vac_N", is_non_negative, ">= 0");
+    each_row(t, "thrust_curve", csv, "thrust_vac_N", is_thrust, "between 0 and 1e9 N");
     s.thrust_source = csv.path;
     s.thrust_vac_N = table1d(t, "thrust_curve", csv, "time_s", "thrust_vac_N");
   } else if (has_const) {
@@ -490,7 +500,8 @@ StageConfig read_stage(Table t, std::size_t index) {
   if (ae && de) t.fail("nozzle_exit_diameter_m", "give nozzle_exit_area_m2 or nozzle_exit_diameter_m, not both");
   if (de) {
     const double d = t.required_number("nozzle_exit_diameter_m", "m");
-    if (!(d >= 0.0)) t.fail("nozzle_exit_diameter_m", "invalid value " + fmt(d) + ": must be >= 0");
+    if (!(d >= 0.0 && d <= kMaxDiameter_m))
+      t.fail("nozzle_exit_diameter_m", "invalid value " + fmt(d) + ": must be between 0 and " + fmt(kMaxDiameter_m) + " m");
     s.nozzle_exit_area_m2 = 0.25 * kPi * d * d;
   } else {
     s.nozzle_exit_area_m2 = t.number("nozzle_exit_area_m2", 0.0, "m^2");
@@ -501,7 +512,8 @@ StageConfig read_stage(Table t, std::size_t index) {
   if (!ar && !di) t.missing("diameter_m", "a number in m, or reference_area_m2 in m^2");
   if (di) {
     const double d = t.required_number("diameter_m", "m");
-    if (!(d > 0.0)) t.fail("diameter_m", "invalid value " + fmt(d) + ": must be > 0");
+    if (!(d > 0.0 && d <= kMaxDiameter_m))
+      t.fail("diameter_m", "invalid value " + fmt(d) + ": must be > 0 and <= " + fmt(kMaxDiameter_m) + " m");
     s.reference_area_m2 = 0.25 * kPi * d * d;
   } else {
     s.reference_area_m2 = t.required_number("reference_area_m2", "m^2");
@@ -818,18 +830,30 @@ Mission read_root(const toml::table& root, Context& ctx) {
   return m;
 }
 
-/// Offset of the first non-ASCII byte outside a string or a comment, or npos. TOML allows none
-/// there (bare keys, numbers, booleans and dates are ASCII), and toml++ 3.3 reaches undefined
-/// behaviour (__builtin_unreachable) on some, e.g. a bare key "\xd0\x9d": they are refused first.
-std::size_t non_ascii_outside_strings(const std::string& text) {
+/// What the TOML parser must not see: the offset and a description of the first problem, or
+/// offset npos. toml++ 3.3 has undefined behaviour on some input that is valid UTF-8: it reaches
+/// __builtin_unreachable on a non-ASCII bare key ("\xd0\x9d") and recurses once per part of a
+/// dotted key (a stack overflow at some 50 000 parts). TOML allows no non-ASCII byte outside
+/// strings and comments, and no mission key has more than a few parts, so both are refused here.
+struct TomlProblem {
+  std::size_t offset = std::string::npos;
+  std::string what;
+};
+constexpr int kMaxKeyParts = 32;
+TomlProblem precheck_toml(const std::string& text) {
   enum class In { kCode, kComment, kBasic, kLiteral, kMultiBasic, kMultiLiteral } in = In::kCode;
   const std::size_t n = text.size();
   auto at = [&](std::size_t i, const char* s) { return text.compare(i, std::strlen(s), s) == 0; };
+  int dots = 0;  // '.' outside strings since the last separator: the parts of one key, minus one
   for (std::size_t i = 0; i < n; ++i) {
     const char c = text[i];
     switch (in) {
       case In::kCode:
-        if (static_cast<unsigned char>(c) >= 0x80) return i;
+        if (static_cast<unsigned char>(c) >= 0x80)
+          return {i, "a non-ASCII character outside a string or comment; TOML keys and values other than strings are ASCII"};
+        if (c == '.' && ++dots >= kMaxKeyParts)
+          return {i, "a dotted key of more than " + std::to_string(kMaxKeyParts) + " parts"};
+        if (c == '=' || c == '\n' || c == ',' || c == '[' || c == ']' || c == '{' || c == '}') dots = 0;
         if (c == '#') {
           in = In::kComment;
         } else if (at(i, "\"\"\"")) {
@@ -845,7 +869,10 @@ std::size_t non_ascii_outside_strings(const std::string& text) {
         }
         break;
       case In::kComment:
-        if (c == '\n') in = In::kCode;
+        if (c == '\n') {
+          in = In::kCode;
+          dots = 0;
+        }
         break;
       case In::kBasic:
         if (c == '\\') ++i;
@@ -872,7 +899,7 @@ std::size_t non_ascii_outside_strings(const std::string& text) {
         break;
     }
   }
-  return std::string::npos;
+  return {};
 }
 
 /// Line (1-based) and column (1-based, in bytes) of `offset` in `text`.
@@ -892,8 +919,7 @@ Mission parse(const std::string& text, Context& ctx) {
   };
   if (const auto bad = invalid_utf8_offset(text); bad != std::string::npos)
     refuse(bad, "not valid UTF-8; a mission file must be UTF-8 text");
-  if (const auto bad = non_ascii_outside_strings(text); bad != std::string::npos)
-    refuse(bad, "a non-ASCII character outside a string or comment; TOML keys and values other than strings are ASCII");
+  if (const TomlProblem p = precheck_toml(text); p.offset != std::string::npos) refuse(p.offset, p.what);
   toml::table root;
   try {
     root = toml::parse(text, ctx.file);

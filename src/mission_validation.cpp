@@ -26,6 +26,19 @@ void non_negative(const std::string& key, double v) { require(std::isfinite(v) &
 void in_range(const std::string& key, double v, double lo, double hi, const std::string& unit = "") {
   require(std::isfinite(v) && v >= lo && v <= hi, key, v, "between " + num(lo) + " and " + num(hi) + unit);
 }
+/// lo < v <= hi.
+void positive_up_to(const std::string& key, double v, double hi, const std::string& unit) {
+  require(std::isfinite(v) && v > 0.0 && v <= hi, key, v, "> 0 and <= " + num(hi) + unit);
+}
+
+// Physical ranges: generous for any launch vehicle (and planet) that can be flown, tight enough
+// that no product or quotient inside the models overflows.
+constexpr double kMaxMass_kg = 1e7;          // 10 000 t (Saturn V: 2 900 t)
+constexpr double kMaxThrust_N = 1e9;         // 30 x Saturn V
+constexpr double kMaxArea_m2 = 1e3;          // a 35 m diameter
+constexpr double kMaxIsp_s = 1e4;            // electric propulsion
+constexpr double kMaxAcceleration_g = 1e3;   // at burn-out, on any stage
+constexpr double kMinFinalMass_kg = 1e-3;
 
 /// The mission-file name of a steering law.
 const char* law_name(const SteeringConfig& s) {
@@ -42,17 +55,22 @@ const char* law_name(const SteeringConfig& s) {
 std::string idx(const std::string& base, std::size_t i) { return base + "[" + std::to_string(i + 1) + "]"; }
 
 void check_trigger(const Trigger& tr, const std::string& key) {
+  if (static_cast<int>(tr.kind) < 0 || tr.kind > Trigger::Kind::kStall)
+    throw ConfigError("trigger kind " + std::to_string(static_cast<int>(tr.kind)) +
+                          " is internal to the simulation, not a condition a mission can set", "", key);
   const std::string k = key + "." + trigger_name(tr.kind);
   switch (tr.kind) {
-    case Trigger::Kind::kDuration: non_negative(k, tr.value); break;
-    case Trigger::Kind::kTime: non_negative(k, tr.value); break;
-    case Trigger::Kind::kAltitude: finite(k, tr.value); break;
-    case Trigger::Kind::kSpeed: non_negative(k, tr.value); break;
-    case Trigger::Kind::kDynamicPressureBelow: positive(k, tr.value); break;
-    case Trigger::Kind::kHeatFluxBelow: positive(k, tr.value); break;
-    case Trigger::Kind::kApogeeAltitude: positive(k, tr.value); break;
-    case Trigger::Kind::kPerigeeAltitude: finite(k, tr.value); break;
-    default: break;
+    case Trigger::Kind::kDuration: in_range(k, tr.value, 0.0, 1e10, " s"); break;
+    case Trigger::Kind::kTime: in_range(k, tr.value, 0.0, 1e10, " s"); break;
+    case Trigger::Kind::kAltitude: in_range(k, tr.value, -1e6, 1e9, " m"); break;
+    case Trigger::Kind::kSpeed: in_range(k, tr.value, 0.0, 1e6, " m/s"); break;
+    case Trigger::Kind::kDynamicPressureBelow: positive_up_to(k, tr.value, 1e8, " Pa"); break;
+    case Trigger::Kind::kHeatFluxBelow: positive_up_to(k, tr.value, 1e12, " W/m^2"); break;
+    case Trigger::Kind::kApogeeAltitude: positive_up_to(k, tr.value, 1e9, " m"); break;
+    case Trigger::Kind::kPerigeeAltitude: in_range(k, tr.value, -1e8, 1e9, " m"); break;
+    case Trigger::Kind::kImpact: in_range(k, tr.value, -1e6, 1e9, " m"); break;
+    case Trigger::Kind::kStall: in_range(k, tr.value, 0.0, 1e6, " m/s"); break;
+    default: finite(k, tr.value); break;
   }
 }
 
@@ -70,17 +88,18 @@ void build_under(const std::string& key, F&& f) {
 }  // namespace
 
 void validate(const Mission& m) {
-  positive("earth.radius_m", m.earth.radius_m);
-  positive("earth.mu_m3_s2", m.earth.mu_m3ps2);
+  // Wide enough for the limits analytic checks use (a flat Earth as R -> 1e13 m, gravity off as mu -> 0).
+  in_range("earth.radius_m", m.earth.radius_m, 1e3, 1e15, " m");
+  positive_up_to("earth.mu_m3_s2", m.earth.mu_m3ps2, 1e30, " m^3/s^2");
   in_range("earth.rotation_rad_s", m.earth.rotation_radps, -1e-2, 1e-2);
-  positive("earth.g0_m_s2", m.earth.g0_mps2);
+  in_range("earth.g0_m_s2", m.earth.g0_mps2, 0.1, 100.0, " m/s^2");
   in_range("launch.latitude_deg", m.launch.latitude_rad * kRadToDeg, -89.9, 89.9, " deg (poles excluded)");
   in_range("launch.longitude_deg", m.launch.longitude_rad * kRadToDeg, -360.0, 360.0, " deg");
   // On the pad: a real site. In the air (speed > 0): anywhere up to lunar distance.
   in_range("launch.altitude_m", m.launch.altitude_m, -500.0, m.launch.speed_mps > 0.0 ? 4e8 : 1e5, " m");
-  finite("launch.azimuth_deg", m.launch.azimuth_rad * kRadToDeg);
+  in_range("launch.azimuth_deg", m.launch.azimuth_rad * kRadToDeg, -360.0, 360.0, " deg");
   // Initial speed and flight-path angle ([launch] speed_m_s, flight_path_angle_deg; default: at rest, pointing up).
-  non_negative("launch.speed_m_s", m.launch.speed_mps);
+  in_range("launch.speed_m_s", m.launch.speed_mps, 0.0, 1e5, " m/s");
   in_range("launch.flight_path_angle_deg", m.launch.flight_path_angle_rad * kRadToDeg, -90.0, 90.0, " deg");
   const bool starts_vertical = std::abs(m.launch.flight_path_angle_rad - 0.5 * kPi) < 1e-12;
   if (m.launch.speed_mps == 0.0 && !starts_vertical)
@@ -94,40 +113,57 @@ void validate(const Mission& m) {
       if (i > 0)
         require(a->layers[i].base_alt_m > a->layers[i - 1].base_alt_m, k + ".base_alt_m", a->layers[i].base_alt_m,
                 "> the previous layer's base_alt_m (" + num(a->layers[i - 1].base_alt_m) + " m)");
-      positive(k + ".density_kg_m3", a->layers[i].density_kgpm3);
-      positive(k + ".scale_height_m", a->layers[i].scale_height_m);
+      positive_up_to(k + ".density_kg_m3", a->layers[i].density_kgpm3, 1e3, " kg/m^3");
+      in_range(k + ".scale_height_m", a->layers[i].scale_height_m, 1.0, 1e12, " m");  // 1e9 m: "no atmosphere" in tests
     }
   }
   build_under("atmosphere", [&] { make_atmosphere(m.atmosphere); });
   if (const auto* g = std::get_if<InverseSquareGravityConfig>(&m.gravity)) {
-    positive("gravity.g0_m_s2", g->g0_mps2);
-    positive("gravity.radius_m", g->radius_m);
+    in_range("gravity.g0_m_s2", g->g0_mps2, 0.1, 100.0, " m/s^2");
+    in_range("gravity.radius_m", g->radius_m, 1e3, 1e15, " m");
   }
   if (const auto* g = std::get_if<J2GravityConfig>(&m.gravity)) in_range("gravity.j2", g->j2, -0.1, 0.1);
 
   const auto& v = m.vehicle;
   if (v.stages.empty()) throw ConfigError("a vehicle needs at least one [[vehicle.stage]]", "", "vehicle.stage");
-  non_negative("vehicle.payload_mass_kg", v.payload_mass_kg);
+  in_range("vehicle.payload_mass_kg", v.payload_mass_kg, 0.0, kMaxMass_kg, " kg");
+  for (std::size_t i = 0; i < v.jettison_items.size(); ++i)
+    in_range(idx("vehicle.jettison", i) + ".mass_kg", v.jettison_items[i].mass_kg, 0.0, kMaxMass_kg, " kg");
+  // Mass of the stack above stage i (upper stages, payload; jettison items conservatively left out).
+  std::vector<double> above(v.stages.size() + 1, v.payload_mass_kg);
+  for (std::size_t i = v.stages.size(); i-- > 0;)
+    above[i] = above[i + 1] + std::max(0.0, v.stages[i].inert_mass_kg) + std::max(0.0, v.stages[i].propellant_mass_kg);
   for (std::size_t i = 0; i < v.stages.size(); ++i) {
     const auto& s = v.stages[i];
     const std::string k = idx("vehicle.stage", i);
-    non_negative(k + ".inert_mass_kg", s.inert_mass_kg);
-    non_negative(k + ".propellant_mass_kg", s.propellant_mass_kg);
-    positive(k + ".reference_area_m2", s.reference_area_m2);
-    non_negative(k + ".nozzle_exit_area_m2", s.nozzle_exit_area_m2);
-    non_negative(k + ".nozzle_area_factor", s.exit_area_factor);
+    in_range(k + ".inert_mass_kg", s.inert_mass_kg, 0.0, kMaxMass_kg, " kg");
+    in_range(k + ".propellant_mass_kg", s.propellant_mass_kg, 0.0, kMaxMass_kg, " kg");
+    const double burnout_kg = above[i + 1] + s.inert_mass_kg;
+    if (!(burnout_kg >= kMinFinalMass_kg))
+      throw ConfigError("the stack would weigh " + num(burnout_kg) + " kg when this stage's propellant is gone (inert " +
+                            num(s.inert_mass_kg) + " kg + the stages above and the payload): it must be at least " +
+                            num(kMinFinalMass_kg) + " kg",
+                        "", k + ".inert_mass_kg");
+    positive_up_to(k + ".reference_area_m2", s.reference_area_m2, kMaxArea_m2, " m^2");
+    in_range(k + ".nozzle_exit_area_m2", s.nozzle_exit_area_m2, 0.0, kMaxArea_m2, " m^2");
+    in_range(k + ".nozzle_area_factor", s.exit_area_factor, 0.0, 10.0);
     if (s.propellant_mass_kg > 0.0) {
-      positive(k + ".isp_vac_s", s.isp_vac_s);
+      positive_up_to(k + ".isp_vac_s", s.isp_vac_s, kMaxIsp_s, " s");
       const std::string tk = k + (s.thrust_source.empty() ? ".thrust_vac_N" : ".thrust_curve");
       if (s.thrust_vac_N.empty()) throw ConfigError("missing: give thrust_vac_N or thrust_curve", "", k + ".thrust_vac_N");
       const auto& tx = s.thrust_vac_N.x();
       const auto& ty = s.thrust_vac_N.y();
       double peak = 0.0;
       for (double f : ty) {
-        require(f >= 0.0, tk, f, ">= 0 N");
+        require(f >= 0.0 && f <= kMaxThrust_N, tk, f, "between 0 and " + num(kMaxThrust_N) + " N");
         peak = std::max(peak, f);
       }
       require(peak > 0.0, tk, peak, tx.size() == 1 ? "> 0 N" : "> 0 N at some point of the curve");
+      const double burnout_g = peak / (burnout_kg * m.earth.g0_mps2);
+      if (!(burnout_g <= kMaxAcceleration_g))
+        throw ConfigError("thrust " + num(peak) + " N on the " + num(burnout_kg) + " kg left at burn-out is " +
+                              num(burnout_g) + " g; the limit is " + num(kMaxAcceleration_g) + " g (check the thrust and masses)",
+                          "", tk);
       if (tx.size() > 1 && ty.back() == 0.0) {  // the curve ends: it must burn all the propellant
         // Burn time runs from 0 at ignition; before the first knot the first value holds.
         double impulse = ty.front() * std::max(0.0, tx.front());
@@ -150,7 +186,14 @@ void validate(const Mission& m) {
                             "", tk);
       }
     }
-    if (const auto* c = std::get_if<ConstantDragConfig>(&s.aerodynamics.drag)) non_negative(k + ".aero.cd", c->cd);
+    if (const auto* c = std::get_if<ConstantDragConfig>(&s.aerodynamics.drag)) in_range(k + ".aero.cd", c->cd, 0.0, 100.0);
+    if (const auto* c = std::get_if<TableDragConfig>(&s.aerodynamics.drag)) {
+      const auto check_cd = [&](double cd) { in_range(k + ".aero.cd", cd, 0.0, 100.0); };
+      if (const auto* t1 = std::get_if<Table1D>(&c->cd)) for (double cd : t1->y()) check_cd(cd);
+      if (const auto* t2 = std::get_if<Table2D>(&c->cd)) for (double cd : t2->z()) check_cd(cd);
+    }
+    for (double slope : s.aerodynamics.lift_slope_per_rad.y())
+      in_range(k + ".aero.lift_slope_per_rad", slope, -100.0, 100.0, " 1/rad");
     build_under(k + ".aero", [&] { make_aerodynamics(s.aerodynamics); });
   }
   std::set<std::string> items;
@@ -159,12 +202,11 @@ void validate(const Mission& m) {
     const std::string k = idx("vehicle.jettison", i);
     if (j.name.empty()) throw ConfigError("every jettison item needs a name", "", k + ".name");
     if (!items.insert(j.name).second) throw ConfigError("duplicate jettison item '" + j.name + "'", "", k + ".name");
-    non_negative(k + ".mass_kg", j.mass_kg);
   }
 
   const auto& f = m.flight;
-  positive("flight.max_time_s", f.max_time_s);
-  finite("flight.impact_altitude_m", f.impact_altitude_m);
+  positive_up_to("flight.max_time_s", f.max_time_s, 1e10, " s");
+  finite("flight.impact_altitude_m", f.impact_altitude_m);  // only compared: any finite value is safe
   finite("flight.min_perigee_altitude_m", f.min_perigee_altitude_m);
   if (f.phases.empty()) throw ConfigError("the flight plan needs at least one [[flight.phase]]", "", "flight.phase");
   if (starts_vertical && !std::holds_alternative<VerticalRiseConfig>(f.phases.front().steering))
@@ -237,9 +279,12 @@ void validate(const Mission& m) {
   }
   const auto& it = m.integrator;
   in_range("integrator.rtol", it.rtol, 1e-14, 1e-2);
-  positive("integrator.atol_scale", it.atol_scale);
+  in_range("integrator.atol_scale", it.atol_scale, 1e-6, 1e6);
   non_negative("integrator.max_step_s", it.max_step_s);
   require(it.max_steps > 0, "integrator.max_steps", static_cast<double>(it.max_steps), "> 0");
+  const int order_cap = it.method == IntegratorSettings::Method::kBdf ? 5 : 12;
+  require(it.max_order >= 0 && it.max_order <= order_cap, "integrator.max_order", it.max_order,
+          "a whole number from 1 to " + std::to_string(order_cap) + " for this method (0 = the method's maximum)");
   positive("output.dt_s", m.output.dt_s);
   constexpr double kMaxGridRows = 2e6;  // 46 columns: about 0.7 GB of trajectory
   if (f.max_time_s / m.output.dt_s > kMaxGridRows)

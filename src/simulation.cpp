@@ -574,6 +574,37 @@ struct Simulation::Impl final : OdeSystem {
     return compute_flight_conditions(kinematic_state(tt, y.data()), book.seg, env);
   }
 
+  /// The first quantity of the right-hand side at (tt, x) [flight-path state] that is not finite,
+  /// as "name = value", or "" when all are: what a failed step reports instead of CVODE's flag.
+  std::string non_finite_quantity(double tt, const StateVector& x) const {
+    static const char* const kStateNames[kStateSize] = {
+        "r_m", "lon_rad", "lat_rad", "speed_m_s", "gamma_rad", "chi_rad", "mass_kg", "downrange_m",
+        "gravity_loss_m_s", "drag_loss_m_s", "steering_loss_m_s", "back_pressure_loss_m_s", "ideal_delta_v_m_s",
+        "frame_delta_v_m_s"};
+    auto show = [](const char* name, double v) { return std::string(name) + " = " + (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf"); };
+    for (std::size_t i = 0; i < kStateSize; ++i)
+      if (!std::isfinite(x[i])) return std::string("state ") + show(kStateNames[i], x[i]);
+    const FlightConditions fc = conditions(tt, x);
+    const std::pair<const char*, double> quantities[] = {
+        {"altitude_m", fc.alt_m}, {"density_kg_m3", fc.air.density_kgpm3}, {"pressure_Pa", fc.air.pressure_Pa},
+        {"temperature_K", fc.air.temperature_K}, {"speed_of_sound_m_s", fc.air.speed_of_sound_mps},
+        {"mach", fc.mach}, {"q_Pa", fc.q_Pa}, {"gravity_radial_m_s2", fc.gravity.radial_mps2},
+        {"gravity_north_m_s2", fc.gravity.north_mps2}, {"thrust_vac_N", fc.thrust_vac_N}, {"thrust_N", fc.thrust_N},
+        {"mass_flow_kg_s", fc.mass_flow_kgps}, {"throttle", fc.throttle}, {"alpha_rad", fc.alpha_rad},
+        {"beta_rad", fc.beta_rad}, {"cd", fc.cd}, {"cl_alpha_per_rad", fc.cl_alpha_per_rad}, {"drag_N", fc.drag_N},
+        {"lift_N", fc.lift_N}, {"side_force_N", fc.side_force_N}, {"force_along_N", fc.force_along_N},
+        {"force_normal_N", fc.force_normal_N}, {"force_side_N", fc.force_side_N},
+        {"frame_term_along_m_s2", fc.frame.along}, {"frame_term_normal_m_s2", fc.frame.normal},
+        {"frame_term_side_m_s2", fc.frame.side}};
+    for (const auto& [name, v] : quantities)
+      if (!std::isfinite(v)) return show(name, v);
+    StateVector xdot{};
+    flight_path_derivatives(fc, env, xdot.data());
+    for (std::size_t i = 0; i < kStateSize; ++i)
+      if (!std::isfinite(xdot[i])) return std::string("the rate of ") + show(kStateNames[i], xdot[i]);
+    return "";
+  }
+
   void begin_phase() {
     const PhaseConfig& p = phase_cfg();
     const auto s = static_cast<std::size_t>(stage);
@@ -1039,10 +1070,23 @@ struct Simulation::Impl final : OdeSystem {
         throw IntegrationError("more than integrator.max_steps = " + std::to_string(mission.integrator.max_steps) +
                                    " steps (tolerance too tight, or a stiff or singular flight; try method = \"bdf\")",
                                t_int);
-      const auto outcome = integrator->step(mission.flight.max_time_s, t_int, y_int.data(), roots_found);
+      Integrator::Outcome outcome;
+      try {
+        outcome = integrator->step(mission.flight.max_time_s, t_int, y_int.data(), roots_found);
+      } catch (const IntegrationError& e) {
+        // Name the quantity that went non-finite at the last accepted state, when one did.
+        const std::string q = non_finite_quantity(t_int, flight_path(t_int, x_int));
+        if (q.empty()) throw;
+        throw IntegrationError("the equations of motion are not finite in phase '" + phase_cfg().name + "': " + q +
+                                   " (an input out of its physical range? " + e.what() + ")",
+                               t_int);
+      }
       std::copy(y_int.begin(), y_int.begin() + kStateSize, x_int.begin());
       for (double v : x_int)
-        if (!std::isfinite(v)) throw IntegrationError("state became non-finite", t_int);
+        if (!std::isfinite(v)) {
+          const std::string q = non_finite_quantity(t_int, flight_path(t_int, x_int));
+          throw IntegrationError("the state became non-finite in phase '" + phase_cfg().name + "': " + q, t_int);
+        }
       track_step_maxima();
       if (np > 0 && max_q.t_s != max_q_grad_t) update_max_q_sensitivity();
       pending = outcome == Integrator::Outcome::kRoot ? Pending::kRoot

@@ -10,6 +10,13 @@ add_test(NAME cpp_tests COMMAND mslv_tests)
 if(TARGET mslv-run)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:mslv-run>
            ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
+  # The hostile corpus (malformed missions, tables, command lines): exit 2, a message naming what
+  # the user wrote, no output, no input changed. Standard-library Python only.
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME hostile_corpus
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/hostile_corpus.py $<TARGET_FILE:mslv-run>)
+  endif()
 endif()
 add_test(NAME consumer_find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

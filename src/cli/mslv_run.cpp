@@ -74,6 +74,13 @@ int main(int argc, char** argv) {
     return rc == 0 ? kExitOk : kExitBadInput;
   }
 
+  for (const auto& [option, path] : {std::pair<const char*, const std::string*>{"-o", &traj_path},
+                                      {"--events", &events_path}, {"--summary", &summary_path}})
+    if (app.count(option) > 0 && path->empty()) {
+      std::cerr << "mslv-run: error: " << option << ": empty file name\n";
+      return kExitBadInput;
+    }
+
   mslv::Mission mission;
   try {
     mslv::LoadOptions options;

@@ -262,13 +262,13 @@ TEST_CASE("mission errors: a string where a number belongs", "[errors]") {
 TEST_CASE("mission errors: negative propellant mass", "[errors]") {
   const std::string text = edit(kBase, "propellant_mass_kg = 20000.0", "propellant_mass_kg = -20000.0");
   check_error(error_of(text), "vehicle.stage[2].propellant_mass_kg", line_of(text, "propellant_mass_kg = -20000.0"),
-              {"invalid value -20000", "must be >= 0"});
+              {"invalid value -20000", "must be between 0 and 10000000 kg"});
 }
 
 TEST_CASE("mission errors: negative jettison mass", "[errors]") {
   const std::string text = edit(kBase, "mass_kg = 500.0", "mass_kg = -500.0");
   check_error(error_of(text), "vehicle.jettison[1].mass_kg", line_of(text, "mass_kg = -500.0"),
-              {"invalid value -500", "must be >= 0"});
+              {"invalid value -500", "must be between 0 and 10000000 kg"});
 }
 
 TEST_CASE("mission errors: isp must be positive", "[errors]") {
@@ -394,7 +394,7 @@ TEST_CASE("mission errors: bad trigger values", "[errors]") {
   SECTION("negative duration") {
     const std::string text = edit(kBase, "end = { altitude_m = 200.0 }", "end = { duration_s = -5.0 }");
     check_error(error_of(text), "flight.phase[1].end.duration_s", line_of(text, "end = { duration_s"),
-                {"invalid value -5", "must be >= 0"});
+                {"invalid value -5", "must be between 0 and 1e+10 s"});
   }
   SECTION("zero dynamic pressure in a jettison condition") {
     const std::string text = edit(kBase, "heat_flux_below_W_m2 = 1135.0", "dynamic_pressure_below_Pa = 0.0");
@@ -490,7 +490,7 @@ TEST_CASE("mission errors: thrust curve with negative thrust", "[errors]") {
   TempDir tmp;
   const std::string csv = tmp.write("thrust.csv", "time_s,thrust_vac_N\n0,2e6\n10,-1\n");
   check_error(error_of(with_thrust_curve(), tmp.dir()), "vehicle.stage[1].thrust_curve", 3,
-              {"column 'thrust_vac_N': invalid value -1: must be >= 0"}, csv);
+              {"column 'thrust_vac_N': invalid value -1: must be between 0 and 1e9 N"}, csv);
 }
 
 TEST_CASE("mission errors: thrust curve too short to burn the propellant", "[errors]") {
@@ -590,7 +590,7 @@ TEST_CASE("mission errors: validate() on a mission built in code names the key p
     CHECK(e.key() == "vehicle.stage[2].isp_vac_s");
     CHECK(e.line() == 0);
     CHECK(e.file().empty());
-    CHECK(std::string(e.what()) == "vehicle.stage[2].isp_vac_s: invalid value -1: must be > 0");
+    CHECK(std::string(e.what()) == "vehicle.stage[2].isp_vac_s: invalid value -1: must be > 0 and <= 10000 s");
   }
 }
 

@@ -106,7 +106,7 @@ def test_validate_gives_the_file_loader_message(tmp_path, default_mission):
     with pytest.raises(mslv.ConfigError) as file_err:
         mslv.load_mission(bad)
     assert code_err.value.key == file_err.value.key == "vehicle.stage[1].isp_vac_s"
-    assert code_err.value.detail == file_err.value.detail == "invalid value -3: must be > 0"
+    assert code_err.value.detail == file_err.value.detail == "invalid value -3: must be > 0 and <= 10000 s"
     assert code_err.value.file == "" and code_err.value.line == 0
     assert file_err.value.file == str(bad) and file_err.value.line > 0
     # the Simulation validates too, with the same message

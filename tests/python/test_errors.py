@@ -29,9 +29,9 @@ def test_config_error_from_a_file_has_file_line_key(tmp_path):
     with pytest.raises(mslv.ConfigError) as e:
         mslv.load_mission(p)
     err = e.value
-    assert str(err) == f"{p}:{line}: vehicle.stage[2].isp_vac_s: invalid value -3: must be > 0"
+    assert str(err) == f"{p}:{line}: vehicle.stage[2].isp_vac_s: invalid value -3: must be > 0 and <= 10000 s"
     assert (err.file, err.line, err.key, err.detail) == (str(p), line, "vehicle.stage[2].isp_vac_s",
-                                                        "invalid value -3: must be > 0")
+                                                        "invalid value -3: must be > 0 and <= 10000 s")
 
 
 def test_config_error_unknown_key_suggests(tmp_path):

@@ -75,6 +75,10 @@ class Table2D {
   /// Interpolated value; NaN for a NaN argument; throws ConfigError for an empty table.
   double operator()(double x, double y) const { return evaluate(x, y); }
   AutoDiff operator()(const AutoDiff& x, const AutoDiff& y) const { return evaluate(x, y); }
+  const std::vector<double>& x() const { return x_; }
+  const std::vector<double>& y() const { return y_; }
+  const std::vector<double>& z() const { return z_; }  ///< row-major values
+  bool empty() const { return z_.empty(); }
 
  private:
   static void check_increasing(const std::vector<double>& v, const std::string& what) {
