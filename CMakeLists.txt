@@ -23,6 +23,23 @@ option(MSLV_BUILD_TESTS "Build the C++ tests" ${MSLV_DEFAULT_TESTS})
 option(MSLV_BUILD_CLI "Build the mslv-run command" ON)
 option(MSLV_BUILD_PYTHON "Build the Python extension module (bindings/)" ${MSLV_DEFAULT_PYTHON})
 option(MSLV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+# Sanitizer builds (scripts/sanitize.sh): e.g. -DMSLV_SANITIZE=address,undefined instruments every
+# target (library, tests, CLI, fuzzers) and compiles toml++ into the loader from its headers, so
+# that the parser is instrumented too.
+set(MSLV_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
+option(MSLV_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
+if(MSLV_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage feedback from the library, not only the targets
+endif()
+if(MSLV_SANITIZE)
+  add_compile_options(-fsanitize=${MSLV_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${MSLV_SANITIZE})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # gcc 12 under -fsanitize reports false maybe-uninitialized inside std::function/std::regex
+    # (Catch2); the release build keeps the warning.
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -55,7 +72,14 @@ target_include_directories(mslv PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mslv
   PUBLIC Eigen3::Eigen
-  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared tomlplusplus::tomlplusplus)
+  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
+if(MSLV_SANITIZE OR MSLV_BUILD_FUZZERS)
+  # toml++ from its headers (TOML_HEADER_ONLY defaults to 1), instrumented with the rest.
+  get_target_property(MSLV_TOML_INCLUDES tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+  target_include_directories(mslv SYSTEM PRIVATE ${MSLV_TOML_INCLUDES})
+else()
+  target_link_libraries(mslv PRIVATE tomlplusplus::tomlplusplus)
+endif()
 target_compile_options(mslv PRIVATE ${MSLV_WARNINGS})
 target_compile_definitions(mslv PRIVATE MSLV_VERSION="${PROJECT_VERSION}")
 
@@ -125,3 +149,7 @@ endif()
 
 option(MSLV_BUILD_BENCH "Build the benchmark program bench_mslv (bench/, docs/performance.md)" ON)
 add_subdirectory(bench)
+
+if(MSLV_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

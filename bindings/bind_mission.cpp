@@ -325,25 +325,13 @@ void bind_mission(py::module_& m) {
   def_member(mis, "flight", &Mission::flight, "FlightPlan.");
   def_member(mis, "integrator", &Mission::integrator, "IntegratorSettings.");
   def_member(mis, "output", &Mission::output, "OutputSettings.");
-  mis.def_property(
-         "stages", [](Mission& mm) -> std::vector<StageConfig>& { return mm.vehicle.stages; },
-         [](Mission& mm, const std::vector<StageConfig>& v) {
-           std::vector<StageConfig> value = v;
-           detach(mm.vehicle.stages);
-           mm.vehicle.stages = std::move(value);
-         },
-         "Shortcut for vehicle.stages.")
-      .def_property(
-          "phases", [](Mission& mm) -> std::vector<PhaseConfig>& { return mm.flight.phases; },
-          [](Mission& mm, const std::vector<PhaseConfig>& v) {
-            std::vector<PhaseConfig> value = v;
-            detach(mm.flight.phases);
-            mm.flight.phases = std::move(value);
-          },
-          "Shortcut for flight.phases.")
-      .def("validate", [](const Mission& mm) { validate(mm); },
-           "Checks every value as the file loader does. Raises ConfigError whose key is the mission-file\n"
-           "key path of the bad value (e.g. 'vehicle.stage[2].isp_vac_s'), without file and line.")
+  def_member_at(mis, "stages", [](Mission& mm) -> std::vector<StageConfig>& { return mm.vehicle.stages; },
+                "Shortcut for vehicle.stages.");
+  def_member_at(mis, "phases", [](Mission& mm) -> std::vector<PhaseConfig>& { return mm.flight.phases; },
+                "Shortcut for flight.phases.");
+  mis.def("validate", [](const Mission& mm) { validate(mm); },
+          "Checks every value as the file loader does. Raises ConfigError whose key is the mission-file\n"
+          "key path of the bad value (e.g. 'vehicle.stage[2].isp_vac_s'), without file and line.")
       .def("copy", [](const Mission& mm) { return Mission(mm); }, "An independent deep copy.")
       .def("__copy__", [](const Mission& mm) { return Mission(mm); })
       .def("__deepcopy__", [](const Mission& mm, py::dict) { return Mission(mm); }, py::arg("memo"));

@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <typeinfo>
 #include <variant>
 #include <vector>
@@ -133,18 +134,30 @@ py::object reference_into(T& v, py::handle parent) {
   return py::cast(&v, py::return_value_policy::reference_internal, parent);
 }
 
-/// Read/write property over a member of a bound class type: the getter returns a reference (edits
-/// stick), the setter detaches the old value's Python objects before assigning.
+/// `target = v`, detaching the Python objects inside the old value first (`v` may itself be one
+/// of them: it is copied before).
+template <class M>
+void assign_detaching(M& target, const M& v) {
+  M value = v;
+  detach(target);
+  target = std::move(value);
+}
+
+/// Read/write property over a member of a bound class type reached by `access(C&) -> M&`: the
+/// getter returns a reference (edits stick), the setter detaches the old value's Python objects
+/// before assigning.
+template <class C, class Access>
+void def_member_at(py::class_<C>& cls, const char* name, Access access, const char* doc) {
+  using M = std::remove_reference_t<decltype(access(std::declval<C&>()))>;
+  cls.def_property(
+      name, [access](C& c) -> M& { return access(c); },  // def_property returns it reference_internal
+      [access](C& c, const M& v) { assign_detaching(access(c), v); }, doc);
+}
+
+/// def_member_at for a data member.
 template <class C, class M>
 void def_member(py::class_<C>& cls, const char* name, M C::*member, const char* doc) {
-  cls.def_property(
-      name, [member](C& c) -> M& { return c.*member; },  // def_property returns it reference_internal
-      [member](C& c, const M& v) {
-        M value = v;  // `v` may live inside c.*member
-        detach(c.*member);
-        c.*member = std::move(value);
-      },
-      doc);
+  def_member_at(cls, name, [member](C& c) -> M& { return c.*member; }, doc);
 }
 
 /// Read/write property over a member returned by value (tables: Python never edits them in place).
@@ -163,12 +176,7 @@ void def_variant(py::class_<C>& cls, const char* name, V C::*member, const char*
       [member](py::object self) -> py::object {
         return std::visit([&](auto& alt) { return reference_into(alt, self); }, self.cast<C&>().*member);
       },
-      [member](C& c, const V& v) {
-        V value = v;
-        detach(c.*member);
-        c.*member = std::move(value);
-      },
-      doc);
+      [member](C& c, const V& v) { assign_detaching(c.*member, v); }, doc);
 }
 
 /// Python index `i` (negative from the end) into a list of `size`; IndexError when outside.
@@ -206,12 +214,7 @@ void bind_list(py::module_& m, const char* name, const char* doc) {
           py::arg("slice"), "Copies of the elements in `slice`.")
       .def(
           "__setitem__",
-          [](List& v, std::ptrdiff_t i, const T& x) {
-            const std::size_t k = list_index(i, v.size());
-            T value = x;  // `x` may be an element of v
-            detach(v[k]);
-            v[k] = std::move(value);
-          },
+          [](List& v, std::ptrdiff_t i, const T& x) { assign_detaching(v[list_index(i, v.size())], x); },
           py::arg("index"), py::arg("value"))
       .def(
           "__delitem__",

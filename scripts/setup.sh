@@ -5,7 +5,9 @@
 #   setup.sh [--packages-only] [--test-tools] [--venv DIR [--extras EXTRAS]]
 #
 # --packages-only  install the Debian packages, skip the C++ build in build/
-# --test-tools     also install what the tests need beyond the build (valgrind)
+# --test-tools     also install what the tests need beyond the build: valgrind, and clang with
+#                  its sanitizer and libFuzzer runtimes (and OpenMP, which SUNDIALS' CMake package
+#                  asks for) for scripts/fuzz.sh
 # --venv DIR       also make DIR a Python venv with the mslv package pip-installed into it
 #                  (created if missing; reinstalled only when the sources changed). pip builds
 #                  in build-py/<name of DIR>, kept between runs.
@@ -31,7 +33,7 @@ done
 
 PACKAGES=(g++ cmake ninja-build libeigen3-dev libsundials-dev libtomlplusplus-dev catch2 libcli11-dev
           python3 python3-venv python3-dev)
-if [ "$TEST_TOOLS" = 1 ]; then PACKAGES+=(valgrind); fi
+if [ "$TEST_TOOLS" = 1 ]; then PACKAGES+=(valgrind clang libclang-rt-14-dev libfuzzer-14-dev libomp-14-dev); fi
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

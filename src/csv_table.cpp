@@ -69,7 +69,11 @@ const std::vector<double>& CsvTable::column(const std::string& name) const {
 
 CsvTable read_csv_table(const std::string& path, const std::vector<std::string>& required,
                         const std::vector<std::string>& optional) {
-  const std::string text = read_input_file(path, kMaxTableFileBytes, "table file");
+  return parse_csv_table(read_input_file(path, kMaxTableFileBytes, "table file"), path, required, optional);
+}
+
+CsvTable parse_csv_table(const std::string& text, const std::string& path, const std::vector<std::string>& required,
+                         const std::vector<std::string>& optional) {
   if (const auto nul = text.find('\0'); nul != std::string::npos)
     throw ConfigError("not a text table (a NUL byte)", path, "",
                       1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n')));

@@ -12,6 +12,11 @@ if(TARGET mslv-run)
            ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
   # The hostile corpus (malformed missions, tables, command lines): exit 2, a message naming what
   # the user wrote, no output, no input changed. Standard-library Python only.
+  find_program(MSLV_VALGRIND valgrind)
+  if(MSLV_VALGRIND AND NOT MSLV_SANITIZE)
+    add_test(NAME valgrind_missions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/valgrind_missions.sh
+             $<TARGET_FILE:mslv-run> ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/valgrind_work)
+  endif()
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_Interpreter_FOUND)
     add_test(NAME hostile_corpus
@@ -21,4 +26,5 @@ endif()
 add_test(NAME consumer_find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work -DGENERATOR=${CMAKE_GENERATOR}
+                 -DSANITIZE=${MSLV_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)

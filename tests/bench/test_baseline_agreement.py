@@ -10,7 +10,7 @@ both and compare:
 - at the mission's own tolerance, with mslv-run's trajectory CSV: the same trajectory on the
   output grid (altitude, speed, flight-path angle, mass), within the integration tolerance.
 
-Needs numpy and scipy (skipped with the reason otherwise) and the built engine: build/mslv-run and
+Needs numpy and scipy (the test extra; a missing one fails the run) and the built engine: build/mslv-run and
 build/bench/bench_mslv (`cmake --build build`), or MSLV_BUILD_DIR pointing at another build.
 """
 

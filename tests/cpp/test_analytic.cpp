@@ -103,10 +103,28 @@ TEST_CASE("a vehicle that burns out during the vertical rise falls back and impa
   m.flight.impact_altitude_m = 0.0;
   Simulation sim(m);
   CHECK(sim.run() == Status::kImpact);
-  // Apex and impact in closed form for uniform-ish gravity are checked loosely; the point here
-  // is that the ending is a status with a message.
+  // The ending is a status with a message.
   CHECK_THAT(sim.summary().message, mslv_test::contains("impact"));
   CHECK(sim.state()[kSpeed] < -100.0);
+  // No drag, point-mass gravity, no rotation: from burnout on, the energy V^2/2 - mu/r is
+  // conserved, so the apex and the impact speed follow in closed form.
+  const double mu = m.earth.mu_m3ps2, R = m.earth.radius_m;
+  const EventRecord* burnout = nullptr;
+  for (const auto& e : sim.events())
+    if (e.trigger == "depletion") burnout = &e;
+  REQUIRE(burnout != nullptr);
+  const double rb = R + burnout->alt_m, vb = burnout->speed_mps;
+  const double energy = 0.5 * vb * vb - mu / rb;
+  const double apex_alt = -mu / energy - R;
+  const auto& t = sim.trajectory().column("t_s");
+  const auto& alt = sim.trajectory().column("alt_m");
+  double highest = 0.0;
+  for (std::size_t i = 0; i < t.size(); ++i) highest = std::max(highest, alt[i]);
+  // the 1 s grid samples the apex within g dt^2 / 8 of the top
+  CHECK(highest <= apex_alt + 1e-3);
+  CHECK(highest >= apex_alt - 9.81 / 8.0 - 1e-3);
+  const double r_impact = sim.state()[kRadius];
+  CHECK_THAT(sim.state()[kSpeed], WithinRel(-std::sqrt(2.0 * (energy + mu / r_impact)), 1e-8));
   // impact fires 1 mm below the threshold (so rounding on the pad cannot fire it)
   CHECK_THAT(sim.state()[kRadius] - m.earth.radius_m, WithinAbs(-1e-3, 1e-6));
 }

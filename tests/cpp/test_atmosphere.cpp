@@ -64,8 +64,9 @@ TEST_CASE("exponential atmosphere: the paper's corrected coefficients", "[atmosp
   CHECK_THAT(atm.sample(0.0).density_kgpm3, WithinRel(1.2256, 1e-12));
   CHECK_THAT(atm.sample(5000.0).density_kgpm3, WithinRel(1.2256 * std::exp(-5000.0 / 9144.0), 1e-12));
   CHECK_THAT(atm.sample(30e3).density_kgpm3, WithinRel(1.7523 * std::exp(-30e3 / 6705.6), 1e-12));
-  // 0.0034 slug/ft^3 is 1.7523 kg/m^3 (1 slug/ft^3 = 515.379 kg/m^3).
-  CHECK_THAT(0.0034 * 515.378818, WithinRel(1.7523, 1e-4));
+  // The upper layer's base density is the paper's 0.0034 slug/ft^3 (1 slug/ft^3 = 515.378818 kg/m^3),
+  // to the 5 digits the model keeps.
+  CHECK_THAT(atm.sample(30e3).density_kgpm3 / std::exp(-30e3 / 6705.6), WithinRel(0.0034 * 515.378818, 1e-4));
   // The two layers meet within 1 % at 9144 m (Zarchan's fit).
   CHECK_THAT(atm.sample(9144.0 - 1e-9).density_kgpm3, WithinRel(atm.sample(9144.0).density_kgpm3, 1e-2));
   // p and T stay physical where the paper's pressure formula fails (above 44.3 km).

@@ -83,20 +83,36 @@ TEST_CASE("the gap between the formulations shrinks with the tolerance", "[formu
 }
 
 TEST_CASE("purely east or north flight on a non-rotating Earth stays in its plane", "[formulations]") {
-  for (double az : {90.0, 0.0}) {
+  // On a non-rotating sphere the flight is planar and the same whatever the direction: the
+  // east (az 90) and north (az 0) launches must agree with each other in both formulations, stay
+  // in their planes, and reproduce the Curtis gravity turn (../shared/reference/curtis.md, n = 7)
+  // to the digits the reference prints (half a unit of its last digit).
+  double speed[2][2], downrange[2][2], alt[2][2];
+  const double azimuths[2] = {90.0, 0.0};
+  const IntegratorSettings::Formulation forms[2] = {IntegratorSettings::Formulation::kFlightPath,
+                                                    IntegratorSettings::Formulation::kInertial};
+  for (int a = 0; a < 2; ++a) {
     Mission m = load_mission(mslv_test::source_path("data/missions/curtis_n7.toml"));
-    m.launch.azimuth_rad = az * kDegToRad;
+    m.launch.azimuth_rad = azimuths[a] * kDegToRad;
     m.launch.latitude_rad = 0.0;
-    for (auto f : {IntegratorSettings::Formulation::kFlightPath, IntegratorSettings::Formulation::kInertial}) {
-      const Simulation s = fly(m, f, 1e-10);
-      INFO("azimuth " << az);
-      // The 2-D Curtis equations: same burnout state whatever the direction.
-      CHECK_THAT(s.summary().speed_mps, WithinRel(5736.56, 1e-5));
-      CHECK_THAT(s.summary().downrange_m, WithinRel(318332.9, 1e-5));
-      if (az == 90.0) CHECK_THAT(s.state()[kLatitude], WithinAbs(0.0, 1e-12));
+    for (int f = 0; f < 2; ++f) {
+      const Simulation s = fly(m, forms[f], 1e-10);
+      INFO("azimuth " << azimuths[a] << ", formulation " << f);
+      if (a == 0) CHECK_THAT(s.state()[kLatitude], WithinAbs(0.0, 1e-12));
       else CHECK_THAT(std::remainder(s.state()[kLongitude], 2 * kPi), WithinAbs(0.0, 1e-12));
-      CHECK_THAT(s.summary().downrange_m, WithinRel(s.summary().downrange_m, 1e-12));
+      speed[a][f] = s.summary().speed_mps;
+      downrange[a][f] = s.summary().downrange_m;
+      alt[a][f] = s.summary().alt_m;
+      CHECK_THAT(speed[a][f], WithinAbs(5736.6, 0.05));        // 5.7366 km/s
+      CHECK_THAT(downrange[a][f], WithinAbs(318.33e3, 5.0));   // 318.33 km
+      CHECK_THAT(alt[a][f], WithinAbs(110.38e3, 5.0));         // 110.38 km
     }
+  }
+  for (int f = 0; f < 2; ++f) {  // east against north: the same numbers to the integration error
+    INFO("formulation " << f);
+    CHECK_THAT(speed[1][f], WithinRel(speed[0][f], 1e-9));
+    CHECK_THAT(downrange[1][f], WithinRel(downrange[0][f], 1e-9));
+    CHECK_THAT(alt[1][f], WithinRel(alt[0][f], 1e-9));
   }
 }
 

@@ -92,12 +92,14 @@ TEST_CASE("a jettison during a gamma(mu) burn keeps mu continuous", "[events][st
   bool seen = false;
   for (std::size_t k = 0; k < sim.events().size(); ++k) {
     if (sim.events()[k].name != "jettison fairing") continue;
-    seen = true;
+    int pairs = 0;
     for (std::size_t i = 0; i + 1 < ev.size(); ++i)
       if (ev[i] == double(k + 1) && ev[i + 1] == double(k + 1)) {
         CHECK_THAT(mu[i + 1], WithinAbs(mu[i], 1e-12));
         CHECK_THAT(alpha[i + 1], WithinAbs(alpha[i], 0.5));  // only the mass changes F_N / m
+        ++pairs;
       }
+    seen = pairs >= 1;  // the event's before and after rows were compared
   }
   CHECK(seen);
 }

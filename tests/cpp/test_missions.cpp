@@ -71,12 +71,25 @@ TEST_CASE("the default MSLV reaches a closed orbit with perigee above 200 km", "
   CHECK(s.perigee_alt_m > 200e3);
   CHECK(s.orbit.eccentricity < 0.05);
   const Mission& m = sim.mission();
-  const double liftoff = m.vehicle.payload_mass_kg + 100.0 + 1000 + 9000 + 350 + 2800 + 90 + 700;
-  CHECK(liftoff > 10e3);
-  CHECK(liftoff < 25e3);
-  // Separations drop exactly the inert mass of the spent stage.
-  for (const auto& e : sim.events())
-    if (e.name.find("S1 separation") != std::string::npos) CHECK_THAT(e.mass_before_kg - e.mass_after_kg, WithinRel(1000.0, 1e-9));
+  // Lift-off mass: the first row's mass is the sum of the file's masses.
+  double liftoff = m.vehicle.payload_mass_kg;
+  for (const auto& st : m.vehicle.stages) liftoff += st.inert_mass_kg + st.propellant_mass_kg;
+  for (const auto& j : m.vehicle.jettison_items) liftoff += j.mass_kg;
+  CHECK(liftoff == 200.0 + 100.0 + 1000 + 9000 + 350 + 2800 + 90 + 700);
+  CHECK_THAT(sim.trajectory().column("mass_kg").front(), WithinRel(liftoff, 1e-15));
+  // Separations drop exactly the inert mass of the spent stage: both of them.
+  int separations = 0;
+  for (const auto& e : sim.events()) {
+    if (e.name.find("S1 separation") != std::string::npos) {
+      CHECK_THAT(e.mass_before_kg - e.mass_after_kg, WithinRel(1000.0, 1e-9));
+      ++separations;
+    }
+    if (e.name.find("S2 separation") != std::string::npos) {
+      CHECK_THAT(e.mass_before_kg - e.mass_after_kg, WithinRel(350.0, 1e-9));
+      ++separations;
+    }
+  }
+  CHECK(separations == 2);
 }
 
 TEST_CASE("VEGA reaches orbit with its four stages and the fairing dropped on heat flux", "[missions][vega]") {
@@ -95,12 +108,22 @@ TEST_CASE("VEGA reaches orbit with its four stages and the fairing dropped on he
     const auto& tr = sim.trajectory();
     const auto& t = tr.column("t_s");
     const auto& q = tr.column("heat_flux_W_m2");
+    int rows = 0;
     for (std::size_t i = 0; i < t.size(); ++i)
-      if (t[i] == e.t_s) CHECK_THAT(q[i], WithinRel(1135.0, 1e-6));
+      if (t[i] == e.t_s) {
+        CHECK_THAT(q[i], WithinRel(1135.0, 1e-6));
+        ++rows;
+      }
+    CHECK(rows >= 1);  // the event has its rows
   }
   CHECK(fairing);
-  // Published sequence: max q near 53 s (we: constant average thrust).
-  CHECK_THAT(s.max_q_Pa.t_s, WithinAbs(55.0, 8.0));
+  int separations = 0;
+  for (const auto& e : sim.events()) separations += e.stage_after == e.stage_before + 1;
+  CHECK(separations == 3);  // four stages: three separations
+  // Published sequence: max q near 53 s (../shared/reference/vega.md). The mission flies each
+  // solid motor at its constant average thrust (the documented simplification; the P80's real
+  // curve starts higher), which puts max q about 7 s late: within 15 % of the published time.
+  CHECK_THAT(s.max_q_Pa.t_s, WithinAbs(53.0, 0.15 * 53.0));
 }
 
 TEST_CASE("delta-v budget closes on a non-rotating Earth", "[missions][budget]") {

@@ -113,6 +113,7 @@ def test_validate_gives_the_file_loader_message(tmp_path, default_mission):
     with pytest.raises(mslv.ConfigError) as sim_err:
         mslv.Simulation(m)
     assert sim_err.value.key == "vehicle.stage[1].isp_vac_s"
+    assert sim_err.value.detail == code_err.value.detail
 
 
 def _small_mission_dict():

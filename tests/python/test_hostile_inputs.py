@@ -1,5 +1,5 @@
 """Hostile inputs: the corpus of malformed missions, tables and command lines
-(tests/corpus/hostile_corpus.py) against both mslv-run builds, and the same classes reached from
+(tests/corpus/hostile_corpus.py) against the installed mslv-run, and the same classes reached from
 Python (values that overflow, internal trigger kinds, a steering function's bad command, empty
 tables)."""
 
@@ -27,13 +27,9 @@ def test_the_corpus_is_large():
     assert len({c.name for c in CASES}) == len(CASES)
 
 
+# The CMake build's mslv-run runs the corpus in CTest (release and sanitizer builds); here the
+# one pip installed with the package.
 @pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
-def test_cpp_build_rejects(case, cpp_build_mslv_run, tmp_path):
-    failure = corpus.run_case(cpp_build_mslv_run, case, tmp_path)
-    assert failure is None, failure
-
-
-@pytest.mark.parametrize("case", CASES[::7], ids=[c.name for c in CASES[::7]])
 def test_installed_mslv_run_rejects(case, mslv_run_cmd, tmp_path):
     failure = corpus.run_case(str(mslv_run_cmd), case, tmp_path)
     assert failure is None, failure
@@ -118,3 +114,63 @@ def test_untrusted_text_cannot_name_tables_elsewhere(tmp_path):
     with pytest.raises(mslv.ConfigError, match="outside the mission's folder"):
         mslv.load_mission_string(linked, base_dir=tmp_path)
     assert mslv.load_mission_string(linked, base_dir=tmp_path, confine_tables=False).vehicle.stages
+
+
+def _mutations(rng, value, depth=0):
+    """A hostile replacement for one value of a mission dict."""
+    choices = [None, math.nan, math.inf, -math.inf, 1e308, -1e308, 1e-300, 0, -1, 2**70, "", "x" * 300, "\u041d",
+               True, [], [1.0, "a"], {}, {"law": "magic"}, {"unknown": 1}]
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        choices += [value * rng.choice([-1.0, 1e6, 1e-6, 0.0]), value + rng.uniform(-1e3, 1e3)]
+    return rng.choice(choices)
+
+
+def _paths(node, prefix=()):
+    if isinstance(node, dict):
+        for k, v in node.items():
+            yield prefix + (k,)
+            yield from _paths(v, prefix + (k,))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            yield prefix + (i,)
+            yield from _paths(v, prefix + (i,))
+
+
+def test_random_hostile_dicts_never_crash(tmp_path):
+    """The dict-to-mission path (mission_from_dict: TOML text, then the loader) under 400 random
+    hostile edits of the default mission: each gives a Mission or a clean Python error, and what
+    loads flies (capped) to a Result or a clean mslv error."""
+    import copy
+    import random
+    import tomllib
+
+    base = tomllib.loads(DEFAULT_MISSION.read_text())
+    base["vehicle"]["stage"] = [dict(s, aero=dict(s["aero"], file=str(REPO / "data" / "aero" / "mv_cd.csv")))
+                                for s in base["vehicle"]["stage"]]
+    paths = list(_paths(base))
+    rng = random.Random(20261217)
+    outcomes = {"loaded": 0, "refused": 0, "flown": 0}
+    for _ in range(400):
+        d = copy.deepcopy(base)
+        for _ in range(rng.randint(1, 3)):
+            path = rng.choice(paths)
+            node = d
+            try:
+                for p in path[:-1]:
+                    node = node[p]
+                node[path[-1]] = _mutations(rng, node[path[-1]])
+            except (KeyError, IndexError, TypeError):
+                continue
+        try:
+            m = mslv.mission_from_dict(d, confine_tables=False)
+        except (mslv.ConfigError, TypeError, ValueError):
+            outcomes["refused"] += 1
+            continue
+        outcomes["loaded"] += 1
+        m.integrator.max_steps = min(m.integrator.max_steps, 3000)
+        try:
+            mslv.simulate(m)
+            outcomes["flown"] += 1
+        except mslv.Error:
+            pass
+    assert outcomes["refused"] > 100 and outcomes["loaded"] >= 10 and outcomes["flown"] >= 5, outcomes

@@ -18,9 +18,14 @@ def test_default_mission_reaches_orbit(default_result):
     assert s["orbit"]["apogee_alt_m"] >= s["orbit"]["perigee_alt_m"]
     assert s["orbit"]["eccentricity"] < 0.05
     assert s["mission"] == "mslv_default"
-    # budget closes: ideal - losses - inertial gain = residual, as the JSON says
+    # budget closes: ideal - losses + frame terms - relative speed gain = residual, as the JSON
+    # says, and the residual is integration error only
     b = s["delta_v_budget"]
     assert b["ideal_m_s"] > 8000.0
+    closed = (b["ideal_m_s"] - b["gravity_loss_m_s"] - b["drag_loss_m_s"] - b["steering_loss_m_s"]
+              - b["back_pressure_loss_m_s"] + b["frame_terms_m_s"] - b["relative_speed_gain_m_s"])
+    assert closed == pytest.approx(b["residual_m_s"], abs=1e-9)
+    assert abs(b["residual_m_s"]) < 1e-6 * b["ideal_m_s"]
     assert s["final_state"]["mass_kg"] == pytest.approx(200 + 90 + 0.0, abs=1.0)  # payload + S3 inert
 
 

@@ -17,9 +17,14 @@ struct CsvTable {
   const std::vector<double>& column(const std::string& name) const;
 };
 
-/// Reads `path`; requires exactly the columns in `required` (in any order) plus any in
-/// `optional`. Throws ConfigError naming the file, the line and the bad cell.
+/// Reads `path` (a regular file of at most 64 MiB); requires exactly the columns in `required`
+/// (in any order) plus any in `optional`. Throws ConfigError naming the file, the line and the
+/// bad cell (quoted short and escaped; header cells that are not names are never echoed).
 CsvTable read_csv_table(const std::string& path, const std::vector<std::string>& required,
                         const std::vector<std::string>& optional = {});
+
+/// The same from the file's content `text`; `path` names it in messages.
+CsvTable parse_csv_table(const std::string& text, const std::string& path, const std::vector<std::string>& required,
+                         const std::vector<std::string>& optional = {});
 
 }  // namespace mslv
