@@ -117,6 +117,16 @@ void validate(const Mission& m) {
       in_range(k + ".scale_height_m", a->layers[i].scale_height_m, 1.0, 1e12, " m");  // 1e9 m: "no atmosphere" in tests
     }
   }
+  if (const auto* a = std::get_if<TableAtmosphereConfig>(&m.atmosphere)) {
+    // Per row, as the file loader checks them (a table set in code gets the same ranges).
+    const auto rows = [&](const char* key, const std::vector<double>& v, double hi, const char* unit) {
+      for (std::size_t i = 0; i < v.size(); ++i) positive_up_to(idx(std::string("atmosphere.") + key, i), v[i], hi, unit);
+    };
+    rows("density_kg_m3", a->density_kgpm3, 1e3, " kg/m^3");
+    rows("pressure_Pa", a->pressure_Pa, 1e8, " Pa");
+    rows("temperature_K", a->temperature_K, 1e5, " K");
+    for (std::size_t i = 0; i < a->alt_m.size(); ++i) in_range(idx("atmosphere.alt_m", i), a->alt_m[i], -1e6, 1e9, " m");
+  }
   build_under("atmosphere", [&] { make_atmosphere(m.atmosphere); });
   if (const auto* g = std::get_if<InverseSquareGravityConfig>(&m.gravity)) {
     in_range("gravity.g0_m_s2", g->g0_mps2, 0.1, 100.0, " m/s^2");

@@ -1,5 +1,6 @@
 // Gravity, aerodynamics, propulsion, steering laws and orbit elements against closed forms.
 #include <cmath>
+#include <limits>
 
 #include "catch_compat.hpp"
 #include "mslv/analysis/orbit.hpp"
@@ -13,6 +14,7 @@
 #include "mslv/vehicle/paper_drag_correlation.hpp"
 #include "mslv/vehicle/propulsion.hpp"
 #include "mslv/vehicle/table_aerodynamics.hpp"
+#include "test_support.hpp"
 
 using namespace mslv;
 using Catch::Matchers::WithinAbs;
@@ -159,4 +161,33 @@ TEST_CASE("inertial velocity adds the Earth's rotation", "[frames]") {
   CHECK_THAT(s2.v_I.norm(), WithinRel(100.0 + w * r * std::cos(0.2), 1e-13));
   CHECK_THAT(s2.r_I.norm(), WithinRel(r, 1e-15));
   CHECK_THAT(std::atan2(s2.r_I.y(), s2.r_I.x()), WithinRel(0.3 + w * 1000.0, 1e-13));
+}
+
+TEST_CASE("first_non_finite names the first quantity of the right-hand side that is not finite", "[models][reliability]") {
+  mslv::FlightConditions fc;  // all zero: finite
+  CHECK(mslv::first_non_finite(fc).empty());
+  fc.drag_N = std::numeric_limits<double>::infinity();
+  CHECK(mslv::first_non_finite(fc) == "drag_N = inf");
+  fc.air.density_kgpm3 = std::nan("");  // earlier in the chain of causes: named first
+  CHECK(mslv::first_non_finite(fc) == "density_kg_m3 = nan");
+  fc = mslv::FlightConditions{};
+  fc.frame.side = -std::numeric_limits<double>::infinity();
+  CHECK(mslv::first_non_finite(fc) == "frame_term_side_m_s2 = -inf");
+}
+
+TEST_CASE("a table atmosphere set in code gets the file's ranges per row", "[models][reliability]") {
+  mslv::Mission m = mslv_test::vertical_burn(1000.0, 1000.0, 250.0, 30e3, 9.81, 6.378e6);
+  mslv::TableAtmosphereConfig t;
+  t.alt_m = {0.0, 1e5};
+  t.density_kgpm3 = {1.2, 1e300};  // would overflow q = rho V^2 / 2
+  t.pressure_Pa = {1e5, 1.0};
+  t.temperature_K = {288.0, 200.0};
+  m.atmosphere = t;
+  try {
+    mslv::validate(m);
+    FAIL("accepted a density of 1e300 kg/m^3");
+  } catch (const mslv::ConfigError& e) {
+    CHECK(e.key() == "atmosphere.density_kg_m3[2]");
+    CHECK_THAT(std::string(e.what()), mslv_test::contains("<= 1000 kg/m^3"));
+  }
 }

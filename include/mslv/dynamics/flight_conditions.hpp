@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "mslv/core/autodiff.hpp"
 #include "mslv/core/constants.hpp"
@@ -173,6 +175,26 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
   fc.force_normal_N = fc.thrust_N * sin(fc.alpha_rad) + fc.lift_N;
   fc.force_side_N = fc.thrust_N * ca * sin(fc.beta_rad) + fc.side_force_N;
   return fc;
+}
+
+/// The first quantity of `fc` (altitude, air, gravity, thrust, steering, coefficients, forces,
+/// frame terms, in that order) that is not finite, as "name = nan" / "inf" / "-inf", or "" when
+/// all are: what a failed integration step reports instead of the integrator's flag alone.
+inline std::string first_non_finite(const FlightConditions& fc) {
+  const std::pair<const char*, double> quantities[] = {
+      {"altitude_m", fc.alt_m}, {"density_kg_m3", fc.air.density_kgpm3}, {"pressure_Pa", fc.air.pressure_Pa},
+      {"temperature_K", fc.air.temperature_K}, {"speed_of_sound_m_s", fc.air.speed_of_sound_mps},
+      {"mach", fc.mach}, {"q_Pa", fc.q_Pa}, {"gravity_radial_m_s2", fc.gravity.radial_mps2},
+      {"gravity_north_m_s2", fc.gravity.north_mps2}, {"thrust_vac_N", fc.thrust_vac_N}, {"thrust_N", fc.thrust_N},
+      {"mass_flow_kg_s", fc.mass_flow_kgps}, {"throttle", fc.throttle}, {"alpha_rad", fc.alpha_rad},
+      {"beta_rad", fc.beta_rad}, {"cd", fc.cd}, {"cl_alpha_per_rad", fc.cl_alpha_per_rad}, {"drag_N", fc.drag_N},
+      {"lift_N", fc.lift_N}, {"side_force_N", fc.side_force_N}, {"force_along_N", fc.force_along_N},
+      {"force_normal_N", fc.force_normal_N}, {"force_side_N", fc.force_side_N},
+      {"frame_term_along_m_s2", fc.frame.along}, {"frame_term_normal_m_s2", fc.frame.normal},
+      {"frame_term_side_m_s2", fc.frame.side}};
+  for (const auto& [name, v] : quantities)
+    if (!std::isfinite(v)) return std::string(name) + " = " + (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
+  return "";
 }
 
 }  // namespace mslv
