@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import json
 import math
+import signal
 import subprocess
+import time
 
 import pytest
 
@@ -136,3 +138,53 @@ def test_outputs_never_overwrite_an_input(tmp_path, mslv_cmd):
     assert "is an input of this run" in r.stderr
     assert (mission.read_bytes(), table.read_bytes()) == before
     assert not list(tmp_path.glob(".*part*"))
+
+
+LONG_COAST = """
+name = "long coast"
+[launch]
+altitude_m = 400e3
+speed_m_s = 7670.0
+flight_path_angle_deg = 0.0
+[vehicle]
+[[vehicle.stage]]
+name = "bus"
+inert_mass_kg = 100.0
+propellant_mass_kg = 0.0
+isp_vac_s = 300.0
+thrust_vac_N = 1000.0
+reference_area_m2 = 1.0
+[flight]
+max_time_s = 1e9
+[[flight.phase]]
+name = "coast"
+thrust = false
+steering = { law = "gravity_turn" }
+end = { duration_s = 1e9 }
+[integrator]
+max_steps = 1000000000
+[output]
+dt_s = 1000.0
+"""
+
+
+@pytest.mark.parametrize("sig, code, word", [(signal.SIGINT, 130, "interrupted"), (signal.SIGTERM, 143, "terminated")])
+def test_mslv_run_stops_cleanly_on_a_signal(tmp_path, mslv_cmd, sig, code, word):
+    """A years-long coast, stopped by SIGINT or SIGTERM: the exit code, a message, and no output
+    (not even a temporary). Started with SIGINT ignored, as a shell starts background jobs."""
+    mission = tmp_path / "coast.toml"
+    mission.write_text(LONG_COAST)
+    out = tmp_path / "out"
+    p = subprocess.Popen([str(mslv_cmd), "run", str(mission), "-o", str(out), "--no-plots"], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
+    try:
+        time.sleep(3.0)  # past the start-up, inside the integration
+        assert p.poll() is None, p.communicate()
+        p.send_signal(sig)
+        _, err = p.communicate(timeout=60)
+    finally:
+        if p.poll() is None:
+            p.kill()
+    assert p.returncode == code, err
+    assert word in err
+    assert not out.exists() or not any(out.iterdir())
