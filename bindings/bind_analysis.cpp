@@ -108,20 +108,23 @@ void bind_analysis(py::module_& m) {
         "Value of the field at key path `path`, in the path's unit. Raises ConfigError for a bad path.");
   m.def("set_parameter", &set_parameter, py::arg("mission"), py::arg("path"), py::arg("value"),
         "Sets the field at key path `path` (value in the path's unit). Raises ConfigError for a bad path.");
+  // Each copies the mission before releasing the GIL: another thread may change it meanwhile.
   m.def("compute_sensitivities", [](const Mission& mission, const std::vector<std::string>& parameters) {
           SensitivityReport r;
+          const Mission copy = mission;
           {
             py::gil_scoped_release nogil;
-            r = compute_sensitivities(mission, parameters);
+            r = compute_sensitivities(copy, parameters);
           }
           return report_dict(r);
         }, py::arg("mission"), py::arg("parameters"),
         "One flight with exact sensitivities to the parameters (key paths): dict of outputs, Jacobian, final state.");
   m.def("flight_outputs", [](const Mission& mission) {
           SensitivityReport r;
+          const Mission copy = mission;
           {
             py::gil_scoped_release nogil;
-            Simulation sim(mission);
+            Simulation sim(copy);
             sim.run();
             r = flight_report(sim);
           }
@@ -149,9 +152,10 @@ void bind_analysis(py::module_& m) {
               if (PyErr_CheckSignals() != 0) throw py::error_already_set();
             };
           TargetResult r;
+          const Mission copy = mission;
           {
             py::gil_scoped_release nogil;
-            r = solve_targets(mission, fp, tc, opt, report);
+            r = solve_targets(copy, fp, tc, opt, report);
           }
           py::dict d;
           d["converged"] = r.converged;

@@ -199,11 +199,11 @@ void bind_mission(py::module_& m) {
       .def(py::init([](const std::string& name, double v) { return Trigger{trigger_kind_from_name(name), v}; }),
            py::arg("kind"), py::arg("value") = 0.0,
            "Trigger('altitude_m', 200.0): kind by its file name; value in the unit of the name.")
-      .def_readwrite("kind", &Trigger::kind, "Trigger.Kind.")
       .def_readwrite("value", &Trigger::value, "Threshold in the unit of the kind's name (s, m, m/s, Pa, W/m^2).")
       .def_property_readonly("name", [](const Trigger& t) { return std::string(trigger_name(t.kind)); },
                              "File name of the kind.")
       .def("__repr__", &trigger_repr);
+  def_value(trig, "kind", &Trigger::kind, "Trigger.Kind (a copy: assign to change it).");
   bind_list<Trigger>(m, "TriggerList", "Trigger list (list-like; elements by reference).");
 
   py::class_<VerticalRiseConfig> vr(m, "VerticalRiseConfig", "law = \"vertical\": gamma and heading held.");
@@ -289,8 +289,8 @@ void bind_mission(py::module_& m) {
   py::enum_<IntegratorSettings::Method>(integ, "Method", "CVODE linear multistep method.")
       .value("adams", IntegratorSettings::Method::kAdams)
       .value("bdf", IntegratorSettings::Method::kBdf);
-  integ.def_readwrite("method", &IntegratorSettings::method, "IntegratorSettings.Method.adams or .bdf.")
-      .def_readwrite("rtol", &IntegratorSettings::rtol, "Relative tolerance [-].")
+  def_value(integ, "method", &IntegratorSettings::method, "IntegratorSettings.Method.adams or .bdf.");
+  integ.def_readwrite("rtol", &IntegratorSettings::rtol, "Relative tolerance [-].")
       .def_readwrite("atol_scale", &IntegratorSettings::atol_scale, "atol_i = rtol * atol_scale * size_i [-].")
       .def_readwrite("max_step_s", &IntegratorSettings::max_step_s, "Largest step [s]; 0 = unlimited.")
       .def_readwrite("max_steps", &IntegratorSettings::max_steps, "Most internal steps of the whole run [-].")
@@ -298,8 +298,8 @@ void bind_mission(py::module_& m) {
   py::enum_<IntegratorSettings::Formulation>(integ, "Formulation", "Equations of motion integrated.")
       .value("flight_path", IntegratorSettings::Formulation::kFlightPath, "spherical flight-path form")
       .value("inertial", IntegratorSettings::Formulation::kInertial, "inertial Cartesian form");
-  integ.def_readwrite("formulation", &IntegratorSettings::formulation,
-                      "Equations of motion: IntegratorSettings.Formulation.flight_path or .inertial.");
+  def_value(integ, "formulation", &IntegratorSettings::formulation,
+            "Equations of motion: IntegratorSettings.Formulation.flight_path or .inertial.");
 
   py::class_<OutputSettings> out(m, "OutputSettings", "Output grid ([output]).");
   def_kwargs_init(out);

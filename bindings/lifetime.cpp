@@ -70,20 +70,23 @@ void HeldReferences::take(const Exposed& objects) {
       py::handle h = py::detail::get_object_handle(objects[k].ptr, tinfo);
       if (!h) break;
       auto* inst = reinterpret_cast<py::detail::instance*>(h.ptr());
+      held_.push_back({inst, tinfo, k, objects[k].ptr});  // first: if it throws, nothing was taken
       py::detail::deregister_instance(inst, objects[k].ptr, tinfo);
-      held_.push_back({inst, tinfo, k, objects[k].ptr});
     }
   }
 }
 
 void HeldReferences::place(const Exposed& objects, py::handle keep_alive) {
+  // The keep-alive links first (they may allocate, and throw): until all are made, every object
+  // still points where it did and the destructor puts it back there.
+  if (keep_alive)
+    for (const Held& h : held_) py::detail::keep_alive_impl(py::handle(reinterpret_cast<PyObject*>(h.inst)), keep_alive);
   std::vector<Held> held;
   held.swap(held_);
-  for (const Held& h : held) {
+  for (const Held& h : held) {  // no allocation beyond the registry's own node
     void* ptr = objects.at(h.index).ptr;
     h.inst->get_value_and_holder(h.tinfo).value_ptr() = ptr;
     py::detail::register_instance(h.inst, ptr, h.tinfo);
-    if (keep_alive) py::detail::keep_alive_impl(py::handle(reinterpret_cast<PyObject*>(h.inst)), keep_alive);
   }
 }
 

@@ -25,7 +25,8 @@ mkdir -p "$BUILD/corpus" "$BUILD/artifacts"
 seed() {  # seed <target>: the working corpus, filled from the seeds on the first run
   local dir="$BUILD/corpus/$1"
   mkdir -p "$dir"
-  cp -n "$ROOT/fuzz/corpus/$1/"* "$dir/" 2>/dev/null || true
+  local seeds="$ROOT/fuzz/corpus/${1#fuzz_}"  # fuzz/corpus/mission_loader/ seeds fuzz_mission_loader
+  if [ -d "$seeds" ]; then cp -n "$seeds"/* "$dir/"; fi
   case "$1" in
     fuzz_mission_loader)
       for m in "$ROOT"/data/missions/*.toml; do  # tables resolve against data/ in the target
@@ -58,9 +59,10 @@ for target in fuzz_mission_loader fuzz_csv_table fuzz_mission_values; do
   [ "$target" = fuzz_mission_loader ] && extra+=(-dict="$ROOT/fuzz/mission.dict" -max_len=8192)
   [ "$target" = fuzz_csv_table ] && extra+=(-max_len=4096)
   log="$BUILD/artifacts/$target.log"
+  rm -f "$BUILD"/artifacts/fuzz-*.log  # the per-worker logs of an earlier -jobs run
   echo "fuzz.sh: $target for ${SECONDS_PER_TARGET} s (log $log)" >&2
   set +e
-  (cd "$BUILD/artifacts" && "$BUILD/fuzz/$target" "${extra[@]}" -max_total_time="$SECONDS_PER_TARGET" \
+  (cd "$BUILD/artifacts" && "$BUILD/fuzz/$target" ${extra[@]+"${extra[@]}"} -max_total_time="$SECONDS_PER_TARGET" \
      -timeout=25 -rss_limit_mb=4096 -print_final_stats=1 ${JOBS_ARGS[@]+"${JOBS_ARGS[@]}"} \
      -artifact_prefix="$BUILD/artifacts/$target-" "$corpus") > "$log" 2>&1
   rc=$?

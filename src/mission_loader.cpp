@@ -312,7 +312,6 @@ void each_row(const Table& t, const std::string& k, const CsvTable& csv, const s
     if (!ok(c[r])) t.table_fail(k, csv.path, "column '" + col + "': invalid value " + fmt(c[r]) + ": must be " + allowed, csv.lines[r]);
 }
 bool is_non_negative(double v) { return v >= 0.0; }
-bool is_positive(double v) { return v > 0.0; }
 // The ranges validate() applies to the same values, checked here per row so that the message
 // names the table's line.
 bool is_drag_coefficient(double v) { return v >= 0.0 && v <= 100.0; }
@@ -376,8 +375,10 @@ AtmosphereConfig read_atmosphere(Table t) {
     const CsvTable csv = t.csv("file", {"alt_m", "density_kg_m3", "pressure_Pa", "temperature_K"});
     if (csv.rows() < 2) t.table_fail("file", csv.path, "an atmosphere table needs at least two altitude rows", 0);
     increasing(t, "file", csv, "alt_m");
-    for (const char* col : {"density_kg_m3", "pressure_Pa", "temperature_K"})
-      each_row(t, "file", csv, col, is_positive, "> 0");
+    each_row(t, "file", csv, "alt_m", [](double v) { return v >= -1e6 && v <= 1e9; }, "between -1e6 and 1e9 m");
+    each_row(t, "file", csv, "density_kg_m3", [](double v) { return v > 0.0 && v <= 1e3; }, "> 0 and <= 1000 kg/m^3");
+    each_row(t, "file", csv, "pressure_Pa", [](double v) { return v > 0.0 && v <= 1e8; }, "> 0 and <= 1e8 Pa");
+    each_row(t, "file", csv, "temperature_K", [](double v) { return v > 0.0 && v <= 1e5; }, "> 0 and <= 1e5 K");
     c.source = csv.path;
     c.alt_m = csv.column("alt_m");
     c.density_kgpm3 = csv.column("density_kg_m3");
@@ -909,7 +910,9 @@ std::pair<int, std::size_t> line_and_column(const std::string& text, std::size_t
   return {line, offset - (nl == std::string::npos ? 0 : nl + 1) + 1};
 }
 
-Mission parse(const std::string& text, Context& ctx) {
+Mission parse(const std::string& file_text, Context& ctx) {
+  // A UTF-8 byte-order mark (some Windows editors write one) is not part of the TOML.
+  const std::string text = file_text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? file_text.substr(3) : file_text;
   // toml++ has undefined behaviour on some malformed input, so the encoding is checked first.
   auto refuse = [&](std::size_t offset, const std::string& what) {
     const auto [line, column] = line_and_column(text, offset);

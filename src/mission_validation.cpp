@@ -118,7 +118,8 @@ void validate(const Mission& m) {
     }
   }
   if (const auto* a = std::get_if<TableAtmosphereConfig>(&m.atmosphere)) {
-    // Per row, as the file loader checks them (a table set in code gets the same ranges).
+    // Per row, as the file loader checks them (there with the table's line; a table set in code
+    // gets the same ranges).
     const auto rows = [&](const char* key, const std::vector<double>& v, double hi, const char* unit) {
       for (std::size_t i = 0; i < v.size(); ++i) positive_up_to(idx(std::string("atmosphere.") + key, i), v[i], hi, unit);
     };

@@ -11,7 +11,9 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <streambuf>
 
+#include <fcntl.h>
 #include <pthread.h>
 #include <signal.h>
 #include <unistd.h>
@@ -70,12 +72,48 @@ struct PendingSlot {
 PendingSlot g_pending[kPendingSlots];
 std::mutex g_pending_mutex;  // serialises claiming slots between threads (never taken in a handler)
 
-/// A temporary file beside its target, removed unless renamed into place.
+/// A temporary file beside its target, created exclusively (O_EXCL, never through a link planted
+/// under its name) and removed unless renamed into place.
 class Temporary {
  public:
-  explicit Temporary(const std::filesystem::path& target)
-      : path_(target.parent_path() / ("." + target.filename().string() + ".part-" + std::to_string(::getpid()) + "-" +
-                                      std::to_string(counter_++))) {
+  /// `given` names the output in messages.
+  Temporary(const std::filesystem::path& target, const std::string& given) {
+    for (int attempt = 0;; ++attempt) {
+      path_ = target.parent_path() / ("." + target.filename().string() + ".part-" + std::to_string(::getpid()) + "-" +
+                                      std::to_string(counter_++));
+      claim_slot();  // before the file exists, so that a signal handler can always remove it
+      fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+      if (fd_ >= 0) return;
+      const int err = errno;
+      release();
+      if (err != EEXIST || attempt == 100) throw Error("cannot write " + given + ": " + std::strerror(err));
+    }
+  }
+  Temporary(const Temporary&) = delete;
+  Temporary& operator=(const Temporary&) = delete;
+  ~Temporary() {
+    if (fd_ >= 0) ::close(fd_);
+    if (!renamed_) ::unlink(path_.c_str());
+    release();
+  }
+  int fd() const { return fd_; }
+  /// Closes the file and renames it onto `target`; false (with `error`) on failure.
+  bool rename_to(const std::filesystem::path& target, std::error_code& error) {
+    if (::close(fd_) != 0) {
+      fd_ = -1;
+      error = std::error_code(errno, std::generic_category());
+      return false;
+    }
+    fd_ = -1;
+    std::filesystem::rename(path_, target, error);
+    if (error) return false;
+    renamed_ = true;
+    release();
+    return true;
+  }
+
+ private:
+  void claim_slot() {
     const std::string s = path_.string();
     if (s.size() >= kPendingPathBytes) return;  // not tracked by the handler; still removed normally
     std::lock_guard<std::mutex> lock(g_pending_mutex);
@@ -87,34 +125,53 @@ class Temporary {
       break;
     }
   }
-  Temporary(const Temporary&) = delete;
-  Temporary& operator=(const Temporary&) = delete;
-  ~Temporary() {
-    if (!renamed_) {
-      std::error_code ec;
-      std::filesystem::remove(path_, ec);
-    }
-    release();
-  }
-  const std::filesystem::path& path() const { return path_; }
-  /// Renames onto `target`; false (errno-style message in `error`) on failure.
-  bool rename_to(const std::filesystem::path& target, std::error_code& error) {
-    std::filesystem::rename(path_, target, error);
-    if (error) return false;
-    renamed_ = true;
-    release();
-    return true;
-  }
-
- private:
   void release() {
     if (slot_ >= 0) g_pending[slot_].used.store(false, std::memory_order_release);
     slot_ = -1;
   }
   static inline std::atomic<unsigned> counter_{0};
   std::filesystem::path path_;
+  int fd_ = -1;
   int slot_ = -1;
   bool renamed_ = false;
+};
+
+/// An output stream buffer over a file descriptor (the temporary's), buffered in 64 KiB.
+class DescriptorBuffer : public std::streambuf {
+ public:
+  explicit DescriptorBuffer(int fd) : fd_(fd) { setp(buf_, buf_ + sizeof buf_); }
+  ~DescriptorBuffer() override { drain(); }
+  int error() const { return error_; }  ///< errno of the first failed write, 0 if none
+
+ protected:
+  int overflow(int c) override {
+    if (drain() != 0) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return drain(); }
+
+ private:
+  int drain() {
+    for (const char* p = pbase(); p < pptr();) {
+      const ssize_t n = ::write(fd_, p, static_cast<std::size_t>(pptr() - p));
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        if (error_ == 0) error_ = errno;
+        setp(buf_, buf_ + sizeof buf_);
+        return -1;
+      }
+      p += n;
+    }
+    setp(buf_, buf_ + sizeof buf_);
+    return 0;
+  }
+  int fd_;
+  int error_ = 0;
+  char buf_[1 << 16];
 };
 
 /// Whether two paths name one file (the same spelling after resolving links and dots, or the same
@@ -240,25 +297,39 @@ void write_outputs(const std::vector<OutputFile>& outputs, const std::vector<std
   check_outputs(outputs, inputs);
   // Write every regular-file output to its temporary (devices and pipes in place), then rename.
   std::vector<std::unique_ptr<Temporary>> temporaries(outputs.size());
+  std::vector<fs::path> targets(outputs.size());
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     const OutputFile& o = outputs[i];
-    const fs::path target(o.path);
-    std::error_code stat_error;
-    const fs::file_status st = fs::status(target, stat_error);
-    const bool in_place = fs::exists(st) && !fs::is_regular_file(st);
-    fs::path file = target;
-    if (!in_place) {
-      temporaries[i] = std::make_unique<Temporary>(target);
-      file = temporaries[i]->path();
+    fs::path target(o.path);
+    std::error_code ec;
+    // Through a link (/dev/stdout redirected to a file, a user's link): write the file it names,
+    // beside that file, and leave the link alone. A link to a pipe or terminal is written in place.
+    if (fs::is_symlink(fs::symlink_status(target, ec))) {
+      const fs::path real = fs::canonical(target, ec);
+      if (!ec) target = real;
     }
-    errno = 0;
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot write " + o.path + (errno ? ": " + std::string(std::strerror(errno)) : std::string()));
+    targets[i] = target;
+    const fs::file_status st = fs::status(target, ec);
+    if (fs::exists(st) && !fs::is_regular_file(st)) {
+      errno = 0;
+      std::ofstream out(target, std::ios::binary);
+      if (!out) throw Error("cannot write " + o.path + (errno ? ": " + std::string(std::strerror(errno)) : std::string()));
+      o.write(out);
+      out.flush();
+      if (!out) throw Error("error while writing " + o.path + (errno ? ": " + std::string(std::strerror(errno)) : std::string()));
+      continue;
+    }
+    temporaries[i] = std::make_unique<Temporary>(target, o.path);
+    DescriptorBuffer buf(temporaries[i]->fd());
+    std::ostream out(&buf);
     o.write(out);
     out.flush();
-    if (!out) throw Error("error while writing " + o.path + (errno ? ": " + std::string(std::strerror(errno)) : std::string()));
+    if (!out || buf.error() != 0)
+      throw Error("error while writing " + o.path + (buf.error() ? ": " + std::string(std::strerror(buf.error())) : std::string()));
   }
-  // Renaming is quick; SIGINT/SIGTERM wait until it is done so that a handler never sees half a set.
+  // Renaming is quick; SIGINT/SIGTERM wait until it is done so that a handler never sees half a
+  // set. (A rename in the target's own folder needs no space; should one fail all the same, the
+  // outputs renamed before it stay.)
   sigset_t block, previous;
   sigemptyset(&block);
   sigaddset(&block, SIGINT);
@@ -267,7 +338,7 @@ void write_outputs(const std::vector<OutputFile>& outputs, const std::vector<std
   std::string failure;
   for (std::size_t i = 0; i < outputs.size() && failure.empty(); ++i) {
     std::error_code ec;
-    if (temporaries[i] && !temporaries[i]->rename_to(outputs[i].path, ec))
+    if (temporaries[i] && !temporaries[i]->rename_to(targets[i], ec))
       failure = "cannot write " + outputs[i].path + ": " + ec.message();
   }
   pthread_sigmask(SIG_SETMASK, &previous, nullptr);

@@ -575,8 +575,17 @@ struct Simulation::Impl final : OdeSystem {
   }
 
   /// The first quantity of the right-hand side at (tt, x) [flight-path state] that is not finite,
-  /// as "name = value", or "" when all are: what a failed step reports instead of CVODE's flag.
-  std::string non_finite_quantity(double tt, const StateVector& x) const {
+  /// as "name = value", or "" when all are (or when evaluating them fails): what a failed step
+  /// reports instead of CVODE's flag. Steering laws are pure functions of their input (an
+  /// external one by contract), so evaluating it once more changes nothing.
+  std::string non_finite_quantity(double tt, const StateVector& x) const noexcept {
+    try {
+      return non_finite_quantity_or_throw(tt, x);
+    } catch (...) {
+      return "";
+    }
+  }
+  std::string non_finite_quantity_or_throw(double tt, const StateVector& x) const {
     static const char* const kStateNames[kStateSize] = {
         "r_m", "lon_rad", "lat_rad", "speed_m_s", "gamma_rad", "chi_rad", "mass_kg", "downrange_m",
         "gravity_loss_m_s", "drag_loss_m_s", "steering_loss_m_s", "back_pressure_loss_m_s", "ideal_delta_v_m_s",
@@ -1059,15 +1068,16 @@ struct Simulation::Impl final : OdeSystem {
                                    " steps (tolerance too tight, or a stiff or singular flight; try method = \"bdf\")",
                                t_int);
       Integrator::Outcome outcome;
+      const double t_accepted = t_int;  // the step may move t_int before it fails
       try {
         outcome = integrator->step(mission.flight.max_time_s, t_int, y_int.data(), roots_found);
       } catch (const IntegrationError& e) {
         // Name the quantity that went non-finite at the last accepted state, when one did.
-        const std::string q = non_finite_quantity(t_int, flight_path(t_int, x_int));
+        const std::string q = non_finite_quantity(t_accepted, flight_path(t_accepted, x_int));
         if (q.empty()) throw;
         throw IntegrationError("the equations of motion are not finite in phase '" + phase_cfg().name + "': " + q +
                                    " (an input out of its physical range? " + e.what() + ")",
-                               t_int);
+                               t_accepted);
       }
       std::copy(y_int.begin(), y_int.begin() + kStateSize, x_int.begin());
       for (double v : x_int)

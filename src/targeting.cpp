@@ -128,17 +128,28 @@ class Solver {
   Point evaluate(const Eigen::VectorXd& p, bool with_jacobian) {
     Point pt;
     pt.p = p;
-    const Mission m = mission_at(p);
     const bool exact = options_.jacobian == TargetOptions::Jacobian::kExact;
-    if (exact && with_jacobian) {
-      Simulation sim(m, paths_);
-      sim.run();
-      pt.report = flight_report(sim);
-      pt.jacobian = pt.report.jacobian;
-    } else {
-      Simulation sim(m);
-      sim.run();
-      pt.report = flight_report(sim);
+    try {
+      const Mission m = mission_at(p);
+      if (exact && with_jacobian) {
+        Simulation sim(m, paths_);
+        sim.run();
+        pt.report = flight_report(sim);
+        pt.jacobian = pt.report.jacobian;
+      } else {
+        Simulation sim(m);
+        sim.run();
+        pt.report = flight_report(sim);
+      }
+    } catch (const Error& e) {
+      // A trial point that cannot be flown (a value out of its range, a failed integration) is
+      // a point to step back from, not the end of the solve.
+      ++runs_;
+      pt.report.message = e.what();
+      pt.y = Eigen::VectorXd::Constant(kFlightOutputCount, std::nan(""));
+      pt.status = Status::kRunning;
+      pt.usable = false;
+      return pt;
     }
     ++runs_;
     cpu_s_ += pt.report.cpu_time_s;

@@ -886,10 +886,10 @@ class Trigger:
     @property
     def kind(self) -> Trigger.Kind:
         """
-        Trigger.Kind.
+        Trigger.Kind (a copy: assign to change it).
         """
     @kind.setter
-    def kind(self, arg0: Trigger.Kind) -> None:
+    def kind(self, arg1: Trigger.Kind) -> None:
         ...
     @property
     def name(self) -> str:
@@ -1568,7 +1568,7 @@ class IntegratorSettings:
         Equations of motion: IntegratorSettings.Formulation.flight_path or .inertial.
         """
     @formulation.setter
-    def formulation(self, arg0: IntegratorSettings.Formulation) -> None:
+    def formulation(self, arg1: IntegratorSettings.Formulation) -> None:
         ...
     @property
     def max_order(self) -> int:
@@ -1600,7 +1600,7 @@ class IntegratorSettings:
         IntegratorSettings.Method.adams or .bdf.
         """
     @method.setter
-    def method(self, arg0: IntegratorSettings.Method) -> None:
+    def method(self, arg1: IntegratorSettings.Method) -> None:
         ...
     @property
     def rtol(self) -> float:

@@ -16,6 +16,7 @@ from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Seque
 import numpy as np
 
 from . import _core, _toml
+from .errors import ConfigError, SimulationError
 
 #: Rows of :attr:`Sensitivities.final_state` (the flight-path state, core/state.hpp).
 STATE_NAMES = ("r_m", "lon_rad", "lat_rad", "speed_m_s", "gamma_rad", "chi_rad", "mass_kg", "downrange_m",
@@ -392,8 +393,13 @@ class _Problem:
         hit = self.cache.get(key)
         if hit is not None and (hit[1] is not None or not gradients):
             return hit
-        m = self.mission_at(z)
-        d = _core.compute_sensitivities(m, self.paths) if gradients else _core.flight_outputs(m)
+        try:
+            m = self.mission_at(z)
+            d = _core.compute_sensitivities(m, self.paths) if gradients else _core.flight_outputs(m)
+        except (ConfigError, SimulationError):
+            # a trial point that cannot be flown (a value out of its range, a failed integration)
+            nan = np.full(len(OUTPUT_NAMES), np.nan)
+            return nan, (np.zeros((len(OUTPUT_NAMES), len(self.paths))) if gradients else None)
         y = np.asarray(d["values"], dtype=float)
         J = np.asarray(d["jacobian"], dtype=float).reshape(len(OUTPUT_NAMES), -1) * self.scale if gradients else None
         with self._lock:
@@ -561,7 +567,8 @@ def optimise(mission: Any, free: FreeSpec, objective: str, *, maximise: bool = T
                 band = 100.0 * _core.default_target_tolerance(name)
                 v = y[prob.row(name)]
                 excess += max(0.0, (lo - v) / band, (v - hi) / band)
-            return prob.sign * prob.objective_value(z, y) / obj_scale + 10.0 * excess
+            value = prob.sign * prob.objective_value(z, y) / obj_scale + 10.0 * excess
+            return value if np.isfinite(value) else 1e30  # a point that could not be flown
 
         zb = list(zip((prob.lower - prob.p0) / prob.scale, (prob.upper - prob.p0) / prob.scale))
 

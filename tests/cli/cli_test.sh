@@ -90,4 +90,10 @@ for sig in INT TERM; do
   ls -a "$WORK" | grep -q '\.part-' && fail "SIG$sig left a temporary"
   [ -e "$WORK/sig.csv" ] && fail "SIG$sig left an output"
 done
+# --summary /dev/stdout redirected to a file: the file gets the summary, /dev/stdout stays a link
+"$BIN" "$M" -q -o /dev/null --summary /dev/stdout > "$WORK/via_stdout.json" || fail "--summary /dev/stdout exit $?"
+grep -q '"status": "orbit"' "$WORK/via_stdout.json" || fail "--summary /dev/stdout: no summary in the redirected file"
+[ -L /dev/stdout ] || [ ! -e /dev/stdout ] || fail "/dev/stdout is no longer a link"
+ls -a /dev | grep -q '\.part-' && fail "a temporary was left in /dev"
+
 echo "cli tests passed"

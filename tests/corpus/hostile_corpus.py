@@ -227,6 +227,10 @@ def cases() -> List[Case]:
                        ("/etc/passwd", "/etc/passwd"), ("the mission itself", "mission.toml")):
         text = DEFAULT.replace('file = "../aero/mv_cd.csv"', f'file = "{path}"', 1)
         out.append(Case(f"table path: {what}", text.encode(), ["{M}:", "vehicle.stage[1].aero.file"]))
+    atm = replace_section(DEFAULT, "atmosphere", 'model = "table"\nfile = "atm.csv"')
+    out.append(Case("atmosphere table in g/m^3", atm.encode(), ["atm.csv:2: atmosphere.file", "density_kg_m3", "<= 1000 kg/m^3"],
+                    setup=lambda d: (d / "m" / "atm.csv").write_text(
+                        "alt_m,density_kg_m3,pressure_Pa,temperature_K\n0,1225,101325,288.15\n1e5,0.0006,0.03,195\n")))
     fifo = DEFAULT.replace('file = "../aero/mv_cd.csv"', 'file = "fifo.csv"', 1)
     out.append(Case("table path: a FIFO", fifo.encode(), ["{M}:", "vehicle.stage[1].aero.file", "FIFO"],
                     setup=lambda d: os.mkfifo(d / "m" / "fifo.csv")))

@@ -98,6 +98,14 @@ def test_empty_tables_raise_instead_of_reading_memory():
     assert math.isnan(mslv.Table1D([0.0, 1.0], [1.0, 2.0])(math.nan))
 
 
+def test_a_byte_order_mark_is_not_an_error(tmp_path):
+    """Some Windows editors start UTF-8 files with a byte-order mark: the mission still loads."""
+    text = DEFAULT_MISSION.read_text().replace('"../aero/mv_cd.csv"', f'"{REPO / "data" / "aero" / "mv_cd.csv"}"')
+    p = tmp_path / "bom.toml"
+    p.write_bytes(b"\xef\xbb\xbf" + text.encode())
+    assert mslv.load_mission(p).name == "mslv_default"
+
+
 def test_untrusted_text_cannot_name_tables_elsewhere(tmp_path):
     text = DEFAULT_MISSION.read_text().replace('"../aero/mv_cd.csv"', '"/etc/passwd"')
     with pytest.raises(mslv.ConfigError, match="outside the mission's folder"):

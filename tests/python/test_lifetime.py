@@ -130,6 +130,17 @@ SEQUENCES = textwrap.dedent(f"""
     assert m.flight.jettison_events[0].when.value == 2e5
     m.flight.jettison_events[0].when = mslv.Trigger("time_s", 1.0)
     assert when.value == 2e5 and m.flight.jettison_events[0].when.value == 1.0
+    # Enum members are values: a kept kind survives its list's reallocation.
+    m = mslv.load_mission(PATH)
+    k = next(i for i, p in enumerate(m.phases) if len(p.end))
+    kind = m.phases[k].end[0].kind
+    for _ in range(30):
+        m.phases[k].end.append(mslv.Trigger("time_s", 1.0))
+    gc.collect()
+    assert kind == m.phases[k].end[0].kind
+    method = m.integrator.method
+    m.integrator = mslv.IntegratorSettings(method=mslv.IntegratorSettings.Method.bdf)
+    assert method == mslv.IntegratorSettings.Method.adams
     print("sequences ok")
 """)
 

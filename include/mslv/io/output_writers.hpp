@@ -27,10 +27,12 @@ struct OutputFile {
 /// Writes `outputs` all or nothing. Before anything is written, two outputs naming one file or an
 /// output naming one of `inputs` (the mission and its tables) is a ConfigError; a directory or a
 /// missing folder is an Error.
-/// Each regular-file output is written to a temporary beside it (".NAME.part-PID-N"); only when
-/// every one is complete are they renamed into place, so a failure (an I/O error, an exception in
-/// a writer) leaves every target as it was and no temporary behind. Devices and pipes
-/// (/dev/null, a FIFO) are written in place. Errors (mslv::Error) name the path as given.
+/// Each regular-file output is written to a temporary beside it (".NAME.part-PID-N", created
+/// exclusively); only when every one is complete are they renamed into place, so a failure (an
+/// I/O error, an exception in a writer) leaves every target as it was and no temporary behind.
+/// Devices and pipes (/dev/null, a FIFO) are written in place; a path through a symbolic link
+/// (/dev/stdout redirected to a file) writes the file the link names. Errors (mslv::Error) name
+/// the path as given.
 void write_outputs(const std::vector<OutputFile>& outputs, const std::vector<std::string>& inputs = {});
 
 /// The checks write_outputs makes before writing (ConfigError naming the option and path), for
