@@ -16,6 +16,7 @@
 #include "mslv/core/errors.hpp"
 #include "mslv/analysis/sensitivity.hpp"
 #include "input_file.hpp"
+#include "physical_limits.hpp"
 #include "mslv/io/csv_table.hpp"
 #include "mslv/simulation/mission_parameters.hpp"
 #include "suggestion.hpp"
@@ -25,9 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Largest diameter whose area stays within validate()'s 1000 m^2 (so a derived area never
-/// fails against a key the file does not contain).
-constexpr double kMaxDiameter_m = 35.0;
+using limits::kMaxDiameter_m;  // diameters are checked as diameters, not as the areas they become
 
 struct Context {
   std::string file;
@@ -312,11 +311,15 @@ void each_row(const Table& t, const std::string& k, const CsvTable& csv, const s
     if (!ok(c[r])) t.table_fail(k, csv.path, "column '" + col + "': invalid value " + fmt(c[r]) + ": must be " + allowed, csv.lines[r]);
 }
 bool is_non_negative(double v) { return v >= 0.0; }
-// The ranges validate() applies to the same values, checked here per row so that the message
-// names the table's line.
-bool is_drag_coefficient(double v) { return v >= 0.0 && v <= 100.0; }
-bool is_lift_slope(double v) { return v >= -100.0 && v <= 100.0; }
-bool is_thrust(double v) { return v >= 0.0 && v <= 1e9; }
+// The ranges validate() applies to the same values (physical_limits.hpp), checked here per row so
+// that the message names the table's line.
+bool is_drag_coefficient(double v) { return v >= 0.0 && v <= limits::kMaxDragCoefficient; }
+bool is_lift_slope(double v) { return std::abs(v) <= limits::kMaxLiftSlope_per_rad; }
+bool is_thrust(double v) { return v >= 0.0 && v <= limits::kMaxThrust_N; }
+bool is_table_altitude(double v) { return v >= limits::kMinTableAltitude_m && v <= limits::kMaxTableAltitude_m; }
+bool is_density(double v) { return v > 0.0 && v <= limits::kMaxDensity_kgpm3; }
+bool is_pressure(double v) { return v > 0.0 && v <= limits::kMaxPressure_Pa; }
+bool is_temperature(double v) { return v > 0.0 && v <= limits::kMaxTemperature_K; }
 
 /// y(x) from two columns of the table named by `k`; x must increase strictly.
 Table1D table1d(const Table& t, const std::string& k, const CsvTable& csv, const std::string& x, const std::string& y) {
@@ -375,10 +378,10 @@ AtmosphereConfig read_atmosphere(Table t) {
     const CsvTable csv = t.csv("file", {"alt_m", "density_kg_m3", "pressure_Pa", "temperature_K"});
     if (csv.rows() < 2) t.table_fail("file", csv.path, "an atmosphere table needs at least two altitude rows", 0);
     increasing(t, "file", csv, "alt_m");
-    each_row(t, "file", csv, "alt_m", [](double v) { return v >= -1e6 && v <= 1e9; }, "between -1e6 and 1e9 m");
-    each_row(t, "file", csv, "density_kg_m3", [](double v) { return v > 0.0 && v <= 1e3; }, "> 0 and <= 1000 kg/m^3");
-    each_row(t, "file", csv, "pressure_Pa", [](double v) { return v > 0.0 && v <= 1e8; }, "> 0 and <= 1e8 Pa");
-    each_row(t, "file", csv, "temperature_K", [](double v) { return v > 0.0 && v <= 1e5; }, "> 0 and <= 1e5 K");
+    each_row(t, "file", csv, "alt_m", is_table_altitude, "between -1e6 and 1e9 m");
+    each_row(t, "file", csv, "density_kg_m3", is_density, "> 0 and <= 1000 kg/m^3");
+    each_row(t, "file", csv, "pressure_Pa", is_pressure, "> 0 and <= 1e8 Pa");
+    each_row(t, "file", csv, "temperature_K", is_temperature, "> 0 and <= 1e5 K");
     c.source = csv.path;
     c.alt_m = csv.column("alt_m");
     c.density_kgpm3 = csv.column("density_kg_m3");

@@ -7,6 +7,7 @@
 
 #include "mslv/simulation/mission.hpp"
 #include "mslv/simulation/model_factory.hpp"
+#include "physical_limits.hpp"
 
 namespace mslv {
 namespace {
@@ -31,14 +32,7 @@ void positive_up_to(const std::string& key, double v, double hi, const std::stri
   require(std::isfinite(v) && v > 0.0 && v <= hi, key, v, "> 0 and <= " + num(hi) + unit);
 }
 
-// Physical ranges: generous for any launch vehicle (and planet) that can be flown, tight enough
-// that no product or quotient inside the models overflows.
-constexpr double kMaxMass_kg = 1e7;          // 10 000 t (Saturn V: 2 900 t)
-constexpr double kMaxThrust_N = 1e9;         // 30 x Saturn V
-constexpr double kMaxArea_m2 = 1e3;          // a 35 m diameter
-constexpr double kMaxIsp_s = 1e4;            // electric propulsion
-constexpr double kMaxAcceleration_g = 1e3;   // at burn-out, on any stage
-constexpr double kMinFinalMass_kg = 1e-3;
+using namespace limits;
 
 /// The mission-file name of a steering law.
 const char* law_name(const SteeringConfig& s) {
@@ -123,10 +117,11 @@ void validate(const Mission& m) {
     const auto rows = [&](const char* key, const std::vector<double>& v, double hi, const char* unit) {
       for (std::size_t i = 0; i < v.size(); ++i) positive_up_to(idx(std::string("atmosphere.") + key, i), v[i], hi, unit);
     };
-    rows("density_kg_m3", a->density_kgpm3, 1e3, " kg/m^3");
-    rows("pressure_Pa", a->pressure_Pa, 1e8, " Pa");
-    rows("temperature_K", a->temperature_K, 1e5, " K");
-    for (std::size_t i = 0; i < a->alt_m.size(); ++i) in_range(idx("atmosphere.alt_m", i), a->alt_m[i], -1e6, 1e9, " m");
+    rows("density_kg_m3", a->density_kgpm3, kMaxDensity_kgpm3, " kg/m^3");
+    rows("pressure_Pa", a->pressure_Pa, kMaxPressure_Pa, " Pa");
+    rows("temperature_K", a->temperature_K, kMaxTemperature_K, " K");
+    for (std::size_t i = 0; i < a->alt_m.size(); ++i)
+      in_range(idx("atmosphere.alt_m", i), a->alt_m[i], kMinTableAltitude_m, kMaxTableAltitude_m, " m");
   }
   build_under("atmosphere", [&] { make_atmosphere(m.atmosphere); });
   if (const auto* g = std::get_if<InverseSquareGravityConfig>(&m.gravity)) {
@@ -197,14 +192,14 @@ void validate(const Mission& m) {
                             "", tk);
       }
     }
-    if (const auto* c = std::get_if<ConstantDragConfig>(&s.aerodynamics.drag)) in_range(k + ".aero.cd", c->cd, 0.0, 100.0);
+    if (const auto* c = std::get_if<ConstantDragConfig>(&s.aerodynamics.drag)) in_range(k + ".aero.cd", c->cd, 0.0, kMaxDragCoefficient);
     if (const auto* c = std::get_if<TableDragConfig>(&s.aerodynamics.drag)) {
-      const auto check_cd = [&](double cd) { in_range(k + ".aero.cd", cd, 0.0, 100.0); };
+      const auto check_cd = [&](double cd) { in_range(k + ".aero.cd", cd, 0.0, kMaxDragCoefficient); };
       if (const auto* t1 = std::get_if<Table1D>(&c->cd)) for (double cd : t1->y()) check_cd(cd);
       if (const auto* t2 = std::get_if<Table2D>(&c->cd)) for (double cd : t2->z()) check_cd(cd);
     }
     for (double slope : s.aerodynamics.lift_slope_per_rad.y())
-      in_range(k + ".aero.lift_slope_per_rad", slope, -100.0, 100.0, " 1/rad");
+      in_range(k + ".aero.lift_slope_per_rad", slope, -kMaxLiftSlope_per_rad, kMaxLiftSlope_per_rad, " 1/rad");
     build_under(k + ".aero", [&] { make_aerodynamics(s.aerodynamics); });
   }
   std::set<std::string> items;

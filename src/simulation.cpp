@@ -586,19 +586,14 @@ struct Simulation::Impl final : OdeSystem {
     }
   }
   std::string non_finite_quantity_or_throw(double tt, const StateVector& x) const {
-    static const char* const kStateNames[kStateSize] = {
-        "r_m", "lon_rad", "lat_rad", "speed_m_s", "gamma_rad", "chi_rad", "mass_kg", "downrange_m",
-        "gravity_loss_m_s", "drag_loss_m_s", "steering_loss_m_s", "back_pressure_loss_m_s", "ideal_delta_v_m_s",
-        "frame_delta_v_m_s"};
-    auto show = [](const char* name, double v) { return std::string(name) + " = " + (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf"); };
     for (std::size_t i = 0; i < kStateSize; ++i)
-      if (!std::isfinite(x[i])) return std::string("state ") + show(kStateNames[i], x[i]);
+      if (!std::isfinite(x[i])) return "state " + non_finite_text(kStateNames[i], x[i]);
     const FlightConditions fc = conditions(tt, x);
     if (std::string q = first_non_finite(fc); !q.empty()) return q;
     StateVector xdot{};
     flight_path_derivatives(fc, env, xdot.data());
     for (std::size_t i = 0; i < kStateSize; ++i)
-      if (!std::isfinite(xdot[i])) return std::string("the rate of ") + show(kStateNames[i], xdot[i]);
+      if (!std::isfinite(xdot[i])) return "the rate of " + non_finite_text(kStateNames[i], xdot[i]);
     return "";
   }
 

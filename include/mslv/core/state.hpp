@@ -27,6 +27,12 @@ enum StateIndex : std::size_t {
 
 using StateVector = std::array<double, kStateSize>;
 
+/// Name of each component, with its unit (for messages).
+inline constexpr const char* kStateNames[kStateSize] = {
+    "r_m", "lon_rad", "lat_rad", "speed_m_s", "gamma_rad", "chi_rad", "mass_kg", "downrange_m",
+    "gravity_loss_m_s", "drag_loss_m_s", "steering_loss_m_s", "back_pressure_loss_m_s", "ideal_delta_v_m_s",
+    "frame_delta_v_m_s"};
+
 /// Typical magnitude of each component, used to scale absolute tolerances (atol = rtol * scale).
 inline constexpr StateVector kStateScale = {1.0e3, 1.0e-4, 1.0e-4, 1.0, 1.0e-4, 1.0e-4, 1.0,
                                             1.0e3, 1.0,    1.0,    1.0, 1.0,    1.0, 1.0};

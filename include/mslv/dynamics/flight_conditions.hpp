@@ -177,6 +177,11 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
   return fc;
 }
 
+/// "name = nan" / "name = inf" / "name = -inf" for a value that is not finite (for messages).
+inline std::string non_finite_text(const char* name, double v) {
+  return std::string(name) + " = " + (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
+}
+
 /// The first quantity of `fc` (altitude, air, gravity, thrust, steering, coefficients, forces,
 /// frame terms, in that order) that is not finite, as "name = nan" / "inf" / "-inf", or "" when
 /// all are: what a failed integration step reports instead of the integrator's flag alone.
@@ -193,7 +198,7 @@ inline std::string first_non_finite(const FlightConditions& fc) {
       {"frame_term_along_m_s2", fc.frame.along}, {"frame_term_normal_m_s2", fc.frame.normal},
       {"frame_term_side_m_s2", fc.frame.side}};
   for (const auto& [name, v] : quantities)
-    if (!std::isfinite(v)) return std::string(name) + " = " + (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
+    if (!std::isfinite(v)) return non_finite_text(name, v);
   return "";
 }
 
