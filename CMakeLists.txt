@@ -43,7 +43,17 @@ endif()
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Debian's libsundials-dev (shared), or an optimised static build from scripts/build-sundials.sh
+# (-DSUNDIALS_DIR=PREFIX/lib/cmake/sundials): whichever the SUNDIALS package found provides.
 find_package(SUNDIALS REQUIRED)
+if(TARGET SUNDIALS::cvode_shared)
+  set(MSLV_SUNDIALS_LIBS SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
+elseif(TARGET SUNDIALS::cvode_static)
+  set(MSLV_SUNDIALS_LIBS SUNDIALS::cvode_static SUNDIALS::nvecserial_static)
+else()
+  message(FATAL_ERROR "the SUNDIALS package at ${SUNDIALS_DIR} has no CVODE library")
+endif()
+message(STATUS "mslv: SUNDIALS ${SUNDIALS_VERSION} from ${SUNDIALS_DIR} (${MSLV_SUNDIALS_LIBS})")
 find_package(tomlplusplus REQUIRED)
 
 set(MSLV_WARNINGS -Wall -Wextra)
@@ -72,7 +82,7 @@ target_include_directories(mslv PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mslv
   PUBLIC Eigen3::Eigen
-  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
+  PRIVATE ${MSLV_SUNDIALS_LIBS})
 if(MSLV_SANITIZE OR MSLV_BUILD_FUZZERS)
   # toml++ from its headers (TOML_HEADER_ONLY defaults to 1), instrumented with the rest.
   get_target_property(MSLV_TOML_INCLUDES tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
