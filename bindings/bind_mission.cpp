@@ -294,7 +294,9 @@ void bind_mission(py::module_& m) {
       .def_readwrite("atol_scale", &IntegratorSettings::atol_scale, "atol_i = rtol * atol_scale * size_i [-].")
       .def_readwrite("max_step_s", &IntegratorSettings::max_step_s, "Largest step [s]; 0 = unlimited.")
       .def_readwrite("max_steps", &IntegratorSettings::max_steps, "Most internal steps of the whole run [-].")
-      .def_readwrite("max_order", &IntegratorSettings::max_order, "Highest method order; 0 = the method's maximum [-].");
+      .def_readwrite("max_order", &IntegratorSettings::max_order, "Highest method order; 0 = the method's maximum [-].")
+      .def_readwrite("integrals_in_error_test", &IntegratorSettings::integrals_in_error_test,
+                     "Whether downrange, the losses and the delta-v integrals take part in the error test.");
   py::enum_<IntegratorSettings::Formulation>(integ, "Formulation", "Equations of motion integrated.")
       .value("flight_path", IntegratorSettings::Formulation::kFlightPath, "spherical flight-path form")
       .value("inertial", IntegratorSettings::Formulation::kInertial, "inertial Cartesian form");

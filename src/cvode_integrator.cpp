@@ -48,6 +48,8 @@ struct Integrator::Impl {
   // Declaration order = reverse destruction order: context freed last.
   ContextPtr ctx;
   VectorPtr y, abstol, dky;
+  double rtol = 0.0;
+  double norm_scale = 1.0;      // sqrt(n / components in the error test): the norm over those only
   NlsPtr nls;
   MatrixPtr matrix;
   LinSolPtr linsol;
@@ -102,6 +104,20 @@ struct Integrator::Impl {
       return -1;
     }
   }
+  /// Error weights: 1 / (rtol |y_i| + atol_i) times norm_scale, and 0 for a component whose
+  /// atol is infinite (out of the error test, as CVODES keeps quadratures with errconQ off).
+  static int ewt_cb(N_Vector y, N_Vector ewt, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    const double* yp = N_VGetArrayPointer(y);
+    const double* a = N_VGetArrayPointer(self->abstol.get());
+    double* w = N_VGetArrayPointer(ewt);
+    for (std::size_t i = 0; i < self->n; ++i) {
+      const double d = self->rtol * std::abs(yp[i]) + a[i];
+      if (!(d > 0.0)) return -1;
+      w[i] = std::isinf(d) ? 0.0 : self->norm_scale / d;
+    }
+    return 0;
+  }
   static int root_cb(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
     auto* self = static_cast<Impl*>(user);
     try {
@@ -148,7 +164,14 @@ Integrator::Integrator(OdeSystem& system, std::size_t n, const IntegratorSetting
   if (!s.y || !s.abstol || !s.dky) throw IntegrationError("N_VNew_Serial failed", 0.0);
   for (N_Vector v : {s.y.get(), s.abstol.get(), s.dky.get()}) detail::install_fast_serial_kernels(v);
   double* a = N_VGetArrayPointer(s.abstol.get());
-  for (std::size_t i = 0; i < n; ++i) a[i] = abs_tol.at(i);
+  std::size_t controlled = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = abs_tol.at(i);
+    if (!std::isinf(a[i])) ++controlled;
+  }
+  if (controlled == 0) throw IntegrationError("no state component is in the error test", 0.0);
+  s.rtol = settings.rtol;
+  s.norm_scale = std::sqrt(static_cast<double>(n) / static_cast<double>(controlled));
   N_VConst(0.0, s.y.get());
   const bool bdf = settings.method == IntegratorSettings::Method::kBdf;
   s.mem.reset(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, raw_ctx));
@@ -158,7 +181,11 @@ Integrator::Integrator(OdeSystem& system, std::size_t n, const IntegratorSetting
 #endif
   s.check(CVodeInit(s.mem.get(), &Impl::rhs_cb, 0.0, s.y.get()), "CVodeInit", 0.0);
   s.check(CVodeSetUserData(s.mem.get(), &s), "CVodeSetUserData", 0.0);
-  s.check(CVodeSVtolerances(s.mem.get(), settings.rtol, s.abstol.get()), "CVodeSVtolerances", 0.0);
+  if (controlled == n) {
+    s.check(CVodeSVtolerances(s.mem.get(), settings.rtol, s.abstol.get()), "CVodeSVtolerances", 0.0);
+  } else {
+    s.check(CVodeWFtolerances(s.mem.get(), &Impl::ewt_cb), "CVodeWFtolerances", 0.0);
+  }
   s.check(CVodeSetMaxNumSteps(s.mem.get(), settings.max_steps), "CVodeSetMaxNumSteps", 0.0);
   if (settings.max_order > 0)
     s.check(CVodeSetMaxOrd(s.mem.get(), settings.max_order), "CVodeSetMaxOrd", 0.0);

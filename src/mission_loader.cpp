@@ -291,7 +291,8 @@ const Keys kSteeringKeys = {"law", "mu1", "mu2", "gamma_start_deg", "gamma_end_d
                             "tracking_time_s", "alpha_m_deg", "a_per_s", "t1_s", "file", "time_s",
                             "pitch_deg", "yaw_deg", "pitch_start_deg", "b_per_s"};
 const Keys kJettisonEventKeys = {"item", "when"};
-const Keys kIntegratorKeys = {"method", "formulation", "rtol", "atol_scale", "max_step_s", "max_steps", "max_order"};
+const Keys kIntegratorKeys = {"method",    "formulation", "rtol",     "atol_scale",
+                              "max_step_s", "max_steps",  "max_order", "integrals_in_error_test"};
 const Keys kOutputKeys = {"dt_s"};
 
 // ---- checks on table columns, reported at the row's line -----------------------------------
@@ -695,6 +696,7 @@ void read_integrator(Table t, IntegratorSettings& s) {
     t.fail("max_order", "invalid value " + fmt(order) + ": must be a whole number from 1 to " + fmt(order_cap) +
                             " for method = \"" + method + "\" (0 = that maximum)");
   s.max_order = static_cast<int>(order);
+  s.integrals_in_error_test = t.boolean("integrals_in_error_test", s.integrals_in_error_test);
   t.finish();
 }
 

@@ -529,6 +529,8 @@ struct Simulation::Impl final : OdeSystem {
     for (std::size_t i = 0; i < kStateSize; ++i)
       atol[i] = mission.integrator.rtol * mission.integrator.atol_scale * (inertial_form ? kInertialStateScale[i] : kStateScale[i]);
     atol[kMass] *= std::max(1.0, 1e-3 * x[kMass]);
+    if (!mission.integrator.integrals_in_error_test)
+      for (std::size_t i = kDownrange; i < kStateSize; ++i) atol[i] = std::numeric_limits<double>::infinity();
     // Sensitivity columns: atol_i / |p_j| (a change of the parameter by its own size moves x_i
     // by the state's absolute tolerance), as CVODES scales them.
     for (int j = 0; j < np; ++j) {

@@ -1571,6 +1571,14 @@ class IntegratorSettings:
     def formulation(self, arg1: IntegratorSettings.Formulation) -> None:
         ...
     @property
+    def integrals_in_error_test(self) -> bool:
+        """
+        Whether downrange, the losses and the delta-v integrals take part in the error test.
+        """
+    @integrals_in_error_test.setter
+    def integrals_in_error_test(self, arg0: bool) -> None:
+        ...
+    @property
     def max_order(self) -> int:
         """
         Highest method order; 0 = the method's maximum [-].

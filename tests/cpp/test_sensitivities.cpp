@@ -51,6 +51,7 @@ void check_against_differences(const Mission& m, const std::vector<Case>& cases,
   struct { Eigen::MatrixXd jacobian; } ad{jac};
   Mission fine = m;
   fine.integrator.rtol = 1e-13;
+  fine.integrator.integrals_in_error_test = true;  // the tightest integration: every component controlled
   for (std::size_t j = 0; j < cases.size(); ++j) {
     const double p0 = get_parameter(m, cases[j].path);
     auto central = [&](double h) {

@@ -28,6 +28,10 @@ struct IntegratorStats {
 class Integrator {
  public:
   enum class Outcome { kStep, kRoot, kStop };
+  /// `abs_tol[i]` is component i's absolute tolerance; an infinite one keeps the component out
+  /// of the error test and the corrector's convergence test (as CVODES treats quadratures with
+  /// errconQ off): its value follows the steps the others choose, and the weighted norm is taken
+  /// over the other components only.
   Integrator(OdeSystem& system, std::size_t n, const IntegratorSettings& settings,
              const std::vector<double>& abs_tol);
   ~Integrator();

@@ -183,6 +183,10 @@ struct IntegratorSettings {
   double max_step_s = 0.0;      ///< 0 = unlimited
   long max_steps = 100000;      ///< for the whole run
   int max_order = 0;            ///< 0 = CVODE's default (12 for Adams, 5 for BDF)
+  /// Whether the auxiliary integrals (downrange, losses, ideal and frame delta-v) take part in
+  /// the error test. Off by default: they are quadratures (nothing depends on them), so they
+  /// follow the steps the flight state needs instead of shortening them.
+  bool integrals_in_error_test = false;
 };
 
 struct OutputSettings {
