@@ -3,8 +3,9 @@
 // default mission, VEGA and Curtis, through every event kind they fly: altitude, depletion,
 // separation, jettison on a heat-flux threshold, coast duration, apogee-altitude cut-off,
 // apogee, the gamma program's mu1 switch, the end of the plan. The sensitivity runs use the
-// missions' own tolerance (rtol 1e-10); the differences use rtol 1e-13 and Richardson
-// extrapolation of steps h and h/2.
+// missions' own tolerance (rtol 1e-10); the differences use rtol 1e-14 with every component in
+// the error test and Richardson extrapolation of steps h and h/2 (at 1e-13 the plain runs'
+// own error, about 2e-12 relative, is 1e-5 of some differences).
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -50,7 +51,7 @@ void check_against_differences(const Mission& m, const std::vector<Case>& cases,
   }
   struct { Eigen::MatrixXd jacobian; } ad{jac};
   Mission fine = m;
-  fine.integrator.rtol = 1e-13;
+  fine.integrator.rtol = 1e-14;
   fine.integrator.integrals_in_error_test = true;  // the tightest integration: every component controlled
   for (std::size_t j = 0; j < cases.size(); ++j) {
     const double p0 = get_parameter(m, cases[j].path);
@@ -82,7 +83,7 @@ TEST_CASE("default mission: sensitivities to steering, launch, mass, engine and 
   check_against_differences(load("mslv_default.toml"), {
       {"flight.phase[2].steering.gamma_end_deg", 0.03},
       {"flight.phase[3].steering.gamma_end_deg", 0.03},
-      {"flight.phase[2].pitch_kick_deg", 0.002},
+      {"flight.phase[2].pitch_kick_deg", 0.004},
       {"flight.phase[2].steering.mu1", 0.0002},
       {"launch.azimuth_deg", 0.01},
       {"vehicle.payload_mass_kg", 0.2},

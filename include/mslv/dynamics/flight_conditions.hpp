@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "mslv/core/autodiff.hpp"
@@ -54,6 +55,10 @@ struct FlightConditionsT {
   T drag_N = 0.0, lift_N = 0.0, side_force_N = 0.0;
   T force_along_N = 0.0, force_normal_N = 0.0, force_side_N = 0.0;  ///< F_V, F_N, F_S
   RotatingFrameTermsT<T> frame;      ///< gravity/centrifugal/Coriolis accelerations
+  /// Sines and cosines of the state's angles and of the attitude, evaluated once here and used
+  /// by the equations of motion, the loss integrals and the output columns.
+  T sin_gamma = 0.0, cos_gamma = 1.0, sin_chi = 0.0, cos_chi = 1.0, sin_lat = 0.0, cos_lat = 1.0;
+  T sin_alpha = 0.0, cos_alpha = 1.0, sin_beta = 0.0, cos_beta = 1.0;
   bool hold() const { return mode == SteeringMode::kHold; }
 };
 using FlightConditions = FlightConditionsT<double>;
@@ -89,15 +94,20 @@ T solve_alpha(const T& thrust_N, const T& k_N, const T& f_N, const T& alpha_max_
 /// atan2(|(sin a, cos a sin b)|, cos a cos b). At zero the derivative is taken as zero (the
 /// angle has a corner there).
 template <class T>
-T total_angle_of_attack(const T& alpha_rad, const T& beta_rad) {
+T total_angle_of_attack(const T& alpha_rad, const T& beta_rad, const T& sin_alpha, const T& cos_alpha,
+                        const T& sin_beta, const T& cos_beta) {
   using std::atan2;
-  using std::cos;
-  using std::sin;
   using std::sqrt;
   if (value_of(alpha_rad) == 0.0 && value_of(beta_rad) == 0.0) return T(0.0);
-  const T ca = cos(alpha_rad), sa = sin(alpha_rad), sb = sin(beta_rad);
-  const T off_axis = sqrt(sa * sa + ca * ca * sb * sb);
-  return atan2(off_axis, T(ca * cos(beta_rad)));
+  const T off_axis = sqrt(sin_alpha * sin_alpha + cos_alpha * cos_alpha * sin_beta * sin_beta);
+  return atan2(off_axis, T(cos_alpha * cos_beta));
+}
+template <class T>
+T total_angle_of_attack(const T& alpha_rad, const T& beta_rad) {
+  using std::cos;
+  using std::sin;
+  return total_angle_of_attack(alpha_rad, beta_rad, T(sin(alpha_rad)), T(cos(alpha_rad)), T(sin(beta_rad)),
+                               T(cos(beta_rad)));
 }
 
 /// Evaluates the flight conditions of kinematic state `k` in segment `seg`. Pure and
@@ -110,6 +120,12 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
   using std::sin;
   FlightConditionsT<T> fc;
   fc.x = k;
+  fc.sin_gamma = sin(k.gamma_rad);
+  fc.cos_gamma = cos(k.gamma_rad);
+  fc.sin_chi = sin(k.chi_rad);
+  fc.cos_chi = cos(k.chi_rad);
+  fc.sin_lat = sin(k.lat_rad);
+  fc.cos_lat = cos(k.lat_rad);
   fc.alt_m = k.r_m - env.earth.radius_m;
   fc.air = env.atmosphere->sample(fc.alt_m);
   fc.gravity = env.gravity->at(k.r_m, k.lat_rad);
@@ -145,9 +161,16 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
   fc.throttle = seg.thrusting ? (cmd.throttle < 0.0 ? T(0.0) : cmd.throttle > 1.0 ? T(1.0) : cmd.throttle) : T(0.0);
   fc.thrust_vac_N = fc.throttle * t_vac_full;
   fc.mass_flow_kgps = fc.throttle * mdot_full;
-  fc.thrust_N = stage.engine.thrust(fc.thrust_vac_N, fc.air.pressure_Pa);
-  fc.frame = rotating_frame_terms(k.r_m, k.lat_rad, v, k.gamma_rad, k.chi_rad,
-                                  fc.gravity.radial_mps2, fc.gravity.north_mps2, env.earth.rotation_radps);
+  // At full throttle the thrust is the one the steering law was given (plain runs; with AutoDiff
+  // the throttle may carry a derivative).
+  if constexpr (std::is_same_v<T, double>) {
+    fc.thrust_N = fc.throttle == 1.0 ? in.thrust_N : stage.engine.thrust(fc.thrust_vac_N, fc.air.pressure_Pa);
+  } else {
+    fc.thrust_N = stage.engine.thrust(fc.thrust_vac_N, fc.air.pressure_Pa);
+  }
+  fc.frame = rotating_frame_terms(k.r_m, v, fc.sin_gamma, fc.cos_gamma, fc.sin_chi, fc.cos_chi, fc.sin_lat,
+                                  fc.cos_lat, fc.gravity.radial_mps2, fc.gravity.north_mps2,
+                                  env.earth.rotation_radps);
 
   const T qs = fc.q_Pa * stage.reference_area_m2;
   fc.cl_alpha_per_rad = stage.aerodynamics->lift_slope_per_rad(fc.mach);
@@ -165,15 +188,29 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
       break;
     }
   }
-  const T total_alpha = total_angle_of_attack(fc.alpha_rad, fc.beta_rad);
+  if (value_of(fc.alpha_rad) != 0.0) {
+    fc.sin_alpha = sin(fc.alpha_rad);
+    fc.cos_alpha = cos(fc.alpha_rad);
+  } else {  // exact values, derivative included (cos' = -sin = 0, sin' = cos = 1)
+    fc.sin_alpha = fc.alpha_rad;
+    fc.cos_alpha = T(1.0);
+  }
+  if (value_of(fc.beta_rad) != 0.0) {
+    fc.sin_beta = sin(fc.beta_rad);
+    fc.cos_beta = cos(fc.beta_rad);
+  } else {
+    fc.sin_beta = fc.beta_rad;
+    fc.cos_beta = T(1.0);
+  }
+  const T ca = fc.cos_alpha;
+  const T total_alpha = total_angle_of_attack(fc.alpha_rad, fc.beta_rad, fc.sin_alpha, ca, fc.sin_beta, fc.cos_beta);
   fc.cd = stage.aerodynamics->drag_coefficient(fc.mach, total_alpha);
   fc.drag_N = qs * fc.cd;
   fc.lift_N = qs * fc.cl_alpha_per_rad * fc.alpha_rad;
   fc.side_force_N = qs * fc.cl_alpha_per_rad * fc.beta_rad;
-  const T ca = cos(fc.alpha_rad);
-  fc.force_along_N = fc.thrust_N * ca * cos(fc.beta_rad) - fc.drag_N;
-  fc.force_normal_N = fc.thrust_N * sin(fc.alpha_rad) + fc.lift_N;
-  fc.force_side_N = fc.thrust_N * ca * sin(fc.beta_rad) + fc.side_force_N;
+  fc.force_along_N = fc.thrust_N * ca * fc.cos_beta - fc.drag_N;
+  fc.force_normal_N = fc.thrust_N * fc.sin_alpha + fc.lift_N;
+  fc.force_side_N = fc.thrust_N * ca * fc.sin_beta + fc.side_force_N;
   return fc;
 }
 

@@ -22,12 +22,12 @@ void mass_and_auxiliary_derivatives(const FlightConditionsT<T>& fc, const Enviro
   using std::sin;
   const KinematicStateT<T>& k = fc.x;
   const T& m = k.mass_kg;
-  const T sg = sin(k.gamma_rad);
+  const T& sg = fc.sin_gamma;
   xdot[kMass] = -fc.mass_flow_kgps;
-  xdot[kDownrange] = env.earth.radius_m / k.r_m * k.speed_mps * cos(k.gamma_rad);
+  xdot[kDownrange] = env.earth.radius_m / k.r_m * k.speed_mps * fc.cos_gamma;
   xdot[kLossGravity] = fc.gravity.radial_mps2 * sg;
   xdot[kLossDrag] = fc.drag_N / m;
-  xdot[kLossSteering] = fc.thrust_N * (1.0 - cos(fc.alpha_rad) * cos(fc.beta_rad)) / m;
+  xdot[kLossSteering] = fc.thrust_N * (1.0 - fc.cos_alpha * fc.cos_beta) / m;
   xdot[kLossBackPressure] = (fc.thrust_vac_N - fc.thrust_N) / m;
   xdot[kIdealDeltaV] = fc.thrust_vac_N / m;
   xdot[kFrameDeltaV] = fc.frame.along + fc.gravity.radial_mps2 * sg;  // dV/dt less thrust, drag, -g_r sin(gamma)
@@ -41,10 +41,10 @@ void flight_path_derivatives(const FlightConditionsT<T>& fc, const Environment& 
   using std::sin;
   const KinematicStateT<T>& k = fc.x;
   const T &m = k.mass_kg, &v = k.speed_mps;
-  const T sg = sin(k.gamma_rad), cg = cos(k.gamma_rad);
+  const T &sg = fc.sin_gamma, &cg = fc.cos_gamma;
   xdot[kRadius] = v * sg;
-  xdot[kLongitude] = v * cg * sin(k.chi_rad) / (k.r_m * cos(k.lat_rad));
-  xdot[kLatitude] = v * cg * cos(k.chi_rad) / k.r_m;
+  xdot[kLongitude] = v * cg * fc.sin_chi / (k.r_m * fc.cos_lat);
+  xdot[kLatitude] = v * cg * fc.cos_chi / k.r_m;
   xdot[kSpeed] = fc.force_along_N / m + fc.frame.along;
   if (fc.hold()) {
     xdot[kFlightPathAngle] = T(0.0);

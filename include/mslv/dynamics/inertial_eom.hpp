@@ -68,17 +68,14 @@ inline void inertial_derivatives(const FlightConditions& fc, const Environment& 
     mass_and_auxiliary_derivatives(fc, env, ydot);
     return;
   }
-  auto velocity_frame = [&](double gamma, double chi, Eigen::Vector3d& e_v, Eigen::Vector3d& e_n, Eigen::Vector3d& e_s) {
-    const double sg = std::sin(gamma), cg = std::cos(gamma), sc = std::sin(chi), cc = std::cos(chi);
-    e_v = cg * cc * b.north + cg * sc * b.east + sg * b.up;
-    e_n = -sg * cc * b.north - sg * sc * b.east + cg * b.up;
-    e_s = -sc * b.north + cc * b.east;
-  };
-  Eigen::Vector3d av, an, as;  // frame of the relative velocity
-  velocity_frame(k.gamma_rad, k.chi_rad, av, an, as);
-  const double ca = std::cos(fc.alpha_rad);
-  const Eigen::Vector3d thrust = fc.thrust_N * (ca * std::cos(fc.beta_rad) * av + std::sin(fc.alpha_rad) * an +
-                                                ca * std::sin(fc.beta_rad) * as);
+  // Frame of the relative velocity.
+  const double sg = fc.sin_gamma, cg = fc.cos_gamma, sc = fc.sin_chi, cc = fc.cos_chi;
+  const Eigen::Vector3d av = cg * cc * b.north + cg * sc * b.east + sg * b.up;
+  const Eigen::Vector3d an = -sg * cc * b.north - sg * sc * b.east + cg * b.up;
+  const Eigen::Vector3d as = -sc * b.north + cc * b.east;
+  const double ca = fc.cos_alpha;
+  const Eigen::Vector3d thrust =
+      fc.thrust_N * (ca * fc.cos_beta * av + fc.sin_alpha * an + ca * fc.sin_beta * as);
   const Eigen::Vector3d aero = -fc.drag_N * av + fc.lift_N * an + fc.side_force_N * as;
   const Eigen::Vector3d gravity = -fc.gravity.radial_mps2 * b.up + fc.gravity.north_mps2 * b.north;
   const Eigen::Vector3d a = gravity + (thrust + aero) / k.mass_kg;

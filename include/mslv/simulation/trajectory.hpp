@@ -28,18 +28,16 @@ struct TrajectoryRow {
 /// double or AutoDiff (the sensitivity of the maximum axial load).
 template <class T>
 T axial_acceleration(const FlightConditionsT<T>& fc) {
-  using std::cos;
-  using std::sin;
   const T& m = fc.x.mass_kg;
-  const T ca = cos(fc.alpha_rad);
-  return (fc.force_along_N * ca * cos(fc.beta_rad) + fc.force_normal_N * sin(fc.alpha_rad) +
-          fc.force_side_N * ca * sin(fc.beta_rad)) / m;
+  const T& ca = fc.cos_alpha;
+  return (fc.force_along_N * ca * fc.cos_beta + fc.force_normal_N * fc.sin_alpha +
+          fc.force_side_N * ca * fc.sin_beta) / m;
 }
 inline void body_accelerations(const FlightConditions& fc, double& axial, double& normal) {
   const double m = fc.x.mass_kg;
   const double av = fc.force_along_N / m, an = fc.force_normal_N / m, as = fc.force_side_N / m;
-  const double ca = std::cos(fc.alpha_rad);
-  const double ux = ca * std::cos(fc.beta_rad), uy = std::sin(fc.alpha_rad), uz = ca * std::sin(fc.beta_rad);
+  const double ca = fc.cos_alpha;
+  const double ux = ca * fc.cos_beta, uy = fc.sin_alpha, uz = ca * fc.sin_beta;
   axial = axial_acceleration(fc);
   const double nx = av - axial * ux, ny = an - axial * uy, nz = as - axial * uz;
   normal = std::sqrt(nx * nx + ny * ny + nz * nz);
@@ -55,9 +53,9 @@ inline double wrap_heading_deg(double chi_rad) {
 
 /// Elevation of the thrust axis above the local horizontal [rad]: gamma + alpha when beta = 0.
 inline double pitch_angle(const FlightConditions& fc) {
-  const double ca = std::cos(fc.alpha_rad), sa = std::sin(fc.alpha_rad);
-  const double sg = std::sin(fc.x.gamma_rad), cg = std::cos(fc.x.gamma_rad);
-  const double ux = ca * std::cos(fc.beta_rad), uz = ca * std::sin(fc.beta_rad);  // along V, side
+  const double ca = fc.cos_alpha, sa = fc.sin_alpha;
+  const double sg = fc.sin_gamma, cg = fc.cos_gamma;
+  const double ux = ca * fc.cos_beta, uz = ca * fc.sin_beta;  // along V, side
   const double up = ux * sg + sa * cg;
   const double horiz_v = ux * cg - sa * sg;  // horizontal part in the velocity's vertical plane
   return std::atan2(up, std::sqrt(horiz_v * horiz_v + uz * uz));
