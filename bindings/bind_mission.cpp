@@ -305,7 +305,9 @@ void bind_mission(py::module_& m) {
 
   py::class_<OutputSettings> out(m, "OutputSettings", "Output grid ([output]).");
   def_kwargs_init(out);
-  out.def_readwrite("dt_s", &OutputSettings::dt_s, "Spacing of the fixed output grid [s].");
+  out.def_readwrite("dt_s", &OutputSettings::dt_s, "Spacing of the fixed output grid [s].")
+      .def_readwrite("record_trajectory", &OutputSettings::record_trajectory,
+                     "Keep the trajectory rows (False: events and summary only, the same summary).");
 
   // ---- mission -----------------------------------------------------------------------------
   py::class_<Mission> mis(m, "Mission",

@@ -293,7 +293,7 @@ const Keys kSteeringKeys = {"law", "mu1", "mu2", "gamma_start_deg", "gamma_end_d
 const Keys kJettisonEventKeys = {"item", "when"};
 const Keys kIntegratorKeys = {"method",    "formulation", "rtol",     "atol_scale",
                               "max_step_s", "max_steps",  "max_order", "integrals_in_error_test"};
-const Keys kOutputKeys = {"dt_s"};
+const Keys kOutputKeys = {"dt_s", "record_trajectory"};
 
 // ---- checks on table columns, reported at the row's line -----------------------------------
 void increasing(const Table& t, const std::string& k, const CsvTable& csv, const std::string& col) {
@@ -814,6 +814,7 @@ Mission read_root(const toml::table& root, Context& ctx) {
   if (auto s = t.table("integrator", kIntegratorKeys)) read_integrator(*s, m.integrator);
   if (auto s = t.table("output", kOutputKeys)) {
     m.output.dt_s = s->number("dt_s", m.output.dt_s, "s");
+    m.output.record_trajectory = s->boolean("record_trajectory", m.output.record_trajectory);
     s->finish();
   }
   if (auto s = t.table("target", design_keys({"free", "max_iterations"}))) read_target(*s, m);

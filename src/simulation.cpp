@@ -145,6 +145,8 @@ struct Simulation::Impl final : OdeSystem {
   Trajectory trajectory;
   std::vector<EventRecord> events;
   long next_row = 1;
+  long rows_sampled = 0;   // grid and event rows sampled (recorded unless output.record_trajectory is off)
+  double last_row_t = -std::numeric_limits<double>::infinity();
   Status status = Status::kRunning;
   std::string message;
 
@@ -544,7 +546,7 @@ struct Simulation::Impl final : OdeSystem {
 
     begin_phase();
     if (status == Status::kRunning && ls.speed_mps == 0.0) check_liftoff();
-    if (status == Status::kRunning || trajectory.rows() == 0) record_row(0);
+    if (status == Status::kRunning || rows_sampled == 0) record_row(0);
   }
 
   void check_liftoff() {
@@ -995,6 +997,14 @@ struct Simulation::Impl final : OdeSystem {
   void record_row(int event_id, const Snapshot* given = nullptr, int side = 0) {
     Snapshot local;
     const Snapshot& sn = given ? *given : (local = snapshot(), local);
+    ++rows_sampled;
+    last_row_t = t;
+    if (!mission.output.record_trajectory) {  // the row's samples of the maxima, nothing kept
+      if (sn.fc.alpha_limited) ++alpha_limited_rows;
+      track_extrema_at(sn.fc, sn.xdot);
+      if (np > 0 && max_q.t_s != max_q_grad_t) update_max_q_sensitivity();
+      return;
+    }
     TrajectoryRow row;
     row.fc = &sn.fc;
     row.x = &x;
@@ -1053,7 +1063,7 @@ struct Simulation::Impl final : OdeSystem {
           status = Status::kTimeLimit;
           message = "time limit flight.max_time_s = " + fixed(mission.flight.max_time_s, 1) +
                     " s reached in phase '" + phase_cfg().name + "'";
-          if (trajectory.column("t_s").back() != t) record_row(0);
+          if (last_row_t != t) record_row(0);
         }
         if (t >= target) break;
         continue;

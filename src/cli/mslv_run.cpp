@@ -62,6 +62,11 @@ int main(int argc, char** argv) {
       "SECONDS > 0");
   app.add_option("--dt", dt, "Output grid spacing in seconds (overrides output.dt_s)")->check(positive_seconds);
   app.add_flag("-q,--quiet", quiet, "Do not print the summary line on standard error");
+  bool summary_only = false;
+  app.add_flag("--summary-only", summary_only,
+               "Keep no trajectory (output.record_trajectory = false): the summary JSON goes to standard "
+               "output (or to --summary), the events to --events; for scripted sweeps")
+      ->excludes(app.get_option("-o"));
   bool untrusted = false;
   app.add_flag("--untrusted", untrusted,
                "The mission comes from an untrusted source: its table files must lie inside its folder");
@@ -87,6 +92,7 @@ int main(int argc, char** argv) {
     options.confine_tables = untrusted;
     mission = mslv::load_mission(mission_path, options);
     if (dt > 0.0) mission.output.dt_s = dt;
+    if (summary_only) mission.output.record_trajectory = false;
   } catch (const mslv::ConfigError& e) {
     std::cerr << "mslv-run: error: " << e.what() << '\n';
     return kExitBadInput;
@@ -105,7 +111,11 @@ int main(int argc, char** argv) {
     sim.run();
     const mslv::Summary s = sim.summary();
     mslv::write_outputs(outputs, mission.input_files);
-    if (traj_path.empty()) mslv::write_trajectory_csv(std::cout, sim.trajectory());
+    if (summary_only) {
+      if (summary_path.empty()) mslv::write_summary_json(std::cout, s, mission);
+    } else if (traj_path.empty()) {
+      mslv::write_trajectory_csv(std::cout, sim.trajectory());
+    }
     if (!quiet) {
       std::fprintf(stderr, "mslv-run: %s: %s (t = %.3f s, %ld steps, %.2f ms CPU)\n", mission.name.c_str(),
                    s.message.c_str(), s.t_final_s, s.integrator.steps, 1e3 * s.cpu_time_s);

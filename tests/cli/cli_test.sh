@@ -18,6 +18,14 @@ grep -q 'orbit reached' "$WORK/err.txt" || fail "summary line on stderr"
 awk -F, 'NR>1 && $4==0 {print $1}' "$WORK/t.csv" | head -3 | tr '\n' ' ' | grep -q '^0 2 4 ' || fail "--dt grid"
 ls -a "$WORK" | grep -q '\.part-' && fail "temporary file left behind"
 
+# --summary-only: the same summary (but its CPU time) on standard output, no trajectory
+"$BIN" "$DATA/missions/mslv_default.toml" --dt 2 --summary-only --events "$WORK/e2.csv" > "$WORK/s2.json" 2> "$WORK/err2.txt"
+rc=$?; [ $rc -eq 0 ] || fail "--summary-only exit $rc: $(cat "$WORK/err2.txt")"
+diff <(grep -v cpu_time "$WORK/s.json") <(grep -v cpu_time "$WORK/s2.json") > /dev/null || fail "--summary-only summary differs"
+cmp -s "$WORK/e.csv" "$WORK/e2.csv" || fail "--summary-only events differ"
+"$BIN" "$DATA/missions/mslv_default.toml" --summary-only -o "$WORK/x.csv" 2> /dev/null
+rc=$?; [ $rc -eq 2 ] || fail "--summary-only with -o exit $rc (want 2)"
+
 # bad input: exit 2, message names file, line and key, no output written
 cat > "$WORK/bad.toml" <<'TOML'
 [vehicle]

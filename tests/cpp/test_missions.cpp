@@ -178,6 +178,33 @@ TEST_CASE("two simulations on two threads give the same bits as run one after th
   CHECK(ta.summary().integrator.steps == sa.summary().integrator.steps);
 }
 
+TEST_CASE("a run without trajectory rows has the same summary, events and state, bit for bit", "[api]") {
+  for (const char* name : {"mslv_default.toml", "vega.toml", "curtis_n7.toml"}) {
+    INFO(name);
+    Mission m = load(name);
+    Simulation full(m);
+    full.run();
+    m.output.record_trajectory = false;
+    Simulation bare(m);
+    bare.run();
+    CHECK(bare.trajectory().rows() == 0);
+    REQUIRE(full.trajectory().rows() > 100);
+    CHECK(bare.state() == full.state());
+    REQUIRE(bare.events().size() == full.events().size());
+    for (std::size_t k = 0; k < full.events().size(); ++k) CHECK(bare.events()[k].t_s == full.events()[k].t_s);
+    const Summary a = full.summary(), b = bare.summary();
+    // The row-sampled maxima are sampled at the same grid and event times without rows.
+    CHECK(b.max_axial_accel_g.value == a.max_axial_accel_g.value);
+    CHECK(b.max_alpha_rad.value == a.max_alpha_rad.value);
+    CHECK(b.max_q_alpha_Pa_rad.value == a.max_q_alpha_Pa_rad.value);
+    CHECK(b.max_q_Pa.value == a.max_q_Pa.value);
+    CHECK(b.max_heat_flux_Wpm2.value == a.max_heat_flux_Wpm2.value);
+    CHECK(b.alpha_limited_rows == a.alpha_limited_rows);
+    CHECK(b.losses.gravity_mps == a.losses.gravity_mps);
+    CHECK(b.integrator.steps == a.integrator.steps);
+  }
+}
+
 TEST_CASE("stepping with advance_to ends where run() ends, bit for bit", "[api]") {
   const Mission m = load("mslv_default.toml");
   Simulation whole(m);

@@ -191,6 +191,9 @@ struct IntegratorSettings {
 
 struct OutputSettings {
   double dt_s = 1.0;            ///< fixed output grid spacing
+  /// Keep the trajectory rows. Off: only the events and the summary (for sweeps and campaigns);
+  /// the grid is still sampled for the summary's row-sampled maxima, so the summary is the same.
+  bool record_trajectory = true;
 };
 
 /// Where and how the flight starts. The default is at rest on the pad, pointing up; a non-zero
