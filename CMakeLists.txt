@@ -71,6 +71,7 @@ add_library(mslv
   src/mission_parameters.cpp
   src/sensitivity.cpp
   src/targeting.cpp
+  src/batch.cpp
   src/csv_table.cpp
   src/input_file.cpp
   src/output_writers.cpp)

@@ -6,6 +6,7 @@
 #include <pybind11/functional.h>
 
 #include "bindings.hpp"
+#include "mslv/analysis/batch.hpp"
 #include "mslv/analysis/sensitivity.hpp"
 #include "mslv/analysis/targeting.hpp"
 #include "mslv/simulation/mission_parameters.hpp"
@@ -54,6 +55,23 @@ py::dict iteration_dict(const TargetIteration& t) {
   d["step_norm"] = t.step_norm;
   d["damping"] = t.damping;
   d["status"] = t.status;
+  return d;
+}
+
+py::dict batch_dict(const BatchResult& r) {
+  py::dict d;
+  d["parameters"] = r.parameters;
+  d["values"] = r.values;
+  d["outputs"] = output_names();
+  d["results"] = r.outputs;
+  py::list status;
+  for (Status s : r.status) status.append(status_name(s));
+  d["status"] = status;
+  d["error"] = r.error;
+  d["steps"] = r.steps;
+  d["cpu_time_s"] = r.cpu_time_s;
+  d["wall_time_s"] = r.wall_time_s;
+  d["threads"] = r.threads;
   return d;
 }
 
@@ -130,6 +148,39 @@ void bind_analysis(py::module_& m) {
           }
           return report_dict(r);
         }, py::arg("mission"), "One plain flight's end-of-flight outputs (no derivatives).");
+  m.def("run_batch",
+        [](const Mission& mission, const std::vector<std::string>& parameters, const Eigen::MatrixXd& values,
+           int threads, py::object progress, double progress_interval_s) {
+          const Mission copy = mission;
+          BatchOptions o;
+          o.threads = threads;
+          o.progress_interval_s = progress_interval_s;
+          bool interrupted = false;
+          // Every report takes the GIL back: Python's progress function, and Ctrl-C, which stops
+          // the batch (runs in flight finish) and raises KeyboardInterrupt.
+          o.progress = [&](std::size_t done, std::size_t total) {
+            py::gil_scoped_acquire gil;
+            if (PyErr_CheckSignals() != 0) {
+              interrupted = true;
+              return false;
+            }
+            if (progress.is_none()) return true;
+            const py::object go = progress(done, total);
+            return !go.is(py::bool_(false));
+          };
+          BatchResult r;
+          {
+            py::gil_scoped_release nogil;
+            r = run_batch(copy, parameters, values, o);
+          }
+          if (interrupted) throw py::error_already_set();
+          return batch_dict(r);
+        },
+        py::arg("mission"), py::arg("parameters"), py::arg("values"), py::arg("threads") = 0,
+        py::arg("progress") = py::none(), py::arg("progress_interval_s") = 0.5,
+        "Flies the mission once per row of `values` (runs x parameters) with those key paths set, no trajectory "
+        "kept, on `threads` worker threads (0 = all). progress(done, total) is called about every "
+        "progress_interval_s; returning False stops. Dict of NumPy arrays (docs/python.md).");
   m.def("solve_targets",
         [](const Mission& mission, const std::vector<std::tuple<std::string, double, double>>& free,
            const std::vector<std::tuple<std::string, double, double>>& conditions, int max_iterations,

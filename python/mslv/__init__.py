@@ -38,6 +38,7 @@ from .design import (  # noqa: F401
     save_mission, sensitivities, set_parameter, target,
 )
 from .result import Result, Trajectory
+from .batch import BatchResult, run_batch
 
 __version__: str = _core.__version__
 
@@ -49,7 +50,7 @@ __all__ = [
     "SteeringCommand", "SteeringInput", "StageInfo", "load_mission", "load_mission_string", "mission_from_dict",
     "mission_to_toml", "simulate", "vehicle_info", "format_vehicle_info", "data_path", "validate", "plot",
     "sensitivities", "target", "optimise", "OptimiseResult", "parameters", "get_parameter", "set_parameter", "outputs", "save_mission",
-    "Sensitivities", "TargetResult", "OUTPUT_NAMES", "STATE_NAMES", "__version__",
+    "Sensitivities", "TargetResult", "OUTPUT_NAMES", "STATE_NAMES", "run_batch", "BatchResult", "__version__",
 ]
 
 

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AerodynamicsConfig', 'AlphaProgramConfig', 'AtmosphereSample', 'AttitudeTableConfig', 'ConstantDragConfig', 'EarthConstants', 'EventRecord', 'ExponentialAtmosphereConfig', 'ExponentialLayer', 'ExponentialLayerList', 'ExternalSteeringConfig', 'FlightConditions', 'FlightPlan', 'GammaProgramConfig', 'GravitySample', 'GravityTurnConfig', 'Igf1980GravityConfig', 'IntegratorSettings', 'InverseSquareGravityConfig', 'J2GravityConfig', 'JettisonEventConfig', 'JettisonEventList', 'JettisonItemConfig', 'JettisonItemList', 'KinematicState', 'LaunchSite', 'LinearTangentConfig', 'Mission', 'OutputSettings', 'PaperDragConfig', 'PhaseConfig', 'PhaseList', 'PointMassGravityConfig', 'Simulation', 'StageConfig', 'StageList', 'State', 'Status', 'SteeringCommand', 'SteeringInput', 'Table1D', 'Table2D', 'TableAtmosphereConfig', 'TableDragConfig', 'Trigger', 'TriggerList', 'Us76AtmosphereConfig', 'VehicleConfig', 'VerticalRiseConfig', 'compute_sensitivities', 'default_target_tolerance', 'design_problems', 'events_csv', 'flight_output_names', 'flight_outputs', 'get_parameter', 'load_mission', 'load_mission_string', 'mission_parameters', 'set_parameter', 'solve_targets', 'trajectory_csv', 'validate', 'write_events_csv', 'write_outputs', 'write_summary_json', 'write_trajectory_csv']
+__all__: list[str] = ['AerodynamicsConfig', 'AlphaProgramConfig', 'AtmosphereSample', 'AttitudeTableConfig', 'ConstantDragConfig', 'EarthConstants', 'EventRecord', 'ExponentialAtmosphereConfig', 'ExponentialLayer', 'ExponentialLayerList', 'ExternalSteeringConfig', 'FlightConditions', 'FlightPlan', 'GammaProgramConfig', 'GravitySample', 'GravityTurnConfig', 'Igf1980GravityConfig', 'IntegratorSettings', 'InverseSquareGravityConfig', 'J2GravityConfig', 'JettisonEventConfig', 'JettisonEventList', 'JettisonItemConfig', 'JettisonItemList', 'KinematicState', 'LaunchSite', 'LinearTangentConfig', 'Mission', 'OutputSettings', 'PaperDragConfig', 'PhaseConfig', 'PhaseList', 'PointMassGravityConfig', 'Simulation', 'StageConfig', 'StageList', 'State', 'Status', 'SteeringCommand', 'SteeringInput', 'Table1D', 'Table2D', 'TableAtmosphereConfig', 'TableDragConfig', 'Trigger', 'TriggerList', 'Us76AtmosphereConfig', 'VehicleConfig', 'VerticalRiseConfig', 'compute_sensitivities', 'default_target_tolerance', 'design_problems', 'events_csv', 'flight_output_names', 'flight_outputs', 'get_parameter', 'load_mission', 'load_mission_string', 'mission_parameters', 'run_batch', 'set_parameter', 'solve_targets', 'trajectory_csv', 'validate', 'write_events_csv', 'write_outputs', 'write_summary_json', 'write_trajectory_csv']
 class Table1D:
     """
     y(x) by linear interpolation, held constant beyond the end knots.
@@ -1636,6 +1636,14 @@ class OutputSettings:
     @dt_s.setter
     def dt_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def record_trajectory(self) -> bool:
+        """
+        Keep the trajectory rows (False: events and summary only, the same summary).
+        """
+    @record_trajectory.setter
+    def record_trajectory(self, arg0: bool) -> None:
+        ...
 class Mission:
     """
     A whole mission: vehicle, launch site, environment, flight plan, numerics, output.
@@ -2527,6 +2535,10 @@ def load_mission_string(text: str, base_dir: str = '.', name: str = '<string>', 
 def mission_parameters(mission: Mission) -> list:
     """
     Every numeric field of the mission: dicts with path, unit, value, differentiable.
+    """
+def run_batch(mission: Mission, parameters: collections.abc.Sequence[str], values: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], threads: typing.SupportsInt | typing.SupportsIndex = 0, progress: typing.Any = None, progress_interval_s: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> dict:
+    """
+    Flies the mission once per row of `values` (runs x parameters) with those key paths set, no trajectory kept, on `threads` worker threads (0 = all). progress(done, total) is called about every progress_interval_s; returning False stops. Dict of NumPy arrays (docs/python.md).
     """
 def set_parameter(mission: Mission, path: str, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
     """
