@@ -10,46 +10,76 @@ namespace mslv::detail {
 namespace {
 
 using Real = sunrealtype;
+// The element-wise loops below may write their output over an input (CVODE calls z = x + y
+// with z == x) but never over part of one: each element depends on the same element only, so
+// vectorising is safe and the compiler is told so (MSLV_VECTOR_LOOP) instead of falling back to
+// scalar code after its run-time overlap check fails on z == x.
+#if defined(__clang__)
+#define MSLV_VECTOR_LOOP _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define MSLV_VECTOR_LOOP _Pragma("GCC ivdep")
+#else
+#define MSLV_VECTOR_LOOP
+#endif
 inline Real* data(N_Vector v) { return NV_DATA_S(v); }
 inline sunindextype size(N_Vector v) { return NV_LENGTH_S(v); }
 
 void linear_sum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
   const Real *xd = data(x), *yd = data(y);
   Real* zd = data(z);
-  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+  const sunindextype n = size(z);
+  // CVODE's prediction and restore sweep the Nordsieck array with a = b = 1 and a = 1, b = -1
+  // (q(q+1)/2 calls per step): plain sums there, the same results.
+  if (a == Real(1) && b == Real(1)) {
+    MSLV_VECTOR_LOOP
+    for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] + yd[i];
+  } else if (a == Real(1) && b == Real(-1)) {
+    MSLV_VECTOR_LOOP
+    for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] - yd[i];
+  } else {
+    MSLV_VECTOR_LOOP
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+  }
 }
 void constant(Real c, N_Vector z) {
   Real* zd = data(z);
+  MSLV_VECTOR_LOOP
   for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = c;
 }
 void prod(N_Vector x, N_Vector y, N_Vector z) {
   const Real *xd = data(x), *yd = data(y);
   Real* zd = data(z);
+  MSLV_VECTOR_LOOP
   for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = xd[i] * yd[i];
 }
 void div(N_Vector x, N_Vector y, N_Vector z) {
   const Real *xd = data(x), *yd = data(y);
   Real* zd = data(z);
+  MSLV_VECTOR_LOOP
   for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = xd[i] / yd[i];
 }
 void scale(Real c, N_Vector x, N_Vector z) {
   const Real* xd = data(x);
   Real* zd = data(z);
+  MSLV_VECTOR_LOOP
   for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = c * xd[i];
 }
 void abs(N_Vector x, N_Vector z) {
   const Real* xd = data(x);
   Real* zd = data(z);
+  MSLV_VECTOR_LOOP
   for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = std::abs(xd[i]);
 }
 void inv(N_Vector x, N_Vector z) {
   const Real* xd = data(x);
   Real* zd = data(z);
+  MSLV_VECTOR_LOOP
   for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = Real(1) / xd[i];
 }
 void add_const(N_Vector x, Real b, N_Vector z) {
   const Real* xd = data(x);
   Real* zd = data(z);
+  MSLV_VECTOR_LOOP
   for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = xd[i] + b;
 }
 Real dot_prod(N_Vector x, N_Vector y) {
@@ -83,6 +113,7 @@ Real min_value(N_Vector x) {
 void compare(Real c, N_Vector x, N_Vector z) {
   const Real* xd = data(x);
   Real* zd = data(z);
+  MSLV_VECTOR_LOOP
   for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = std::abs(xd[i]) >= c ? Real(1) : Real(0);
 }
 booleantype inv_test(N_Vector x, N_Vector z) {
@@ -101,14 +132,17 @@ int linear_combination(int nv, Real* c, N_Vector* xs, N_Vector z) {
   // z may be xs[0] (CVODE uses that form): accumulate in place.
   if (xs[0] == z) {
     if (c[0] != Real(1))
+      MSLV_VECTOR_LOOP
       for (sunindextype i = 0; i < n; ++i) zd[i] *= c[0];
   } else {
     const Real* x0 = data(xs[0]);
+    MSLV_VECTOR_LOOP
     for (sunindextype i = 0; i < n; ++i) zd[i] = c[0] * x0[i];
   }
   for (int k = 1; k < nv; ++k) {
     const Real* xk = data(xs[k]);
     const Real ck = c[k];
+    MSLV_VECTOR_LOOP
     for (sunindextype i = 0; i < n; ++i) zd[i] += ck * xk[i];
   }
   return 0;
@@ -120,6 +154,7 @@ int scale_add_multi(int nv, Real* a, N_Vector x, N_Vector* ys, N_Vector* zs) {
     const Real* yk = data(ys[k]);
     Real* zk = data(zs[k]);
     const Real ak = a[k];
+    MSLV_VECTOR_LOOP
     for (sunindextype i = 0; i < n; ++i) zk[i] = ak * xd[i] + yk[i];
   }
   return 0;
