@@ -3,7 +3,8 @@
 // anything about time.
 //
 //   bench_mslv single     MISSION [--reps N] [--warmup N] [--rtol R] [--dt S] [--method adams|bdf]
-//                         [--no-trajectory] [--integrals-in-error-test]   (also for the other commands)
+//                         [--no-trajectory] [--integrals-in-error-test] [--columns C1,C2,...]
+//                         (these three also for the other commands)
 //   bench_mslv ladder     MISSION --rtols R1,R2,... [--reps N] [--dt S]
 //   bench_mslv duration   MISSION --times T1,T2,...       [--reps N]  (advance_to(T): truncated ascent)
 //   bench_mslv coast      MISSION --durations D1,D2,...   [--reps N]  (an orbital coast appended)
@@ -259,6 +260,10 @@ mslv::Mission load(const Args& a, double& load_cpu) {
   if (!a.get("--rtol", "").empty()) m.integrator.rtol = a.get_double("--rtol", m.integrator.rtol);
   if (!a.get("--dt", "").empty()) m.output.dt_s = a.get_double("--dt", m.output.dt_s);
   if (a.flag("--no-trajectory")) m.output.record_trajectory = false;
+  if (!a.get("--columns", "").empty()) {
+    std::stringstream ss(a.get("--columns", ""));
+    for (std::string c; std::getline(ss, c, ',');) m.output.columns.push_back(c);
+  }
   if (a.flag("--integrals-in-error-test")) m.integrator.integrals_in_error_test = true;
   m.integrator.max_steps = std::max<long>(m.integrator.max_steps, 10000000);
   return m;

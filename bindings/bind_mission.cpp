@@ -307,7 +307,9 @@ void bind_mission(py::module_& m) {
   def_kwargs_init(out);
   out.def_readwrite("dt_s", &OutputSettings::dt_s, "Spacing of the fixed output grid [s].")
       .def_readwrite("record_trajectory", &OutputSettings::record_trajectory,
-                     "Keep the trajectory rows (False: events and summary only, the same summary).");
+                     "Keep the trajectory rows (False: events and summary only, the same summary).")
+      .def_readwrite("columns", &OutputSettings::columns,
+                     "Trajectory columns to record (docs/outputs.md names); empty = all.");
 
   // ---- mission -----------------------------------------------------------------------------
   py::class_<Mission> mis(m, "Mission",

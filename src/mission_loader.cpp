@@ -19,6 +19,7 @@
 #include "physical_limits.hpp"
 #include "mslv/io/csv_table.hpp"
 #include "mslv/simulation/mission_parameters.hpp"
+#include "mslv/simulation/trajectory.hpp"
 #include "suggestion.hpp"
 
 namespace mslv {
@@ -293,7 +294,7 @@ const Keys kSteeringKeys = {"law", "mu1", "mu2", "gamma_start_deg", "gamma_end_d
 const Keys kJettisonEventKeys = {"item", "when"};
 const Keys kIntegratorKeys = {"method",    "formulation", "rtol",     "atol_scale",
                               "max_step_s", "max_steps",  "max_order", "integrals_in_error_test"};
-const Keys kOutputKeys = {"dt_s", "record_trajectory"};
+const Keys kOutputKeys = {"dt_s", "record_trajectory", "columns"};
 
 // ---- checks on table columns, reported at the row's line -----------------------------------
 void increasing(const Table& t, const std::string& k, const CsvTable& csv, const std::string& col) {
@@ -815,6 +816,16 @@ Mission read_root(const toml::table& root, Context& ctx) {
   if (auto s = t.table("output", kOutputKeys)) {
     m.output.dt_s = s->number("dt_s", m.output.dt_s, "s");
     m.output.record_trajectory = s->boolean("record_trajectory", m.output.record_trajectory);
+    if (s->has("columns")) {
+      m.output.columns = s->strings("columns");
+      const auto& all = trajectory_column_names();
+      for (const auto& c : m.output.columns)
+        if (std::find(all.begin(), all.end(), c) == all.end()) {
+          const std::string near = detail::closest(c, all);
+          s->fail("columns", "unknown column '" + c + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
+                                 " (columns: docs/outputs.md)");
+        }
+    }
     s->finish();
   }
   if (auto s = t.table("target", design_keys({"free", "max_iterations"}))) read_target(*s, m);

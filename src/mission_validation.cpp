@@ -7,6 +7,8 @@
 
 #include "mslv/simulation/mission.hpp"
 #include "mslv/simulation/model_factory.hpp"
+#include "mslv/simulation/trajectory.hpp"
+#include "suggestion.hpp"
 #include "physical_limits.hpp"
 
 namespace mslv {
@@ -292,6 +294,15 @@ void validate(const Mission& m) {
   require(it.max_order >= 0 && it.max_order <= order_cap, "integrator.max_order", it.max_order,
           "a whole number from 1 to " + std::to_string(order_cap) + " for this method (0 = the method's maximum)");
   positive("output.dt_s", m.output.dt_s);
+  for (std::size_t i = 0; i < m.output.columns.size(); ++i) {
+    const auto& all = trajectory_column_names();
+    if (std::find(all.begin(), all.end(), m.output.columns[i]) == all.end()) {
+      const std::string near = detail::closest(m.output.columns[i], all);
+      throw ConfigError("unknown column '" + m.output.columns[i] + "'" +
+                            (near.empty() ? "" : "; did you mean '" + near + "'?") + " (columns: docs/outputs.md)",
+                        "", "output.columns[" + std::to_string(i + 1) + "]");
+    }
+  }
   constexpr double kMaxGridRows = 2e6;  // 46 columns: about 0.7 GB of trajectory
   if (f.max_time_s / m.output.dt_s > kMaxGridRows)
     throw ConfigError("invalid value " + num(m.output.dt_s) + ": over flight.max_time_s = " + num(f.max_time_s) +

@@ -145,6 +145,7 @@ struct Simulation::Impl final : OdeSystem {
   Trajectory trajectory;
   std::vector<EventRecord> events;
   long next_row = 1;
+  bool records_pitch_rate = true, records_inertial_speed = true;  // output.columns asks for them
   long rows_sampled = 0;   // grid and event rows sampled (recorded unless output.record_trajectory is off)
   double last_row_t = -std::numeric_limits<double>::infinity();
   Status status = Status::kRunning;
@@ -525,6 +526,9 @@ struct Simulation::Impl final : OdeSystem {
     x[kMass] = vehicle.liftoff_mass_kg();
     initial_inertial_speed = inertial(0.0, x.data()).v_I.norm();
 
+    trajectory.select(mission.output.columns);
+    records_pitch_rate = trajectory.records("pitch_rate_deg_s");
+    records_inertial_speed = trajectory.records("inertial_speed_m_s");
     inertial_form = mission.integrator.formulation == IntegratorSettings::Formulation::kInertial;
     hold_heading = ls.azimuth_rad;
     std::vector<double> atol(kStateSize);
@@ -1012,8 +1016,8 @@ struct Simulation::Impl final : OdeSystem {
     row.phase = phase + 1;
     row.stage = stage + 1;
     row.event = event_id;
-    row.inertial_speed_mps = inertial(t, x.data()).v_I.norm();
-    row.pitch_rate_radps = pitch_rate(sn, side);
+    if (records_inertial_speed) row.inertial_speed_mps = inertial(t, x.data()).v_I.norm();
+    if (records_pitch_rate) row.pitch_rate_radps = pitch_rate(sn, side);
     row.g0_mps2 = mission.earth.g0_mps2;
     trajectory.append(row);
     if (sn.fc.alpha_limited) ++alpha_limited_rows;

@@ -1629,6 +1629,14 @@ class OutputSettings:
     def __repr__(self) -> str:
         ...
     @property
+    def columns(self) -> list[str]:
+        """
+        Trajectory columns to record (docs/outputs.md names); empty = all.
+        """
+    @columns.setter
+    def columns(self, arg0: collections.abc.Sequence[str]) -> None:
+        ...
+    @property
     def dt_s(self) -> float:
         """
         Spacing of the fixed output grid [s].

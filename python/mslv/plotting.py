@@ -295,7 +295,8 @@ def plot_all(source: Any, directory: "os.PathLike[str] | str", fmt: str = "png",
     Returns
     -------
     list of str
-        The files written.
+        The files written. A plot whose columns the trajectory does not have (recorded with
+        ``output.columns``) is left out.
     """
     if fmt not in _FORMATS:
         raise ValueError(f"unknown plot format {fmt!r} (allowed: {', '.join(_FORMATS)})")
@@ -305,7 +306,10 @@ def plot_all(source: Any, directory: "os.PathLike[str] | str", fmt: str = "png",
     os.makedirs(d, exist_ok=True)
     paths = []
     for name in ["overview", *PLOTS]:
-        fig = figure(name, cols, ev_tuples)
+        try:
+            fig = figure(name, cols, ev_tuples)
+        except KeyError:  # a trajectory recorded with output.columns lacks this plot's columns
+            continue
         path = os.path.join(d, f"{name}.{fmt}")
         part = os.path.join(d, f".{name}.{fmt}.part-{os.getpid()}")
         try:  # a temporary renamed when complete: an interrupted plot never looks finished

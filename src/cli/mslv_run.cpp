@@ -62,6 +62,11 @@ int main(int argc, char** argv) {
       "SECONDS > 0");
   app.add_option("--dt", dt, "Output grid spacing in seconds (overrides output.dt_s)")->check(positive_seconds);
   app.add_flag("-q,--quiet", quiet, "Do not print the summary line on standard error");
+  std::vector<std::string> columns;
+  app.add_option("--columns", columns,
+                 "Trajectory columns to record and write, comma-separated (overrides output.columns; "
+                 "names in docs/outputs.md)")
+      ->delimiter(',');
   bool summary_only = false;
   app.add_flag("--summary-only", summary_only,
                "Keep no trajectory (output.record_trajectory = false): the summary JSON goes to standard "
@@ -93,6 +98,10 @@ int main(int argc, char** argv) {
     mission = mslv::load_mission(mission_path, options);
     if (dt > 0.0) mission.output.dt_s = dt;
     if (summary_only) mission.output.record_trajectory = false;
+    if (!columns.empty()) {
+      mission.output.columns = columns;
+      mslv::validate(mission);  // names the unknown column
+    }
   } catch (const mslv::ConfigError& e) {
     std::cerr << "mslv-run: error: " << e.what() << '\n';
     return kExitBadInput;

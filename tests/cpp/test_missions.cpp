@@ -205,6 +205,30 @@ TEST_CASE("a run without trajectory rows has the same summary, events and state,
   }
 }
 
+TEST_CASE("selected columns are those of the full trajectory, bit for bit, and bad names are refused", "[api]") {
+  Mission m = load("vega.toml");
+  Simulation full(m);
+  full.run();
+  m.output.columns = {"pitch_rate_deg_s", "t_s", "alt_m", "inertial_speed_m_s"};
+  Simulation some(m);
+  some.run();
+  const Trajectory& a = full.trajectory();
+  const Trajectory& b = some.trajectory();
+  REQUIRE(b.names() == std::vector<std::string>{"t_s", "alt_m", "inertial_speed_m_s", "pitch_rate_deg_s"});  // standard order
+  REQUIRE(a.names().size() == trajectory_column_names().size());
+  for (const auto& n : b.names()) CHECK(b.column(n) == a.column(n));
+  CHECK(some.summary().max_axial_accel_g.value == full.summary().max_axial_accel_g.value);
+  CHECK_THROWS_AS(b.column("mach"), ConfigError);
+  m.output.columns = {"t_s", "machh"};
+  try {
+    Simulation bad(m);
+    FAIL("no error for an unknown column");
+  } catch (const ConfigError& e) {
+    CHECK(e.key() == "output.columns[2]");
+    CHECK(std::string(e.what()).find("did you mean 'mach'") != std::string::npos);
+  }
+}
+
 TEST_CASE("stepping with advance_to ends where run() ends, bit for bit", "[api]") {
   const Mission m = load("mslv_default.toml");
   Simulation whole(m);

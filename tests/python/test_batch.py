@@ -61,3 +61,16 @@ def test_to_pandas(mission):
     assert isinstance(df, pd.DataFrame) and len(df) == 2
     assert list(df["vehicle.payload_mass_kg"]) == [p0, p0 + 1]
     assert (df["status"] == "orbit").all()
+
+
+def test_columns_subset_and_plots_what_it_can(tmp_path):
+    m = mslv.load_mission(mslv.data_path("missions", "mslv_default.toml"))
+    full = mslv.simulate(m)
+    m.output.columns = ["alt_m", "t_s", "event", "phase", "stage"]
+    some = mslv.simulate(m)
+    assert list(some.trajectory.keys()) == ["t_s", "phase", "stage", "event", "alt_m"]
+    assert np.array_equal(some.trajectory["alt_m"], full.trajectory["alt_m"])
+    assert [p.rsplit("/", 1)[-1] for p in some.plot(tmp_path)] == ["altitude.png"]
+    m.output.columns = ["t_s", "machh"]
+    with pytest.raises(mslv.ConfigError, match="did you mean 'mach'"):
+        mslv.simulate(m)

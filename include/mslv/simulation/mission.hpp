@@ -194,6 +194,9 @@ struct OutputSettings {
   /// Keep the trajectory rows. Off: only the events and the summary (for sweeps and campaigns);
   /// the grid is still sampled for the summary's row-sampled maxima, so the summary is the same.
   bool record_trajectory = true;
+  /// Trajectory columns to record (names of docs/outputs.md, kept in the standard order); empty
+  /// = all. Columns not recorded are not computed (the pitch rate costs two model evaluations).
+  std::vector<std::string> columns;
 };
 
 /// Where and how the flight starts. The default is at rest on the pad, pointing up; a non-zero

@@ -1,6 +1,7 @@
 #pragma once
 /// Columnar trajectory: one vector per output column, names carrying units.
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -117,18 +118,59 @@ void for_each_column(const TrajectoryRow& row, F&& f) {
   f("frame_delta_v_m_s", x[kFrameDeltaV]);
 }
 
-/// The recorded time series, column by column.
+/// Names of every output column, in order (docs/outputs.md).
+inline const std::vector<std::string>& trajectory_column_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    const FlightConditions fc{};
+    const StateVector x{}, xd{};
+    TrajectoryRow row;
+    row.fc = &fc;
+    row.x = &x;
+    row.xdot = &xd;
+    for_each_column(row, [&](const char* name, double) { n.emplace_back(name); });
+    return n;
+  }();
+  return names;
+}
+
+/// The recorded time series, column by column: every column, or those selected.
 class Trajectory {
  public:
-  void append(const TrajectoryRow& row) {
-    std::size_t i = 0;
-    const bool first = names_.empty();
-    for_each_column(row, [&](const char* name, double value) {
-      if (first) {
-        names_.emplace_back(name);
+  /// Records only the columns named (in the standard order; empty = all). Throws ConfigError
+  /// for a name that is not a column. Call before the first row.
+  void select(const std::vector<std::string>& columns) {
+    const auto& all = trajectory_column_names();
+    keep_.assign(all.size(), columns.empty() ? 1 : 0);
+    for (const auto& c : columns) {
+      const auto it = std::find(all.begin(), all.end(), c);
+      if (it == all.end()) throw ConfigError("no trajectory column '" + c + "'", "", "output.columns");
+      keep_[static_cast<std::size_t>(it - all.begin())] = 1;
+    }
+    names_.clear();
+    columns_.clear();
+    slot_.assign(all.size(), -1);
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (keep_[i]) {
+        slot_[i] = static_cast<int>(names_.size());
+        names_.push_back(all[i]);
         columns_.emplace_back();
       }
-      columns_[i++].push_back(value);
+  }
+  /// Whether column `name` is recorded.
+  bool records(const char* name) const {
+    if (keep_.empty()) return true;
+    const auto& all = trajectory_column_names();
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (all[i] == name) return keep_[i] != 0;
+    return false;
+  }
+  void append(const TrajectoryRow& row) {
+    if (keep_.empty()) select({});
+    std::size_t i = 0;
+    for_each_column(row, [&](const char*, double value) {
+      const int k = slot_[i++];
+      if (k >= 0) columns_[static_cast<std::size_t>(k)].push_back(value);
     });
   }
   std::size_t rows() const { return columns_.empty() ? 0 : columns_.front().size(); }
@@ -146,6 +188,8 @@ class Trajectory {
  private:
   std::vector<std::string> names_;
   std::vector<std::vector<double>> columns_;
+  std::vector<char> keep_;   // per standard column: recorded (empty until select or the first row)
+  std::vector<int> slot_;    // per standard column: its index in columns_, or -1
 };
 
 }  // namespace mslv
