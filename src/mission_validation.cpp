@@ -26,12 +26,13 @@ void require(bool ok, const std::string& key, double value, const std::string& a
 void finite(const std::string& key, double v) { require(std::isfinite(v), key, v, "a finite number"); }
 void positive(const std::string& key, double v) { require(std::isfinite(v) && v > 0.0, key, v, "> 0"); }
 void non_negative(const std::string& key, double v) { require(std::isfinite(v) && v >= 0.0, key, v, ">= 0"); }
+// The range texts are formatted only for a message (validation runs at every Simulation).
 void in_range(const std::string& key, double v, double lo, double hi, const std::string& unit = "") {
-  require(std::isfinite(v) && v >= lo && v <= hi, key, v, "between " + num(lo) + " and " + num(hi) + unit);
+  if (!(std::isfinite(v) && v >= lo && v <= hi)) require(false, key, v, "between " + num(lo) + " and " + num(hi) + unit);
 }
 /// lo < v <= hi.
 void positive_up_to(const std::string& key, double v, double hi, const std::string& unit) {
-  require(std::isfinite(v) && v > 0.0 && v <= hi, key, v, "> 0 and <= " + num(hi) + unit);
+  if (!(std::isfinite(v) && v > 0.0 && v <= hi)) require(false, key, v, "> 0 and <= " + num(hi) + unit);
 }
 
 using namespace limits;
@@ -106,8 +107,8 @@ void validate(const Mission& m) {
     for (std::size_t i = 0; i < a->layers.size(); ++i) {
       const std::string k = idx("atmosphere.layers", i);
       finite(k + ".base_alt_m", a->layers[i].base_alt_m);
-      if (i > 0)
-        require(a->layers[i].base_alt_m > a->layers[i - 1].base_alt_m, k + ".base_alt_m", a->layers[i].base_alt_m,
+      if (i > 0 && !(a->layers[i].base_alt_m > a->layers[i - 1].base_alt_m))
+        require(false, k + ".base_alt_m", a->layers[i].base_alt_m,
                 "> the previous layer's base_alt_m (" + num(a->layers[i - 1].base_alt_m) + " m)");
       positive_up_to(k + ".density_kg_m3", a->layers[i].density_kgpm3, 1e3, " kg/m^3");
       in_range(k + ".scale_height_m", a->layers[i].scale_height_m, 1.0, 1e12, " m");  // 1e9 m: "no atmosphere" in tests
@@ -163,7 +164,7 @@ void validate(const Mission& m) {
       const auto& ty = s.thrust_vac_N.y();
       double peak = 0.0;
       for (double f : ty) {
-        require(f >= 0.0 && f <= kMaxThrust_N, tk, f, "between 0 and " + num(kMaxThrust_N) + " N");
+        if (!(f >= 0.0 && f <= kMaxThrust_N)) require(false, tk, f, "between 0 and " + num(kMaxThrust_N) + " N");
         peak = std::max(peak, f);
       }
       require(peak > 0.0, tk, peak, tx.size() == 1 ? "> 0 N" : "> 0 N at some point of the curve");
@@ -261,7 +262,7 @@ void validate(const Mission& m) {
     if (const auto* g = std::get_if<GammaProgramConfig>(&p.steering)) {
       in_range(sk + ".mu1", g->mu1, 0.0, 1.0);
       in_range(sk + ".mu2", g->mu2, 0.0, 1.0);
-      require(g->mu2 > g->mu1, sk + ".mu2", g->mu2, "> mu1 (" + num(g->mu1) + ")");
+      if (!(g->mu2 > g->mu1)) require(false, sk + ".mu2", g->mu2, "> mu1 (" + num(g->mu1) + ")");
       in_range(sk + ".gamma_end_deg", g->gamma_end_rad * kRadToDeg, -90.0, 90.0, " deg");
       if (g->gamma_start_rad) in_range(sk + ".gamma_start_deg", *g->gamma_start_rad * kRadToDeg, -90.0, 90.0, " deg");
       in_range(sk + ".alpha_max_deg", g->alpha_max_rad * kRadToDeg, 0.0, 90.0, " deg");
