@@ -10,6 +10,8 @@
 //   bench_mslv coast      MISSION --durations D1,D2,...   [--reps N]  (an orbital coast appended)
 //   bench_mslv grid       MISSION --dts S1,S2,...         [--reps N]  (output.dt_s)
 //   bench_mslv throughput MISSION --threads 1,2 --runs N  [--trials K]
+//   bench_mslv batch      MISSION --threads 1,2 --runs N  [--trials K] [--seed S]  (run_batch on
+//                                                           dispersed parameters: summaries/s)
 //   bench_mslv rss        MISSION --runs N [--keep]      (peak and current RSS; use a fresh process)
 //   bench_mslv loop       MISSION --reps N                (just runs: the workload for a profiler)
 //   bench_mslv spawn      N -- PROGRAM ARGS...            (runs a program N times: CPU, wall, peak RSS)
@@ -35,6 +37,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <random>
 #include <thread>
 #include <vector>
 
@@ -42,7 +45,9 @@
 #include "mslv/core/state.hpp"
 #include "mslv/io/mission_loader.hpp"
 #include "mslv/simulation/simulation.hpp"
+#include "mslv/analysis/batch.hpp"
 #include "mslv/analysis/targeting.hpp"
+#include "mslv/simulation/mission_parameters.hpp"
 
 namespace {
 
@@ -402,6 +407,80 @@ template <class Job> PoolResult run_pool(long threads, long jobs, Job job) {
   return {wall_s() - w0, process_cpu_s() - c0};
 }
 
+/// run_batch (the campaign API) on dispersed parameters: summaries per second on 1..n threads,
+/// each trial preceded by the calibration workload on the same threads (see throughput).
+int cmd_batch(const Args& a) {
+  double load_cpu = 0;
+  const mslv::Mission m = load(a, load_cpu);
+  const long runs = a.get_long("--runs", 2000);
+  const long trials = a.get_long("--trials", 3);
+  // Dispersions of a Monte Carlo campaign: payload, launch azimuth, first-stage Isp, second-stage
+  // propellant (normal, seeded: every trial flies the same draws).
+  const std::vector<std::string> paths = {"vehicle.payload_mass_kg", "launch.azimuth_deg",
+                                          "vehicle.stage[1].isp_vac_s", "vehicle.stage[2].propellant_mass_kg"};
+  const std::vector<double> sigma = {1.0, 0.1, 0.5, 1.0};
+  std::mt19937_64 rng(static_cast<unsigned long long>(a.get_long("--seed", 1)));
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::MatrixXd values(runs, static_cast<Eigen::Index>(paths.size()));
+  for (std::size_t j = 0; j < paths.size(); ++j) {
+    const double v0 = mslv::get_parameter(m, paths[j]);
+    for (long i = 0; i < runs; ++i) values(i, static_cast<Eigen::Index>(j)) = v0 + sigma[j] * normal(rng);
+  }
+  long spin_n = 200000;
+  volatile double sink = 0.0;
+  {
+    mslv::Mission bare = m;
+    bare.output.record_trajectory = false;
+    const double c0 = thread_cpu_s();
+    sink = sink + spin_work(spin_n);
+    const double per = thread_cpu_s() - c0;
+    const double c1 = thread_cpu_s();
+    mslv::Simulation(bare).run();
+    spin_n = static_cast<long>(static_cast<double>(spin_n) * (thread_cpu_s() - c1) / std::max(per, 1e-9));
+  }
+  Json j;
+  j.begin_object();
+  header(j, a, m, load_cpu);
+  j.field("runs_per_trial", runs).field("hardware_concurrency", static_cast<long>(std::thread::hardware_concurrency()));
+  j.key("parameters").begin_array();
+  for (const auto& p : paths) j.value(p);
+  j.end_array();
+  j.key("points").begin_array();
+  long failed = 0, not_orbit = 0;
+  for (double threads_d : a.get_list("--threads")) {
+    const long threads = static_cast<long>(threads_d);
+    std::vector<double> rate, cpu_per_run, cores, cal_rate, cal_cores;
+    for (long trial = 0; trial < trials; ++trial) {
+      const PoolResult cal = run_pool(threads, runs, [&] { sink = sink + spin_work(spin_n); });
+      cal_rate.push_back(static_cast<double>(runs) / cal.wall_s);
+      cal_cores.push_back(cal.cpu_s / cal.wall_s);
+      mslv::BatchOptions o;
+      o.threads = static_cast<int>(threads);
+      const double c0 = process_cpu_s();
+      const mslv::BatchResult r = mslv::run_batch(m, paths, values, o);
+      const double cpu = process_cpu_s() - c0;
+      rate.push_back(static_cast<double>(runs) / r.wall_time_s);
+      cpu_per_run.push_back(cpu / static_cast<double>(runs));
+      cores.push_back(cpu / r.wall_time_s);
+      failed = static_cast<long>(r.failed());
+      not_orbit = static_cast<long>(std::count_if(r.status.begin(), r.status.end(),
+                                                  [](mslv::Status s) { return s != mslv::Status::kOrbit; }));
+    }
+    j.begin_object().field("threads", threads);
+    write_stats(j, "summaries_per_s", rate);
+    write_stats(j, "process_cpu_s_per_run", cpu_per_run);
+    write_stats(j, "cores_used", cores);
+    write_stats(j, "calibration_jobs_per_s", cal_rate);
+    write_stats(j, "calibration_cores_used", cal_cores);
+    j.end_object();
+  }
+  j.end_array();
+  j.field("failed_runs", failed).field("runs_not_in_orbit", not_orbit);
+  j.end_object();
+  std::cout << j.str() << '\n';
+  return 0;
+}
+
 int cmd_throughput(const Args& a) {
   double load_cpu = 0;
   const mslv::Mission m = load(a, load_cpu);
@@ -645,6 +724,7 @@ int main(int argc, char** argv) {
     if (a.command == "coast") return cmd_coast(a);
     if (a.command == "grid") return cmd_grid(a);
     if (a.command == "throughput") return cmd_throughput(a);
+    if (a.command == "batch") return cmd_batch(a);
     if (a.command == "rss") return cmd_rss(a);
     if (a.command == "loop") return cmd_loop(a);
     if (a.command == "sensitivity") return cmd_sensitivity(a);

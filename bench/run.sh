@@ -6,7 +6,10 @@
 #   bench/run.sh --quick    # fewer repetitions and ladder points (a smoke run, under a minute)
 #
 # Environment: MSLV_BUILD_DIR (default build/), MSLV_BENCH_PYTHON=0 to skip the Python package,
-# MSLV_BENCH_JOBS (default 1: the machine is small and shared) for the compiles.
+# MSLV_BENCH_JOBS (default 1: the machine is small and shared) for the compiles,
+# MSLV_SUNDIALS_PREFIX (default build-sundials/prefix): an optimised SUNDIALS from
+# scripts/build-sundials.sh; when present the engine is also built against it (in BUILD-opt) and
+# measured side by side.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${MSLV_BUILD_DIR:-$ROOT/build}"
@@ -22,6 +25,23 @@ if [ ! -f "$BUILD/CMakeCache.txt" ]; then
 fi
 say "building bench_mslv and mslv-run (-j$JOBS)"
 cmake --build "$BUILD" --target bench_mslv mslv-run -j"$JOBS" >/dev/null
+
+# 1b. The same engine on the optimised SUNDIALS (scripts/build-sundials.sh), side by side, when
+#     that has been built (MSLV_SUNDIALS_PREFIX, default build-sundials/prefix).
+OPT_ARGS=()
+PREFIX="${MSLV_SUNDIALS_PREFIX:-$ROOT/build-sundials/prefix}"
+if [ -f "$PREFIX/lib/cmake/sundials/SUNDIALSConfig.cmake" ]; then
+  OPT="$BUILD-opt"
+  if [ ! -f "$OPT/CMakeCache.txt" ]; then
+    say "configuring $OPT against $PREFIX"
+    cmake -S "$ROOT" -B "$OPT" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSUNDIALS_DIR="$PREFIX/lib/cmake/sundials" >/dev/null
+  fi
+  say "building bench_mslv and mslv-run in $OPT (optimised SUNDIALS)"
+  cmake --build "$OPT" --target bench_mslv mslv-run -j"$JOBS" >/dev/null
+  OPT_ARGS=(--opt-build "$OPT")
+else
+  say "no optimised SUNDIALS at $PREFIX (scripts/build-sundials.sh builds one): Debian's only"
+fi
 
 # 2. The venv: numpy and scipy for the baseline; the mslv package, rebuilt from this tree so that
 #    Python and C++ measure the same engine (incremental: build/bench-py keeps the objects).
@@ -48,4 +68,4 @@ else
 fi
 
 # 3. Everything else.
-exec "$VENV/bin/python" "$ROOT/bench/run_all.py" --build "$BUILD" --out "$ROOT/bench/results.json" "$@"
+exec "$VENV/bin/python" "$ROOT/bench/run_all.py" --build "$BUILD" "${OPT_ARGS[@]}" --out "$ROOT/bench/results.json" "$@"

@@ -39,6 +39,10 @@ REFERENCE = ("DOP853", 3e-14)  # the tightest computation: scipy DOP853 near its
 
 TARGETS = {
     "cpu_per_run_ms": 1.0,            # default mission, in-process, default tolerance, at most
+    "cpu_per_run_no_rows_ms": 0.7,    # the same without trajectory rows, at most
+    "mslv_run_process_ms": 3.0,       # a whole mslv-run process writing its three files, at most
+    "summaries_per_s_2_cores": 2000.0,  # run_batch on dispersed parameters, 2 threads, at least
+    "batch_parallel_efficiency": 0.9,   # the same, 2 threads over 1, at least
     "speedup_vs_dop853": 300.0,       # at equal accuracy, at least
     "python_overhead_pct": 10.0,      # at most
     "two_thread_speedup": 1.8,        # at least
@@ -325,6 +329,115 @@ def perf_profile(build, quick):
     return {"available": True, "tool": "perf record -e cpu-clock (time samples)", "pct_by_object": shares}
 
 
+# ---- 1b. engine variants, the optimised SUNDIALS, batches (issue 14) --------------------------
+def instructions_per_run(build, *flags, reps=(4, 8)):
+    """Instructions (callgrind Ir) of one default-mission run: the difference of two loop lengths,
+    so that start-up and the mission load drop out. Also the instructions per RHS evaluation."""
+    counts = []
+    rhs = []
+    tmp = tempfile.mkdtemp(prefix="mslv-cg-")
+    try:
+        for n in reps:
+            cg = os.path.join(tmp, f"cg.{n}")
+            subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={cg}",
+                            os.path.join(build, "bench", "bench_mslv"), "loop", MISSIONS["mslv_default"], "--reps",
+                            str(n), *flags], check=True, capture_output=True)
+            text = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", cg], check=True,
+                                  capture_output=True, text=True).stdout
+            total = rhs_ir = 0
+            for line in text.splitlines():
+                m = re.match(r"^\s*([\d,]+)\s+\(\s*[\d.]+%\)\s+(.*)$", line)
+                if not m:
+                    continue
+                v = int(m.group(1).replace(",", ""))
+                if "PROGRAM TOTALS" in m.group(2):
+                    total = v
+                if re.search(r"Simulation::Impl::rhs\(double", m.group(2)):
+                    rhs_ir = max(rhs_ir, v)
+            counts.append(total)
+            rhs.append(rhs_ir)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    per_run = (counts[1] - counts[0]) / (reps[1] - reps[0])
+    return per_run, (rhs[1] - rhs[0]) / (reps[1] - reps[0])
+
+
+def engine_variants(build, opt_build, quick):
+    """The default mission with each of this issue's options, on Debian's SUNDIALS and on the
+    optimised one (scripts/build-sundials.sh) when built: CPU per run (interleaved, median) and
+    instructions per run (deterministic)."""
+    variants = {
+        "default": [],
+        "integrals in the error test (the previous error control)": ["--integrals-in-error-test"],
+        "no trajectory (output.record_trajectory = false)": ["--no-trajectory"],
+        "four columns (output.columns = t_s, alt_m, speed_m_s, mass_kg)": ["--columns", "t_s,alt_m,speed_m_s,mass_kg"],
+    }
+    builds = {"debian": build}
+    if opt_build:
+        builds["optimised"] = opt_build
+    out = {"builds": builds, "variants": {}}
+    reps = 30 if quick else 150
+    for name, flags in variants.items():
+        row = {}
+        for b, path in builds.items():
+            if b == "optimised" and flags and flags[0] == "--integrals-in-error-test":
+                continue
+            row[b] = {"cpu": [], "flags": flags}
+        for _ in range(2 if quick else 3):  # interleaved: a load change hits both builds alike
+            for b in row:
+                d = bench_cpp(builds[b], "single", MISSIONS["mslv_default"], "--reps", reps, "--warmup", 3, *flags)
+                row[b]["cpu"].append(d["cpu_s"]["median"])
+                row[b].update(steps=d["steps"], rhs_evaluations=d["rhs_evaluations"], rows=d["rows"],
+                              final_state=d["final_state"])
+        for b in row:
+            row[b]["cpu_median_s"] = statistics.median(row[b]["cpu"])
+            row[b]["cpu_min_s"] = min(row[b]["cpu"])
+            if shutil.which("valgrind"):
+                ir, rhs_ir = instructions_per_run(builds[b], *flags, reps=(2, 4) if quick else (4, 8))
+                row[b]["instructions_per_run"] = ir
+                row[b]["instructions_per_rhs"] = rhs_ir / row[b]["rhs_evaluations"]
+            log(f"variant {name} [{b}]: {1e3 * row[b]['cpu_median_s']:.3f} ms, {row[b]['steps']} steps, "
+                f"{row[b].get('instructions_per_run', 0) / 1e6:.2f} M instructions")
+        out["variants"][name] = row
+    return out
+
+
+def batch_throughput(build, quick):
+    """run_batch on dispersed parameters: summaries per second on 1 and 2 threads, with the
+    calibration workload (see scaling) and the same retries while the machine is shared."""
+    attempts = []
+    for attempt in range(1 if quick else 4):
+        d = bench_cpp(build, "batch", MISSIONS["mslv_default"], "--threads", "1,2", "--runs", 300 if quick else 2000,
+                      "--trials", 2 if quick else 3)
+        pts = {p["threads"]: p for p in d["points"]}
+        r1, r2 = pts[1]["summaries_per_s"]["median"], pts[2]["summaries_per_s"]["median"]
+        c1, c2 = pts[1]["calibration_jobs_per_s"]["median"], pts[2]["calibration_jobs_per_s"]["median"]
+        d.update(speedup_2_threads=r2 / r1, parallel_efficiency_2_threads=r2 / (2 * r1),
+                 calibration_speedup_2_threads=c2 / c1, loadavg_after=list(os.getloadavg()), attempt=attempt + 1)
+        attempts.append(d)
+        log(f"batch attempt {attempt + 1}: {r1:.0f} summaries/s on 1 thread, {r2:.0f} on 2 ({r2 / r1:.2f}x); "
+            f"calibration {c2 / c1:.2f}x")
+        if c2 / c1 >= 1.8:
+            break
+        time.sleep(20)
+    return max(attempts, key=lambda a: a["calibration_speedup_2_threads"])
+
+
+def process_variants(build, quick):
+    """mslv-run --summary-only (no trajectory, summary on stdout) against the three-file run."""
+    exe = os.path.join(build, "mslv-run")
+    n = 5 if quick else 20
+    tmp = tempfile.mkdtemp(prefix="mslv-bench-")
+    try:
+        full = bench_cpp(build, "spawn", n, "--", exe, MISSIONS["mslv_default"], "-o", os.path.join(tmp, "t.csv"),
+                         "--events", os.path.join(tmp, "e.csv"), "--summary", os.path.join(tmp, "s.json"), "-q")
+        summ = bench_cpp(build, "spawn", n, "--", exe, MISSIONS["mslv_default"], "--summary-only", "-q", "--summary",
+                         os.path.join(tmp, "s2.json"))
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return {"three_files_cpu_median_s": full["cpu_s"]["median"], "summary_only_cpu_median_s": summ["cpu_s"]["median"]}
+
+
 # ---- 2. accuracy-matched comparison -------------------------------------------------------
 def ladder(build, quick, rhs_cost=None):
     """`rhs_cost`: C++ CPU seconds per right-hand side (for the bound an ideal engine would reach)."""
@@ -562,6 +675,32 @@ def make_table(R):
                  f"({cost['cpp_rhs_pct']:.1f} % of a run, callgrind share x CPU time); Python baseline "
                  f"{1e6 * cost['python_s_per_rhs']:.1f} us per evaluation ({cost['python_rhs_pct']:.0f} % of a "
                  f"DOP853 run at the mission's rtol): {cost['python_s_per_rhs'] / cost['cpp_s_per_rhs']:.0f}x")
+    V = R.get("variants")
+    if V:
+        L.append("\n## Engine variants (default mission; CPU median of interleaved repetitions; instructions per run "
+                 "and per RHS evaluation from callgrind)")
+        L.append("| variant | SUNDIALS | CPU/run | steps | RHS evals | rows | instructions/run | instructions/RHS |")
+        L.append("|---|---|---|---|---|---|---|---|")
+        for name, row in V["variants"].items():
+            for b, v in row.items():
+                ir = v.get("instructions_per_run")
+                L.append(f"| {name} | {b} | {fmt_ms(v['cpu_median_s'])} | {v['steps']} | {v['rhs_evaluations']} | "
+                         f"{v['rows']} | {'n/a' if ir is None else format(ir / 1e6, '.2f') + ' M'} | "
+                         f"{'n/a' if ir is None else format(v['instructions_per_rhs'], '.0f')} |")
+    PV = R.get("process_variants")
+    if PV:
+        for b, v in PV.items():
+            L.append(f"mslv-run [{b} SUNDIALS]: {fmt_ms(v['three_files_cpu_median_s'])} writing the three files, "
+                     f"{fmt_ms(v['summary_only_cpu_median_s'])} with --summary-only")
+    B = R.get("batch")
+    if B:
+        for b, d in B.items():
+            pts = {p["threads"]: p for p in d["points"]}
+            L.append(f"run_batch [{b} SUNDIALS], {d['runs_per_trial']} dispersed runs: "
+                     f"{pts[1]['summaries_per_s']['median']:.0f} summaries/s on 1 thread, "
+                     f"{pts[2]['summaries_per_s']['median']:.0f} on 2 ({d['speedup_2_threads']:.2f}x, efficiency "
+                     f"{100 * d['parallel_efficiency_2_threads']:.0f} %; calibration {d['calibration_speedup_2_threads']:.2f}x); "
+                     f"{d['failed_runs']} failed, {d['runs_not_in_orbit']} not in orbit")
     L.append("\n## Targets")
     for t in R["targets"]:
         L.append(f"- {t['name']}: {t['value_text']} (target {t['target_text']}): {'MET' if t['met'] else 'MISSED'}")
@@ -574,6 +713,31 @@ def evaluate_targets(R):
     out.append(dict(name="default mission CPU per run, in-process, default tolerance", value=cpu,
                     value_text=f"{cpu:.3f} ms", target_text=f"<= {TARGETS['cpu_per_run_ms']} ms",
                     met=cpu <= TARGETS["cpu_per_run_ms"]))
+    V = R.get("variants", {}).get("variants", {})
+    best = "optimised" if R.get("variants", {}).get("builds", {}).get("optimised") else "debian"
+    for key, label, target in (("default", "default mission CPU per run", "cpu_per_run_ms"),
+                               ("no trajectory (output.record_trajectory = false)", "default mission CPU per run without rows",
+                                "cpu_per_run_no_rows_ms")):
+        if key in V and best in V[key]:
+            v = V[key][best]["cpu_median_s"] * 1e3
+            out.append(dict(name=f"{label} ({best} SUNDIALS)", value=v, value_text=f"{v:.3f} ms",
+                            target_text=f"<= {TARGETS[target]} ms", met=v <= TARGETS[target]))
+    PV = R.get("process_variants", {}).get(best)
+    if PV:
+        v = PV["three_files_cpu_median_s"] * 1e3
+        out.append(dict(name=f"mslv-run process writing three files ({best} SUNDIALS)", value=v, value_text=f"{v:.2f} ms",
+                        target_text=f"<= {TARGETS['mslv_run_process_ms']} ms", met=v <= TARGETS["mslv_run_process_ms"]))
+    B = R.get("batch", {}).get(best)
+    if B:
+        pts = {p["threads"]: p for p in B["points"]}
+        v = pts[2]["summaries_per_s"]["median"]
+        out.append(dict(name=f"run_batch summaries per second on 2 threads ({best} SUNDIALS)", value=v,
+                        value_text=f"{v:.0f}", target_text=f">= {TARGETS['summaries_per_s_2_cores']:.0f}",
+                        met=v >= TARGETS["summaries_per_s_2_cores"]))
+        v = B["parallel_efficiency_2_threads"]
+        out.append(dict(name=f"run_batch parallel efficiency on 2 threads ({best} SUNDIALS)", value=v,
+                        value_text=f"{100 * v:.0f} %", target_text=f">= {100 * TARGETS['batch_parallel_efficiency']:.0f} %",
+                        met=v >= TARGETS["batch_parallel_efficiency"]))
     for name in MISSIONS:
         for t, row in R["ladder"][name]["at_error"].items():
             v = row["speedup_vs_DOP853"]
@@ -604,6 +768,8 @@ def main(argv=None):
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--out", default=os.path.join(HERE, "results.json"))
     ap.add_argument("--quick", action="store_true", help="fewer repetitions and ladder points (a smoke run)")
+    ap.add_argument("--opt-build", default="", help="a build folder linked to the optimised SUNDIALS "
+                    "(scripts/build-sundials.sh; bench/run.sh passes it when that exists)")
     a = ap.parse_args(argv)
     t0 = time.time()
     R = {"machine": machine_info(a.build), "quick": a.quick}
@@ -613,6 +779,15 @@ def main(argv=None):
     R["python"] = python_mslv(R["single_run"], a.quick)
     log("mslv-run processes")
     R["mslv_run"] = mslv_run_process(a.build, a.quick)
+    log("engine variants and SUNDIALS builds")
+    R["variants"] = engine_variants(a.build, a.opt_build, a.quick)
+    R["process_variants"] = {"debian": process_variants(a.build, a.quick)}
+    if a.opt_build:
+        R["process_variants"]["optimised"] = process_variants(a.opt_build, a.quick)
+    log("batches (run_batch)")
+    R["batch"] = {"debian": batch_throughput(a.build, a.quick)}
+    if a.opt_build:
+        R["batch"]["optimised"] = batch_throughput(a.opt_build, a.quick)
     log("profiles (callgrind, perf, cProfile)")
     R["profile"] = callgrind_profile(a.build, a.quick)
     R["perf"] = perf_profile(a.build, a.quick)
