@@ -412,8 +412,8 @@ template <class Job> PoolResult run_pool(long threads, long jobs, Job job) {
 int cmd_batch(const Args& a) {
   double load_cpu = 0;
   const mslv::Mission m = load(a, load_cpu);
-  const long runs = a.get_long("--runs", 2000);
-  const long trials = a.get_long("--trials", 3);
+  const long runs = std::max(1L, a.get_long("--runs", 2000));
+  const long trials = std::max(1L, a.get_long("--trials", 3));
   // Dispersions of a Monte Carlo campaign: payload, launch azimuth, first-stage Isp, second-stage
   // propellant (normal, seeded: every trial flies the same draws).
   const std::vector<std::string> paths = {"vehicle.payload_mass_kg", "launch.azimuth_deg",
@@ -462,9 +462,10 @@ int cmd_batch(const Args& a) {
       rate.push_back(static_cast<double>(runs) / r.wall_time_s);
       cpu_per_run.push_back(cpu / static_cast<double>(runs));
       cores.push_back(cpu / r.wall_time_s);
-      failed = static_cast<long>(r.failed());
-      not_orbit = static_cast<long>(std::count_if(r.status.begin(), r.status.end(),
-                                                  [](mslv::Status s) { return s != mslv::Status::kOrbit; }));
+      failed = std::max(failed, static_cast<long>(r.failed()));  // the same draws every trial
+      not_orbit = std::max(not_orbit, static_cast<long>(std::count_if(
+                                          r.status.begin(), r.status.end(),
+                                          [](mslv::Status s) { return s != mslv::Status::kOrbit; })));
     }
     j.begin_object().field("threads", threads);
     write_stats(j, "summaries_per_s", rate);

@@ -166,7 +166,7 @@ void bind_analysis(py::module_& m) {
             }
             if (progress.is_none()) return true;
             const py::object go = progress(done, total);
-            return !go.is(py::bool_(false));
+            return go.is_none() || py::bool_(go);  // False (or anything falsy but None) stops
           };
           BatchResult r;
           {

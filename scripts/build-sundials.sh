@@ -30,7 +30,7 @@ JOBS=2
 while [ $# -gt 0 ]; do
   case "$1" in
     --source) SOURCE="$(cd "$2" && pwd)"; shift ;;
-    --prefix) PREFIX="$2"; shift ;;
+    --prefix) mkdir -p "$2"; PREFIX="$(cd "$2" && pwd)"; shift ;;
     --enable-deb-src) DEB_SRC=1 ;;
     --jobs) JOBS="$2"; shift ;;
     -h|--help) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
@@ -48,8 +48,11 @@ if [ -z "$SOURCE" ]; then
   [ -n "$version" ] || { echo "build-sundials.sh: libsundials-dev is not installed (scripts/setup.sh --packages-only), or pass --source DIR" >&2; exit 2; }
   SOURCE="$(find "$WORK/debian" -mindepth 2 -maxdepth 2 -name CMakeLists.txt -printf '%h\n' 2>/dev/null | head -n1 || true)"
   if [ -z "$SOURCE" ] || [ "$(cat "$WORK/debian/.version" 2>/dev/null)" != "$version" ]; then
-    command -v dpkg-source >/dev/null || $SUDO apt-get install -y -qq --no-install-recommends dpkg-dev >/dev/null
-    has_deb_src() { grep -rqsE '^(Types:.*deb-src|deb-src )' /etc/apt/sources.list /etc/apt/sources.list.d/; }
+    # deb-src entries in the apt sources (enabled ones, in the files apt reads).
+    has_deb_src() {
+      grep -qsE '^[[:space:]]*deb-src[[:space:]]' /etc/apt/sources.list /etc/apt/sources.list.d/*.list ||
+        grep -qsE '^[[:space:]]*Types:.*deb-src' /etc/apt/sources.list.d/*.sources
+    }
     if ! has_deb_src; then
       if [ "$DEB_SRC" != 1 ]; then
         cat >&2 <<EOF
@@ -62,19 +65,44 @@ EOF
       fi
       say "adding deb-src entries (--enable-deb-src): /etc/apt/sources.list.d/mslv-deb-src.sources"
       tmp="$(mktemp)"
-      if [ -f /etc/apt/sources.list.d/debian.sources ]; then
-        sed -n 's/^Types:.*\bdeb\b.*/Types: deb-src/;/^#/d;p' /etc/apt/sources.list.d/debian.sources >"$tmp"
-      fi
-      if [ -f /etc/apt/sources.list ]; then
-        grep -E '^deb ' /etc/apt/sources.list | while read -r _ rest; do
-          printf 'Types: deb-src\n%s\n\n' "$(echo "$rest" | awk '{printf "URIs: %s\nSuites: %s\nComponents:", $1, $2; for (i = 3; i <= NF; i++) printf " %s", $i}')"
-        done >>"$tmp"
-      fi
+      # deb822 files: each enabled stanza whose Types include deb, as a deb-src stanza.
+      for f in /etc/apt/sources.list.d/*.sources; do
+        [ -f "$f" ] && [ "$(basename "$f")" != mslv-deb-src.sources ] || continue
+        awk 'function flush() { if (deb && !off) { print "Types: deb-src"; printf "%s", body; print "" } body = ""; deb = 0; off = 0 }
+             /^[[:space:]]*$/ { flush(); next }
+             /^#/ { next }
+             /^Types:/ { if ($0 ~ /(^|[[:space:]])deb([[:space:]]|$)/) deb = 1; next }
+             /^Enabled:[[:space:]]*no/ { off = 1 }
+             { body = body $0 "\n" }
+             END { flush() }' "$f" >>"$tmp"
+      done
+      # one-line files: "deb [options] URI suite components... # comment"
+      for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
+        [ -f "$f" ] || continue
+        sed -e 's/#.*//' "$f" | awk '$1 == "deb" {
+            i = 2; signed = ""
+            if ($2 ~ /^\[/) {
+              while (i <= NF) {
+                if ($i ~ /^\[?signed-by=/) { s = $i; sub(/^\[?signed-by=/, "", s); sub(/\]$/, "", s); signed = s }
+                if ($i ~ /\]$/) { i++; break }
+                i++
+              }
+            }
+            printf "Types: deb-src\nURIs: %s\nSuites: %s\nComponents:", $i, $(i + 1)
+            for (k = i + 2; k <= NF; k++) printf " %s", $k
+            printf "\n"; if (signed != "") printf "Signed-By: %s\n", signed; printf "\n" }' >>"$tmp"
+      done
       [ -s "$tmp" ] || { echo "build-sundials.sh: found no Debian entries to copy; pass --source DIR" >&2; rm -f "$tmp"; exit 2; }
       $SUDO install -m 0644 "$tmp" /etc/apt/sources.list.d/mslv-deb-src.sources
       rm -f "$tmp"
-      $SUDO apt-get update -qq
+      if ! $SUDO apt-get update -qq; then
+        $SUDO rm -f /etc/apt/sources.list.d/mslv-deb-src.sources
+        echo "build-sundials.sh: apt-get update failed with the deb-src entries (removed again); pass --source DIR" >&2
+        exit 1
+      fi
     fi
+    command -v dpkg-source >/dev/null ||
+      DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends dpkg-dev >/dev/null
     rm -rf "$WORK/debian"
     mkdir -p "$WORK/debian"
     say "fetching the source of sundials $version (apt-get source)"

@@ -37,8 +37,8 @@ BatchResult run_batch(const Mission& mission, const std::vector<std::string>& pa
     throw ConfigError("run_batch: values has " + std::to_string(values.cols()) + " columns for " +
                           std::to_string(parameters.size()) + " parameters",
                       {}, "parameters");
-  if (!(options.progress_interval_s > 0.0))
-    throw ConfigError("run_batch: progress_interval_s must be positive", {}, "progress_interval_s");
+  if (!(options.progress_interval_s > 0.0 && options.progress_interval_s <= 1e6))
+    throw ConfigError("run_batch: progress_interval_s must be > 0 and <= 1e6 s", {}, "progress_interval_s");
   Mission base = mission;
   base.output.record_trajectory = false;
   for (const auto& p : parameters) find_parameter(base, p);  // names the nearest path if unknown
@@ -55,7 +55,7 @@ BatchResult run_batch(const Mission& mission, const std::vector<std::string>& pa
   r.cpu_time_s = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(runs));
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t want = options.threads > 0 ? static_cast<std::size_t>(options.threads) : hw;
-  r.threads = static_cast<int>(std::max<std::size_t>(1, std::min(want, runs)));
+  const std::size_t threads = std::min(want, runs);
 
   std::atomic<std::size_t> next{0}, done{0};
   std::atomic<bool> stop{false};
@@ -79,6 +79,8 @@ BatchResult run_batch(const Mission& mission, const std::vector<std::string>& pa
       r.error[i] = e.what();
     } catch (const std::exception& e) {
       r.error[i] = std::string("unexpected error: ") + e.what();
+    } catch (...) {
+      r.error[i] = "unexpected error";
     }
     r.cpu_time_s(row) = thread_cpu_seconds() - c0;
   };
@@ -94,12 +96,13 @@ BatchResult run_batch(const Mission& mission, const std::vector<std::string>& pa
 
   const auto w0 = std::chrono::steady_clock::now();
   std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(r.threads));
+  pool.reserve(threads);
   try {
-    for (int k = 0; k < r.threads; ++k) pool.emplace_back(worker);
+    for (std::size_t k = 0; k < threads; ++k) pool.emplace_back(worker);
   } catch (...) {  // could not start a thread: finish with those that started
     if (pool.empty()) throw;
   }
+  r.threads = static_cast<int>(pool.size());
   std::size_t reported = runs + 1;
   if (options.progress) {
     std::unique_lock<std::mutex> lock(mutex);

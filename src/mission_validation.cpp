@@ -305,7 +305,7 @@ void validate(const Mission& m) {
     }
   }
   constexpr double kMaxGridRows = 2e6;  // 46 columns: about 0.7 GB of trajectory
-  if (f.max_time_s / m.output.dt_s > kMaxGridRows)
+  if (m.output.record_trajectory && f.max_time_s / m.output.dt_s > kMaxGridRows)
     throw ConfigError("invalid value " + num(m.output.dt_s) + ": over flight.max_time_s = " + num(f.max_time_s) +
                           " s it would record up to " + num(std::floor(f.max_time_s / m.output.dt_s)) +
                           " rows; the limit is 2e6 rows (raise dt_s or lower flight.max_time_s)", "", "output.dt_s");

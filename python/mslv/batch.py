@@ -80,13 +80,16 @@ def run_batch(mission: Any, parameters: Sequence[str], values: Any, *, threads: 
 
         def callback(done: int, total: int) -> bool:
             if time.monotonic() - t0 > 1.0 or shown[0]:
-                end = "\n" if done >= total else ""
-                print(f"\r[mslv] batch: {done}/{total} runs", end=end, file=sys.stderr, flush=True)
+                print(f"\r[mslv] batch: {done}/{total} runs", end="", file=sys.stderr, flush=True)
                 shown[0] = True
             return True
-    elif progress in (False, None):
+    elif progress is False or progress is None:
         callback = None
     else:
         callback = progress
-    return BatchResult(_core.run_batch(m, list(parameters), v, threads=threads, progress=callback,
-                                       progress_interval_s=progress_interval_s))
+    try:
+        return BatchResult(_core.run_batch(m, list(parameters), v, threads=threads, progress=callback,
+                                           progress_interval_s=progress_interval_s))
+    finally:
+        if progress is True and shown[0]:
+            print(file=sys.stderr, flush=True)  # end the progress line (also after a stop or Ctrl-C)

@@ -71,7 +71,8 @@ int main(int argc, char** argv) {
   app.add_flag("--summary-only", summary_only,
                "Keep no trajectory (output.record_trajectory = false): the summary JSON goes to standard "
                "output (or to --summary), the events to --events; for scripted sweeps")
-      ->excludes(app.get_option("-o"));
+      ->excludes(app.get_option("-o"))
+      ->excludes(app.get_option("--columns"));
   bool untrusted = false;
   app.add_flag("--untrusted", untrusted,
                "The mission comes from an untrusted source: its table files must lie inside its folder");
@@ -98,6 +99,12 @@ int main(int argc, char** argv) {
     mission = mslv::load_mission(mission_path, options);
     if (dt > 0.0) mission.output.dt_s = dt;
     if (summary_only) mission.output.record_trajectory = false;
+    if (!mission.output.record_trajectory && !summary_only) {
+      if (!traj_path.empty())
+        throw mslv::ConfigError("output.record_trajectory = false keeps no trajectory to write to -o " + traj_path +
+                                " (leave out -o, or set it to true)", mission_path, "output.record_trajectory");
+      summary_only = true;  // the file asks for a summary-only run: the summary goes to stdout
+    }
     if (!columns.empty()) {
       mission.output.columns = columns;
       mslv::validate(mission);  // names the unknown column

@@ -25,6 +25,18 @@ diff <(grep -v cpu_time "$WORK/s.json") <(grep -v cpu_time "$WORK/s2.json") > /d
 cmp -s "$WORK/e.csv" "$WORK/e2.csv" || fail "--summary-only events differ"
 "$BIN" "$DATA/missions/mslv_default.toml" --summary-only -o "$WORK/x.csv" 2> /dev/null
 rc=$?; [ $rc -eq 2 ] || fail "--summary-only with -o exit $rc (want 2)"
+# output.record_trajectory = false in the file: a summary-only run; with -o a clear error
+sed -e 's/^dt_s = .*/dt_s = 2.0\nrecord_trajectory = false/' -e "s|\"\\.\\./aero/|\"$DATA/aero/|g" \
+  "$DATA/missions/mslv_default.toml" > "$WORK/bare.toml"
+grep -q '^record_trajectory = false' "$WORK/bare.toml" || fail "could not make the bare mission"
+"$BIN" "$WORK/bare.toml" > "$WORK/s3.json" 2> "$WORK/bare_err.txt"; rc=$?
+[ $rc -eq 0 ] || fail "record_trajectory = false exit $rc: $(cat "$WORK/bare_err.txt")"
+diff <(grep -v cpu_time "$WORK/s.json" | grep -v '"mission"') <(grep -v cpu_time "$WORK/s3.json" | grep -v '"mission"') > /dev/null \
+  || fail "record_trajectory = false: summary differs"
+"$BIN" "$WORK/bare.toml" -o "$WORK/x.csv" 2> "$WORK/bare_err.txt"; rc=$?
+[ $rc -eq 2 ] || fail "record_trajectory = false with -o exit $rc (want 2)"
+grep -q 'output.record_trajectory' "$WORK/bare_err.txt" || fail "record_trajectory = false with -o message: $(cat "$WORK/bare_err.txt")"
+[ -e "$WORK/x.csv" ] && fail "output written for record_trajectory = false with -o"
 
 # bad input: exit 2, message names file, line and key, no output written
 cat > "$WORK/bad.toml" <<'TOML'

@@ -2,6 +2,7 @@
 // bad row is that row's error only; bad requests are errors before any flight.
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 #include "catch_compat.hpp"
 #include "mslv/analysis/batch.hpp"
@@ -72,6 +73,12 @@ TEST_CASE("a batch refuses an unknown path or a shape mismatch before flying, an
     CHECK(std::string(e.what()).find("vehicle.payload_mass_kg") != std::string::npos);  // the nearest path
   }
   CHECK_THROWS_AS(run_batch(m, {"vehicle.payload_mass_kg", "launch.azimuth_deg"}, values), ConfigError);
+  BatchOptions forever;
+  forever.progress_interval_s = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(run_batch(m, {"vehicle.payload_mass_kg"}, values, forever), ConfigError);
+  const BatchResult empty = run_batch(m, {"vehicle.payload_mass_kg"}, Eigen::MatrixXd(0, 1));
+  CHECK(empty.threads == 0);
+  CHECK(empty.outputs.rows() == 0);
 
   values = Eigen::MatrixXd::Constant(40, 1, get_parameter(m, "vehicle.payload_mass_kg"));
   BatchOptions o;

@@ -16,12 +16,13 @@ namespace mslv {
 
 /// Options of run_batch.
 struct BatchOptions {
-  int threads = 0;  ///< worker threads; 0 = one per hardware thread (at most the number of runs)
-  /// Called on the calling thread about every `progress_interval_s` and once at the end with the
-  /// runs finished and the total; returning false stops the batch (runs not started are left
-  /// not flown, with the error "not flown: stopped"). Empty: no reports.
+  int threads = 0;  ///< worker threads; 0 = one per hardware thread (never more than the runs)
+  /// Called on the calling thread about every `progress_interval_s` with the runs finished and
+  /// the total, and once more at the end unless the last report already had them all; returning
+  /// false stops the batch (runs not started are left not flown, with the error "not flown:
+  /// stopped") and no report follows. Empty: no reports.
   std::function<bool(std::size_t done, std::size_t total)> progress;
-  double progress_interval_s = 0.5;
+  double progress_interval_s = 0.5;  ///< > 0 and <= 1e6 [s]
 };
 
 /// Results of run_batch, one row per run (in the order of the value rows).
@@ -36,7 +37,7 @@ struct BatchResult {
   std::vector<long> steps;              ///< integrator steps of each run
   Eigen::VectorXd cpu_time_s;           ///< CPU time of each run (building the Simulation and flying it)
   double wall_time_s = 0.0;             ///< of the whole batch
-  int threads = 0;                      ///< worker threads used
+  int threads = 0;                      ///< worker threads used (0 for an empty batch)
   std::size_t failed() const;           ///< runs with an error
 };
 

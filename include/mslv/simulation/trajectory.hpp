@@ -24,6 +24,8 @@ struct TrajectoryRow {
   double g0_mps2 = kG0_mps2;
 };
 
+/// The functions below read the sines and cosines that compute_flight_conditions stores in the
+/// flight conditions: give them its output (a FlightConditions edited by hand must keep them).
 /// Sensed (non-gravitational) acceleration along the thrust axis and normal to it [m/s^2].
 /// Axial (along the thrust axis) acceleration from thrust and aerodynamic forces [m/s^2]; T is
 /// double or AutoDiff (the sensitivity of the maximum axial load).
