@@ -275,9 +275,9 @@ def callgrind_profile(build, quick):
         "output rows (record_row)": inclusive(r"Simulation::Impl::record_row"),
         "dense output (Integrator::interpolate: grid rows and the per-step q/heat midpoints)": inclusive(r"Integrator::interpolate"),
         "flight conditions for rows (snapshot + pitch rate)": inclusive(r"Simulation::Impl::snapshot\(\)")
-        + inclusive(r"Simulation::Impl::pitch_rate"),
+        + inclusive(r"Simulation::Impl::pitch_rate\("),
         "columns appended (for_each_column into Trajectory)": inclusive(r"for_each_column<mslv::Trajectory::append"),
-        "compute_flight_conditions (all callers)": inclusive(r"mslv::compute_flight_conditions\("),
+        "compute_flight_conditions (all callers)": inclusive(r"mslv::compute_flight_conditions(<double>)?\("),
         "US76 sample (all callers)": inclusive(r"Us76Atmosphere::sample"),
         "libm sin/cos (all callers)": sum(n for n, f in selfc if re.search(r"__(sincos|sin|cos)_fma", f)),
         "restarts (Integrator::reset)": inclusive(r"Integrator::reset\("),
