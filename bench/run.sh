@@ -3,7 +3,7 @@
 # Python and scipy measurements, prints the table and writes bench/results.json.
 #
 #   bench/run.sh            # the full set, a few minutes
-#   bench/run.sh --quick    # fewer repetitions and ladder points (a smoke run, under a minute)
+#   bench/run.sh --quick    # fewer repetitions and ladder points (a smoke run, about 2 minutes)
 #
 # Environment: MSLV_BUILD_DIR (default build/), MSLV_BENCH_PYTHON=0 to skip the Python package,
 # MSLV_BENCH_JOBS (default 1: the machine is small and shared) for the compiles,
