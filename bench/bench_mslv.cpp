@@ -407,6 +407,18 @@ template <class Job> PoolResult run_pool(long threads, long jobs, Job job) {
   return {wall_s() - w0, process_cpu_s() - c0};
 }
 
+/// Iterations of spin_work that cost about one run of `m`: the calibration job.
+long calibration_iterations(const mslv::Mission& m) {
+  const long n = 200000;
+  volatile double sink = 0.0;
+  const double c0 = thread_cpu_s();
+  sink = sink + spin_work(n);
+  const double per = thread_cpu_s() - c0;
+  const double c1 = thread_cpu_s();
+  mslv::Simulation(m).run();
+  return static_cast<long>(static_cast<double>(n) * (thread_cpu_s() - c1) / std::max(per, 1e-9));
+}
+
 /// run_batch (the campaign API) on dispersed parameters: summaries per second on 1..n threads,
 /// each trial preceded by the calibration workload on the same threads (see throughput).
 int cmd_batch(const Args& a) {
@@ -426,18 +438,10 @@ int cmd_batch(const Args& a) {
     const double v0 = mslv::get_parameter(m, paths[j]);
     for (long i = 0; i < runs; ++i) values(i, static_cast<Eigen::Index>(j)) = v0 + sigma[j] * normal(rng);
   }
-  long spin_n = 200000;
+  mslv::Mission bare = m;
+  bare.output.record_trajectory = false;
+  const long spin_n = calibration_iterations(bare);
   volatile double sink = 0.0;
-  {
-    mslv::Mission bare = m;
-    bare.output.record_trajectory = false;
-    const double c0 = thread_cpu_s();
-    sink = sink + spin_work(spin_n);
-    const double per = thread_cpu_s() - c0;
-    const double c1 = thread_cpu_s();
-    mslv::Simulation(bare).run();
-    spin_n = static_cast<long>(static_cast<double>(spin_n) * (thread_cpu_s() - c1) / std::max(per, 1e-9));
-  }
   Json j;
   j.begin_object();
   header(j, a, m, load_cpu);
@@ -487,17 +491,8 @@ int cmd_throughput(const Args& a) {
   const mslv::Mission m = load(a, load_cpu);
   const long runs = a.get_long("--runs", 400);
   const long trials = a.get_long("--trials", 3);
-  // the calibration job costs about one run
-  long spin_n = 200000;
+  const long spin_n = calibration_iterations(m);
   volatile double sink = 0.0;
-  {
-    const double c0 = thread_cpu_s();
-    sink = sink + spin_work(spin_n);
-    const double per = thread_cpu_s() - c0;
-    const double c1 = thread_cpu_s();
-    mslv::Simulation(m).run();
-    spin_n = static_cast<long>(static_cast<double>(spin_n) * (thread_cpu_s() - c1) / std::max(per, 1e-9));
-  }
   Json j;
   j.begin_object();
   header(j, a, m, load_cpu);

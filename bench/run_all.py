@@ -402,25 +402,36 @@ def engine_variants(build, opt_build, quick):
     return out
 
 
-def batch_throughput(build, quick):
-    """run_batch on dispersed parameters: summaries per second on 1 and 2 threads, with the
-    calibration workload (see scaling) and the same retries while the machine is shared."""
+def two_core_trials(label, rate_key, measure, quick):
+    """Runs `measure()` (a bench_mslv command on 1 and 2 threads with the calibration workload)
+    until the calibration itself scales to 2 cores (the machine may be shared), at most four
+    times; returns the best attempt with its speed-ups."""
     attempts = []
     for attempt in range(1 if quick else 4):
-        d = bench_cpp(build, "batch", MISSIONS["mslv_default"], "--threads", "1,2", "--runs", 300 if quick else 2000,
-                      "--trials", 2 if quick else 3)
+        d = measure()
         pts = {p["threads"]: p for p in d["points"]}
-        r1, r2 = pts[1]["summaries_per_s"]["median"], pts[2]["summaries_per_s"]["median"]
+        r1, r2 = pts[1][rate_key]["median"], pts[2][rate_key]["median"]
         c1, c2 = pts[1]["calibration_jobs_per_s"]["median"], pts[2]["calibration_jobs_per_s"]["median"]
         d.update(speedup_2_threads=r2 / r1, parallel_efficiency_2_threads=r2 / (2 * r1),
-                 calibration_speedup_2_threads=c2 / c1, loadavg_after=list(os.getloadavg()), attempt=attempt + 1)
+                 calibration_speedup_2_threads=c2 / c1, speedup_relative_to_calibration=(r2 / r1) / (c2 / c1),
+                 loadavg_after=list(os.getloadavg()), attempt=attempt + 1)
         attempts.append(d)
-        log(f"batch attempt {attempt + 1}: {r1:.0f} summaries/s on 1 thread, {r2:.0f} on 2 ({r2 / r1:.2f}x); "
-            f"calibration {c2 / c1:.2f}x")
+        log(f"{label} attempt {attempt + 1}: {r1:.0f}/s on 1 thread, {r2:.0f} on 2 ({r2 / r1:.2f}x); "
+            f"calibration {c2 / c1:.2f}x; load {os.getloadavg()[0]:.2f}")
         if c2 / c1 >= 1.8:
             break
         time.sleep(20)
-    return max(attempts, key=lambda a: a["calibration_speedup_2_threads"])
+    best = max(attempts, key=lambda a: a["calibration_speedup_2_threads"])
+    best["attempts"] = [{k: a[k] for k in ("speedup_2_threads", "calibration_speedup_2_threads", "loadavg_after")}
+                        for a in attempts]
+    return best
+
+
+def batch_throughput(build, quick):
+    """run_batch on dispersed parameters: summaries per second on 1 and 2 threads."""
+    return two_core_trials("batch", "summaries_per_s", lambda: bench_cpp(
+        build, "batch", MISSIONS["mslv_default"], "--threads", "1,2", "--runs", 300 if quick else 2000,
+        "--trials", 2 if quick else 3), quick)
 
 
 def process_variants(build, quick):
@@ -552,25 +563,8 @@ def scaling(build, quick):
     runs = 100 if quick else 400
     # The machine may be shared: a calibration workload (pure computation, one job = one run's CPU
     # time) runs on the same threads just before each trial and shows how many cores there are.
-    # Retry while the machine does not give 2 cores to the calibration; keep the best attempt.
-    attempts = []
-    for attempt in range(1 if quick else 4):
-        th = bench_cpp(build, "throughput", path, "--threads", "1,2", "--runs", runs, "--trials", 2 if quick else 3)
-        pts = {p["threads"]: p for p in th["points"]}
-        r1, r2 = pts[1]["runs_per_s"]["median"], pts[2]["runs_per_s"]["median"]
-        c1, c2 = pts[1]["calibration_jobs_per_s"]["median"], pts[2]["calibration_jobs_per_s"]["median"]
-        th.update(speedup_2_threads=r2 / r1, parallel_efficiency_2_threads=r2 / (2 * r1),
-                  calibration_speedup_2_threads=c2 / c1, speedup_relative_to_calibration=(r2 / r1) / (c2 / c1),
-                  loadavg_after=list(os.getloadavg()), attempt=attempt + 1)
-        attempts.append(th)
-        log(f"throughput attempt {attempt + 1}: {r1:.0f} runs/s on 1 thread, {r2:.0f} on 2 ({r2 / r1:.2f}x); "
-            f"calibration {c2 / c1:.2f}x; load {os.getloadavg()[0]:.2f}")
-        if c2 / c1 >= 1.8:
-            break
-        time.sleep(20)
-    out["throughput"] = max(attempts, key=lambda a: a["calibration_speedup_2_threads"])
-    out["throughput"]["attempts"] = [{k: a[k] for k in ("speedup_2_threads", "calibration_speedup_2_threads",
-                                                        "loadavg_after")} for a in attempts]
+    out["throughput"] = two_core_trials("throughput", "runs_per_s", lambda: bench_cpp(
+        build, "throughput", path, "--threads", "1,2", "--runs", runs, "--trials", 2 if quick else 3), quick)
     out["rss"] = {
         "one_run": bench_cpp(build, "rss", path, "--runs", 1),
         "1000_runs_discarded": bench_cpp(build, "rss", path, "--runs", 100 if quick else 1000),

@@ -14,9 +14,9 @@ using Real = sunrealtype;
 // with z == x) but never over part of one: each element depends on the same element only, so
 // vectorising is safe and the compiler is told so (MSLV_VECTOR_LOOP) instead of falling back to
 // scalar code after its run-time overlap check fails on z == x.
-#if defined(__clang__)
-#define MSLV_VECTOR_LOOP _Pragma("clang loop vectorize(assume_safety)")
-#elif defined(__GNUC__)
+// (GCC only: clang's assume_safety pragma warns wherever its vectoriser is off, e.g. at -O1 in
+// the sanitizer build, and the release build is GCC's.)
+#if defined(__GNUC__) && !defined(__clang__)
 #define MSLV_VECTOR_LOOP _Pragma("GCC ivdep")
 #else
 #define MSLV_VECTOR_LOOP
