@@ -809,7 +809,7 @@ struct Simulation::Impl final : OdeSystem {
       restart_same_phase();
       return;
     }
-    track_extrema_at(before.fc, before.xdot);
+    track_extrema_at(before.fc);
     const std::size_t first_event = events.size();
     record_row(static_cast<int>(first_event) + 1, &before, -1);
     bool phase_ended = false;
@@ -898,7 +898,7 @@ struct Simulation::Impl final : OdeSystem {
     load_rates_t = -1.0;
   }
 
-  void track_extrema_at(const FlightConditions& fc, const StateVector&) {
+  void track_extrema_at(const FlightConditions& fc) {
     double axial = 0.0, normal = 0.0;
     body_accelerations(fc, axial, normal);
     const double g = axial / mission.earth.g0_mps2;
@@ -999,16 +999,18 @@ struct Simulation::Impl final : OdeSystem {
 
   /// `side`: -1 the row just before an event, +1 just after, 0 a grid row (sets the difference).
   void record_row(int event_id, const Snapshot* given = nullptr, int side = 0) {
-    Snapshot local;
-    const Snapshot& sn = given ? *given : (local = snapshot(), local);
     ++rows_sampled;
     last_row_t = t;
-    if (!mission.output.record_trajectory) {  // the row's samples of the maxima, nothing kept
-      if (sn.fc.alpha_limited) ++alpha_limited_rows;
-      track_extrema_at(sn.fc, sn.xdot);
+    if (!mission.output.record_trajectory) {  // the row's samples of the maxima (no derivatives needed), nothing kept
+      FlightConditions local_fc;
+      const FlightConditions& fc = given ? given->fc : (local_fc = conditions(t, x), local_fc);
+      if (fc.alpha_limited) ++alpha_limited_rows;
+      track_extrema_at(fc);
       if (np > 0 && max_q.t_s != max_q_grad_t) update_max_q_sensitivity();
       return;
     }
+    Snapshot local;
+    const Snapshot& sn = given ? *given : (local = snapshot(), local);
     TrajectoryRow row;
     row.fc = &sn.fc;
     row.x = &x;
@@ -1021,7 +1023,7 @@ struct Simulation::Impl final : OdeSystem {
     row.g0_mps2 = mission.earth.g0_mps2;
     trajectory.append(row);
     if (sn.fc.alpha_limited) ++alpha_limited_rows;
-    track_extrema_at(sn.fc, sn.xdot);
+    track_extrema_at(sn.fc);
     if (np > 0 && max_q.t_s != max_q_grad_t) update_max_q_sensitivity();
   }
 
