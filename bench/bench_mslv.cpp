@@ -3,7 +3,7 @@
 // anything about time.
 //
 //   bench_mslv single     MISSION [--reps N] [--warmup N] [--rtol R] [--dt S] [--method adams|bdf]
-//                         [--no-trajectory] [--integrals-in-error-test] [--columns C1,C2,...]
+//                         [--no-trajectory] [--integrals-out-of-error-test] [--columns C1,C2,...]
 //                         (these three also for the other commands)
 //   bench_mslv ladder     MISSION --rtols R1,R2,... [--reps N] [--dt S]
 //   bench_mslv duration   MISSION --times T1,T2,...       [--reps N]  (advance_to(T): truncated ascent)
@@ -269,7 +269,7 @@ mslv::Mission load(const Args& a, double& load_cpu) {
     std::stringstream ss(a.get("--columns", ""));
     for (std::string c; std::getline(ss, c, ',');) m.output.columns.push_back(c);
   }
-  if (a.flag("--integrals-in-error-test")) m.integrator.integrals_in_error_test = true;
+  if (a.flag("--integrals-out-of-error-test")) m.integrator.integrals_in_error_test = false;
   m.integrator.max_steps = std::max<long>(m.integrator.max_steps, 10000000);
   return m;
 }

@@ -368,7 +368,8 @@ def engine_variants(build, opt_build, quick):
     instructions per run (deterministic)."""
     variants = {
         "default": [],
-        "integrals in the error test (the previous error control)": ["--integrals-in-error-test"],
+        "integrals out of the error test (integrator.integrals_in_error_test = false)": ["--integrals-out-of-error-test"],
+        "integrals out, no trajectory": ["--integrals-out-of-error-test", "--no-trajectory"],
         "no trajectory (output.record_trajectory = false)": ["--no-trajectory"],
         "four columns (output.columns = t_s, alt_m, speed_m_s, mass_kg)": ["--columns", "t_s,alt_m,speed_m_s,mass_kg"],
     }
@@ -380,8 +381,6 @@ def engine_variants(build, opt_build, quick):
     for name, flags in variants.items():
         row = {}
         for b, path in builds.items():
-            if b == "optimised" and flags and flags[0] == "--integrals-in-error-test":
-                continue
             row[b] = {"cpu": [], "flags": flags}
         for _ in range(2 if quick else 3):  # interleaved: a load change hits both builds alike
             for b in row:

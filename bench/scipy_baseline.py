@@ -266,7 +266,7 @@ class Mission:
     max_step: float
     dt: float
     base_dir: str = ""
-    integrals_in_error_test: bool = False  # as mslv's integrator.integrals_in_error_test
+    integrals_in_error_test: bool = True  # as mslv's integrator.integrals_in_error_test
 
 
 TRIGGER_KEYS = ["depletion", "duration_s", "time_s", "altitude_m", "speed_m_s", "dynamic_pressure_below_Pa",
@@ -360,7 +360,7 @@ def load_mission(path):
                    fl.get("max_time_s", 10000.0), fl.get("impact_altitude_m", 0.0),
                    fl.get("min_perigee_altitude_m", 100e3), it.get("method", "adams"), it.get("rtol", 1e-8),
                    it.get("atol_scale", 1.0), it.get("max_step_s", 0.0), out.get("dt_s", 1.0), base,
-                   it.get("integrals_in_error_test", False))
+                   it.get("integrals_in_error_test", True))
 
 
 # ---- orbit (include/mslv/analysis/orbit.hpp) and frames (core/frames.hpp) ----------------
@@ -604,8 +604,8 @@ class Baseline:
         atol = np.array([rtol * m_.atol_scale * s for s in scale])
         rtol_used = rtol
         if not m_.integrals_in_error_test:
-            # As mslv does by default: the auxiliary integrals (components 7-13) out of the error
-            # test, and for DOP853's RMS norm the weights scaled by sqrt(14/7) so that the norm is
+            # As mslv does with integrals_in_error_test = false: the auxiliary integrals (components
+            # 7-13) out of the error test, and for DOP853's RMS norm the weights scaled by sqrt(14/7) so that the norm is
             # the one over the flight state alone (LSODA's max norm needs no scaling).
             atol[7:] = 1e300
             if method != "LSODA":

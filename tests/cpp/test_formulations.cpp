@@ -58,14 +58,9 @@ TEST_CASE("flight-path and inertial forms agree on the default MSLV, VEGA and Cu
     INFO(name);
     REQUIRE(fp.status() == in.status());
     REQUIRE(fp.events().size() == in.events().size());
-    // An apogee after a long coast is where gamma crosses zero at about 5e-5 rad/s (VEGA's
-    // transfer orbit: (V^2/r - g)/V there): a 1e-8 rad difference in gamma (the tolerance) moves
-    // it 2e-4 s, and every later event with it. Those get 3e-4 s (VEGA: 1.5e-4 s measured), the others 1e-4 s.
-    double bound = 1e-4;
     for (std::size_t k = 0; k < fp.events().size(); ++k) {
       INFO(fp.events()[k].name);
-      if (fp.events()[k].trigger == "apogee") bound = 3e-4;
-      CHECK_THAT(in.events()[k].t_s, WithinAbs(fp.events()[k].t_s, bound));
+      CHECK_THAT(in.events()[k].t_s, WithinAbs(fp.events()[k].t_s, 1e-4));
     }
     double dr = 0.0, dv = 0.0;
     gaps(fp, in, dr, dv);

@@ -184,9 +184,10 @@ struct IntegratorSettings {
   long max_steps = 100000;      ///< for the whole run
   int max_order = 0;            ///< 0 = CVODE's default (12 for Adams, 5 for BDF)
   /// Whether the auxiliary integrals (downrange, losses, ideal and frame delta-v) take part in
-  /// the error test. Off by default: they are quadratures (nothing depends on them), so they
-  /// follow the steps the flight state needs instead of shortening them.
-  bool integrals_in_error_test = false;
+  /// the error test. On by default. Off, they are treated as the quadratures they are (nothing
+  /// depends on them) and follow the steps the flight state needs: 18 % fewer steps on the
+  /// default mission, but a larger error at a given rtol (docs/theory.md 13.1).
+  bool integrals_in_error_test = true;
 };
 
 struct OutputSettings {
