@@ -407,6 +407,19 @@ template <class Job> PoolResult run_pool(long threads, long jobs, Job job) {
   return {wall_s() - w0, process_cpu_s() - c0};
 }
 
+/// One thread count's trials of a pool benchmark (throughput, batch) with its calibration.
+void write_pool_point(Json& j, long threads, const char* rate_name, const std::vector<double>& rate,
+                      const std::vector<double>& cpu_per_run, const std::vector<double>& cores,
+                      const std::vector<double>& cal_rate, const std::vector<double>& cal_cores) {
+  j.begin_object().field("threads", threads);
+  write_stats(j, rate_name, rate);
+  write_stats(j, "process_cpu_s_per_run", cpu_per_run);
+  write_stats(j, "cores_used", cores);
+  write_stats(j, "calibration_jobs_per_s", cal_rate);
+  write_stats(j, "calibration_cores_used", cal_cores);
+  j.end_object();
+}
+
 /// Iterations of spin_work that cost about one run of `m`: the calibration job.
 long calibration_iterations(const mslv::Mission& m) {
   const long n = 200000;
@@ -471,13 +484,7 @@ int cmd_batch(const Args& a) {
                                           r.status.begin(), r.status.end(),
                                           [](mslv::Status s) { return s != mslv::Status::kOrbit; })));
     }
-    j.begin_object().field("threads", threads);
-    write_stats(j, "summaries_per_s", rate);
-    write_stats(j, "process_cpu_s_per_run", cpu_per_run);
-    write_stats(j, "cores_used", cores);
-    write_stats(j, "calibration_jobs_per_s", cal_rate);
-    write_stats(j, "calibration_cores_used", cal_cores);
-    j.end_object();
+    write_pool_point(j, threads, "summaries_per_s", rate, cpu_per_run, cores, cal_rate, cal_cores);
   }
   j.end_array();
   j.field("failed_runs", failed).field("runs_not_in_orbit", not_orbit);
@@ -515,13 +522,7 @@ int cmd_throughput(const Args& a) {
       cpu_per_run.push_back(r.cpu_s / static_cast<double>(runs));
       cores.push_back(r.cpu_s / r.wall_s);
     }
-    j.begin_object().field("threads", threads);
-    write_stats(j, "runs_per_s", rate);
-    write_stats(j, "process_cpu_s_per_run", cpu_per_run);
-    write_stats(j, "cores_used", cores);
-    write_stats(j, "calibration_jobs_per_s", cal_rate);
-    write_stats(j, "calibration_cores_used", cal_cores);
-    j.end_object();
+    write_pool_point(j, threads, "runs_per_s", rate, cpu_per_run, cores, cal_rate, cal_cores);
   }
   j.end_array();
   j.field("failures", static_cast<long>(failures));
