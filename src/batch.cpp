@@ -1,8 +1,6 @@
 // Batches of flights on worker threads (include/mslv/analysis/batch.hpp).
 #include "mslv/analysis/batch.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -15,17 +13,11 @@
 #include "mslv/core/errors.hpp"
 #include "mslv/simulation/mission_parameters.hpp"
 #include "mslv/simulation/simulation.hpp"
+#include "cpu_time.hpp"
 
 namespace mslv {
-namespace {
 
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-}  // namespace
+using detail::thread_cpu_seconds;
 
 std::size_t BatchResult::failed() const {
   return static_cast<std::size_t>(std::count_if(error.begin(), error.end(), [](const std::string& e) { return !e.empty(); }));

@@ -19,7 +19,6 @@
 #include "physical_limits.hpp"
 #include "mslv/io/csv_table.hpp"
 #include "mslv/simulation/mission_parameters.hpp"
-#include "mslv/simulation/trajectory.hpp"
 #include "suggestion.hpp"
 
 namespace mslv {
@@ -816,16 +815,7 @@ Mission read_root(const toml::table& root, Context& ctx) {
   if (auto s = t.table("output", kOutputKeys)) {
     m.output.dt_s = s->number("dt_s", m.output.dt_s, "s");
     m.output.record_trajectory = s->boolean("record_trajectory", m.output.record_trajectory);
-    if (s->has("columns")) {
-      m.output.columns = s->strings("columns");
-      const auto& all = trajectory_column_names();
-      for (const auto& c : m.output.columns)
-        if (std::find(all.begin(), all.end(), c) == all.end()) {
-          const std::string near = detail::closest(c, all);
-          s->fail("columns", "unknown column '" + c + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
-                                 " (columns: docs/outputs.md)");
-        }
-    }
+    m.output.columns = s->strings("columns");  // names checked by validate()
     s->finish();
   }
   if (auto s = t.table("target", design_keys({"free", "max_iterations"}))) read_target(*s, m);

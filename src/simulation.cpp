@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <limits>
 
 #include "mslv/analysis/orbit.hpp"
@@ -14,6 +13,7 @@
 #include "mslv/simulation/integrator.hpp"
 #include "mslv/simulation/mission_parameters.hpp"
 #include "mslv/simulation/model_factory.hpp"
+#include "cpu_time.hpp"
 
 namespace mslv {
 namespace {
@@ -106,11 +106,7 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using detail::thread_cpu_seconds;
 
 }  // namespace
 
