@@ -72,6 +72,8 @@ add_library(mslv
   src/sensitivity.cpp
   src/targeting.cpp
   src/batch.cpp
+  src/dispersion.cpp
+  src/campaign.cpp
   src/csv_table.cpp
   src/input_file.cpp
   src/output_writers.cpp)

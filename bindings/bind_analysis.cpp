@@ -6,7 +6,12 @@
 #include <pybind11/functional.h>
 
 #include "bindings.hpp"
+#include <cmath>
+#include <cstdint>
+
 #include "mslv/analysis/batch.hpp"
+#include "mslv/campaign/campaign.hpp"
+#include "mslv/io/mission_loader.hpp"
 #include "mslv/analysis/sensitivity.hpp"
 #include "mslv/analysis/targeting.hpp"
 #include "mslv/simulation/mission_parameters.hpp"
@@ -69,9 +74,65 @@ py::dict batch_dict(const BatchResult& r) {
   d["status"] = status;
   d["error"] = r.error;
   d["steps"] = r.steps;
+  d["alpha_limited"] = std::vector<bool>(r.alpha_limited.begin(), r.alpha_limited.end());
   d["cpu_time_s"] = r.cpu_time_s;
   d["wall_time_s"] = r.wall_time_s;
   d["threads"] = r.threads;
+  return d;
+}
+
+/// Runs `fly(options)` with the GIL released and a progress function that takes the GIL back
+/// for each report: Python's progress(done, total) and Ctrl-C, which stops the batch (runs in
+/// flight finish) and raises KeyboardInterrupt.
+template <class F>
+BatchResult run_with_progress(int threads, const py::object& progress, double progress_interval_s, F&& fly) {
+  BatchOptions o;
+  o.threads = threads;
+  o.progress_interval_s = progress_interval_s;
+  bool interrupted = false;
+  o.progress = [&](std::size_t done, std::size_t total) {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) {
+      interrupted = true;
+      return false;
+    }
+    if (progress.is_none()) return true;
+    const py::object go = progress(done, total);
+    return go.is_none() || py::bool_(go);  // False (or anything falsy but None) stops
+  };
+  BatchResult r;
+  {
+    py::gil_scoped_release nogil;
+    r = fly(o);
+  }
+  if (interrupted) throw py::error_already_set();
+  return r;
+}
+
+py::dict dispersion_dict(const DispersionConfig& c) {
+  using D = DispersionConfig::Distribution;
+  using M = DispersionConfig::Mode;
+  py::dict d;
+  d["path"] = c.path;
+  d["mode"] = c.mode == M::kAdditive ? "additive" : c.mode == M::kMultiplicative ? "multiplicative" : "absolute";
+  switch (c.distribution) {
+    case D::kNormal:
+      d["distribution"] = "normal";
+      d["mean"] = c.mean;
+      d["sigma"] = c.sigma;
+      if (std::isfinite(c.truncation_sigma)) d["truncate_sigma"] = c.truncation_sigma;
+      break;
+    case D::kUniform:
+      d["distribution"] = "uniform";
+      d["min"] = c.lower;
+      d["max"] = c.upper;
+      break;
+    case D::kChoice:
+      d["distribution"] = "choice";
+      d["values"] = c.values;
+      if (!c.weights.empty()) d["weights"] = c.weights;
+      break;
+  }
   return d;
 }
 
@@ -152,35 +213,65 @@ void bind_analysis(py::module_& m) {
         [](const Mission& mission, const std::vector<std::string>& parameters, const Eigen::MatrixXd& values,
            int threads, py::object progress, double progress_interval_s) {
           const Mission copy = mission;
-          BatchOptions o;
-          o.threads = threads;
-          o.progress_interval_s = progress_interval_s;
-          bool interrupted = false;
-          // Every report takes the GIL back: Python's progress function, and Ctrl-C, which stops
-          // the batch (runs in flight finish) and raises KeyboardInterrupt.
-          o.progress = [&](std::size_t done, std::size_t total) {
-            py::gil_scoped_acquire gil;
-            if (PyErr_CheckSignals() != 0) {
-              interrupted = true;
-              return false;
-            }
-            if (progress.is_none()) return true;
-            const py::object go = progress(done, total);
-            return go.is_none() || py::bool_(go);  // False (or anything falsy but None) stops
-          };
-          BatchResult r;
-          {
-            py::gil_scoped_release nogil;
-            r = run_batch(copy, parameters, values, o);
-          }
-          if (interrupted) throw py::error_already_set();
-          return batch_dict(r);
+          return batch_dict(run_with_progress(threads, progress, progress_interval_s, [&](const BatchOptions& o) {
+            return run_batch(copy, parameters, values, o);
+          }));
         },
         py::arg("mission"), py::arg("parameters"), py::arg("values"), py::arg("threads") = 0,
         py::arg("progress") = py::none(), py::arg("progress_interval_s") = 0.5,
         "Flies the mission once per row of `values` (runs x parameters) with those key paths set, no trajectory "
         "kept, on `threads` worker threads (0 = all). progress(done, total) is called about every "
         "progress_interval_s; returning False stops. Dict of NumPy arrays (docs/python.md).");
+  m.def("set_dispersions",
+        [](Mission& mission, const std::string& toml_text, const std::string& name) {
+          load_dispersions_string(mission, toml_text, name);
+        },
+        py::arg("mission"), py::arg("toml_text"), py::arg("name") = "<dispersions>",
+        "Replaces the mission's dispersions and correlations with the [[dispersion]] / [[correlation]] entries "
+        "of TOML text, checked as in a mission file (ConfigError names the entry's key).");
+  m.def("dispersions",
+        [](const Mission& mission) {
+          py::list out;
+          for (const auto& d : mission.dispersions) out.append(dispersion_dict(d));
+          py::list corr;
+          for (const auto& c : mission.correlations)
+            corr.append(py::dict(py::arg("paths") = py::make_tuple(c.first, c.second), py::arg("coefficient") = c.coefficient));
+          return py::make_tuple(out, corr);
+        },
+        py::arg("mission"), "(dispersions, correlations) of the mission as dicts with the file's keys.");
+  m.def("dispersion_paths",
+        [](const Mission& mission) {
+          const DispersionSampler sampler(mission);
+          return py::make_tuple(sampler.paths(), sampler.nominal());
+        },
+        py::arg("mission"), "(paths, nominal values) of the dispersed fields ([*] expanded), the columns of a draw.");
+  m.def("draw_dispersions",
+        [](const Mission& mission, std::uint64_t seed, std::uint64_t first, std::size_t count) {
+          const DispersionSampler sampler(mission);
+          return sampler.draw(seed, first, count);
+        },
+        py::arg("mission"), py::arg("seed"), py::arg("first"), py::arg("count"),
+        "Field values drawn for runs first .. first+count-1 with `seed` (runs x paths).");
+  m.def("campaign_uniform", &campaign_uniform, py::arg("seed"), py::arg("run"), py::arg("stream"), py::arg("counter"),
+        "The counter-based uniform number in (0, 1) behind every draw (docs/monte-carlo.md).");
+  m.def("run_campaign",
+        [](const Mission& mission, std::uint64_t seed, std::uint64_t first, std::size_t count, int threads,
+           py::object progress, double progress_interval_s) {
+          const Mission copy = mission;
+          const DispersionSampler sampler(copy);
+          CampaignChunk c;
+          py::dict d = batch_dict(run_with_progress(threads, progress, progress_interval_s, [&](const BatchOptions& o) {
+            c = run_campaign(copy, sampler, seed, first, count, o);
+            return c.runs;
+          }));
+          d["seed"] = seed;
+          d["first"] = first;
+          return d;
+        },
+        py::arg("mission"), py::arg("seed"), py::arg("first"), py::arg("count"), py::arg("threads") = 0,
+        py::arg("progress") = py::none(), py::arg("progress_interval_s") = 0.5,
+        "Flies runs first .. first+count-1 of the mission's campaign with `seed` (dispersions drawn per run) on "
+        "`threads` worker threads. The run_batch dict plus seed and first.");
   m.def("solve_targets",
         [](const Mission& mission, const std::vector<std::tuple<std::string, double, double>>& free,
            const std::vector<std::tuple<std::string, double, double>>& conditions, int max_iterations,

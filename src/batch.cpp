@@ -44,6 +44,7 @@ BatchResult run_batch(const Mission& mission, const std::vector<std::string>& pa
   r.status.assign(runs, Status::kRunning);
   r.error.assign(runs, "not flown: stopped");
   r.steps.assign(runs, 0);
+  r.alpha_limited.assign(runs, 0);
   r.cpu_time_s = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(runs));
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t want = options.threads > 0 ? static_cast<std::size_t>(options.threads) : hw;
@@ -58,14 +59,16 @@ BatchResult run_batch(const Mission& mission, const std::vector<std::string>& pa
     const double c0 = thread_cpu_seconds();
     try {
       Mission m = base;
-      for (std::size_t j = 0; j < parameters.size(); ++j)
-        set_parameter(m, parameters[j], values(row, static_cast<Eigen::Index>(j)));
+      const Eigen::VectorXd v = values.row(row).transpose();
+      set_parameters(m, parameters, v.data());
       Simulation sim(std::move(m));
       sim.run();
       const SensitivityReport rep = flight_report(sim);
       r.outputs.row(row) = rep.values.transpose();
       r.status[i] = sim.status();
-      r.steps[i] = sim.summary().integrator.steps;
+      const Summary sum = sim.summary();
+      r.steps[i] = sum.integrator.steps;
+      r.alpha_limited[i] = sum.first_alpha_limited_t_s >= 0.0;
       r.error[i].clear();
     } catch (const Error& e) {
       r.error[i] = e.what();

@@ -1,6 +1,7 @@
 // TOML mission files -> Mission. The only translation unit that includes the TOML parser.
 #include "mslv/io/mission_loader.hpp"
 
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +16,7 @@
 
 #include "mslv/core/errors.hpp"
 #include "mslv/analysis/sensitivity.hpp"
+#include "mslv/campaign/dispersion.hpp"
 #include "input_file.hpp"
 #include "physical_limits.hpp"
 #include "mslv/io/csv_table.hpp"
@@ -269,7 +271,10 @@ class Table {
 
 // ---- schemas: every key a table can hold ---------------------------------------------------
 const Keys kRootKeys = {"name", "description", "earth", "launch", "atmosphere", "gravity",
-                        "vehicle", "flight", "integrator", "output", "target", "optimise"};
+                        "vehicle", "flight", "integrator", "output", "target", "optimise",
+                        "dispersion", "correlation"};
+const Keys kDispersionKeys = {"path", "distribution", "mode", "mean", "sigma", "truncate_sigma", "min", "max",
+                              "values", "weights"};
 const Keys kEarthKeys = {"radius_m", "mu_m3_s2", "rotation_rad_s", "g0_m_s2"};
 const Keys kLaunchKeys = {"latitude_deg", "longitude_deg", "altitude_m", "azimuth_deg", "speed_m_s",
                           "flight_path_angle_deg"};
@@ -797,6 +802,64 @@ void read_optimise(Table t, Mission& m) {
   m.optimise = c;
 }
 
+void read_dispersions(Table& t, Mission& m) {
+  using D = DispersionConfig::Distribution;
+  using M = DispersionConfig::Mode;
+  for (auto& e : t.tables("dispersion", kDispersionKeys)) {
+    DispersionConfig d;
+    d.path = e.maybe_string("path").value_or("");
+    if (d.path.empty()) e.missing("path", "the key path of the field, e.g. \"vehicle.stage[1].isp_vac_s\" ([*] for every index)");
+    const std::string mode = e.choice("mode", "additive", {"additive", "multiplicative", "absolute"});
+    d.mode = mode == "additive" ? M::kAdditive : mode == "multiplicative" ? M::kMultiplicative : M::kAbsolute;
+    const std::string dist = e.choice("distribution", "normal", {"normal", "uniform", "choice"});
+    const std::string unit = d.mode == M::kMultiplicative ? "" : "the path's unit";
+    if (dist == "normal") {
+      d.distribution = D::kNormal;
+      d.sigma = e.required_number("sigma", unit);
+      d.mean = e.number("mean", d.mode == M::kAbsolute ? NAN : 0.0, unit);
+      if (d.mode == M::kAbsolute && std::isnan(d.mean)) e.missing("mean", "the mean value (mode = \"absolute\")");
+      d.truncation_sigma = e.number("truncate_sigma", d.truncation_sigma, "");
+    } else if (dist == "uniform") {
+      d.distribution = D::kUniform;
+      d.lower = e.required_number("min", unit);
+      d.upper = e.required_number("max", unit);
+    } else {
+      d.distribution = D::kChoice;
+      if (!e.has("values")) e.missing("values", "the values to choose from, e.g. values = [1.0, 2.0]");
+      d.values = e.numbers("values", unit);
+      d.weights = e.numbers("weights", "");
+    }
+    e.finish();
+    m.dispersions.push_back(d);
+  }
+  for (auto& c : t.tables("correlation", {"paths", "coefficient"})) {
+    const std::vector<std::string> p = c.strings("paths");
+    if (!c.has("paths")) c.missing("paths", "the two key paths, e.g. paths = [\"vehicle.stage[1].isp_vac_s\", \"vehicle.stage[1].thrust_vac_N\"]");
+    if (p.size() != 2) c.fail("paths", "expected two key paths, got " + std::to_string(p.size()));
+    m.correlations.push_back({p[0], p[1], c.required_number("coefficient", "")});
+    c.finish();
+  }
+}
+
+/// Runs `check` (validation of what was read); its ConfigError gets the file and the line of
+/// the nearest key on its path that the reader recorded.
+template <class F>
+void check_at_lines(const Context& ctx, F&& check) {
+  try {
+    check();
+  } catch (const ConfigError& e) {
+    std::string k = e.key();
+    int line = 0;
+    while (!k.empty()) {  // nearest recorded key on the path
+      auto it = ctx.lines.find(k);
+      if (it != ctx.lines.end() && it->second > 0) { line = it->second; break; }
+      const auto dot = k.find_last_of('.');
+      k = dot == std::string::npos ? "" : k.substr(0, dot);
+    }
+    throw ConfigError(e.detail(), ctx.file, e.key(), line);
+  }
+}
+
 Mission read_root(const toml::table& root, Context& ctx) {
   Mission m;
   m.source_file = ctx.file;
@@ -820,21 +883,13 @@ Mission read_root(const toml::table& root, Context& ctx) {
   }
   if (auto s = t.table("target", design_keys({"free", "max_iterations"}))) read_target(*s, m);
   if (auto s = t.table("optimise", design_keys({"free", "maximise", "minimise", "method", "max_iterations"}))) read_optimise(*s, m);
+  read_dispersions(t, m);
   t.finish();
   m.input_files = ctx.inputs;
-  try {
+  check_at_lines(ctx, [&] {
     validate(m);
-  } catch (const ConfigError& e) {
-    std::string k = e.key();
-    int line = 0;
-    while (!k.empty()) {  // nearest recorded key on the path
-      auto it = ctx.lines.find(k);
-      if (it != ctx.lines.end() && it->second > 0) { line = it->second; break; }
-      const auto dot = k.find_last_of('.');
-      k = dot == std::string::npos ? "" : k.substr(0, dot);
-    }
-    throw ConfigError(e.detail(), ctx.file, e.key(), line);
-  }
+    if (!m.dispersions.empty() || !m.correlations.empty()) DispersionSampler check(m);
+  });
   return m;
 }
 
@@ -917,7 +972,7 @@ std::pair<int, std::size_t> line_and_column(const std::string& text, std::size_t
   return {line, offset - (nl == std::string::npos ? 0 : nl + 1) + 1};
 }
 
-Mission parse(const std::string& file_text, Context& ctx) {
+toml::table parse_toml(const std::string& file_text, Context& ctx) {
   // A UTF-8 byte-order mark (some Windows editors write one) is not part of the TOML.
   const std::string text = file_text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? file_text.substr(3) : file_text;
   // toml++ has undefined behaviour on some malformed input, so the encoding is checked first.
@@ -938,8 +993,10 @@ Mission parse(const std::string& file_text, Context& ctx) {
     throw ConfigError("TOML syntax error (column " + std::to_string(b.column) + "): " + std::string(e.description()),
                       ctx.file, "", static_cast<int>(b.line));
   }
-  return read_root(root, ctx);
+  return root;
 }
+
+Mission parse(const std::string& file_text, Context& ctx) { return read_root(parse_toml(file_text, ctx), ctx); }
 
 }  // namespace
 
@@ -965,6 +1022,25 @@ Mission load_mission_string(const std::string& toml_text, const std::string& bas
   ctx.file = name;
   ctx.base_dir = base_dir;
   return parse(toml_text, ctx);
+}
+
+void load_dispersions_string(Mission& mission, const std::string& toml_text, const std::string& name) {
+  if (toml_text.size() > kMaxMissionFileBytes)
+    throw ConfigError("dispersion text is " + std::to_string(toml_text.size()) + " bytes; the limit is " +
+                          std::to_string(kMaxMissionFileBytes),
+                      name);
+  Context ctx;
+  ctx.file = name;
+  const toml::table root = parse_toml(toml_text, ctx);
+  Mission m = mission;
+  m.dispersions.clear();
+  m.correlations.clear();
+  Table t(root, "", ctx, {"dispersion", "correlation"});
+  read_dispersions(t, m);
+  t.finish();
+  check_at_lines(ctx, [&] { DispersionSampler check(m); });
+  mission.dispersions = std::move(m.dispersions);
+  mission.correlations = std::move(m.correlations);
 }
 
 }  // namespace mslv

@@ -162,4 +162,21 @@ void set_parameter(Mission& mission, const std::string& path, double value) {
   *field = value * info.per_unit;
 }
 
+void set_parameters(Mission& mission, const std::vector<std::string>& paths, const double* values) {
+  std::vector<char> done(paths.size(), 0);
+  for (std::size_t k = 0; k < paths.size(); ++k)
+    if (!std::isfinite(values[k]))
+      throw ConfigError("invalid value " + std::to_string(values[k]) + ": must be a finite number", mission.source_file,
+                        paths[k]);
+  for_each_field(mission, [&](const std::string& p, const char*, double per_unit, bool, double& field) {
+    for (std::size_t k = 0; k < paths.size(); ++k)
+      if (!done[k] && p == paths[k]) {
+        field = values[k] * per_unit;
+        done[k] = 1;
+      }
+  });
+  for (std::size_t k = 0; k < paths.size(); ++k)
+    if (!done[k]) unknown_path(mission, paths[k]);
+}
+
 }  // namespace mslv

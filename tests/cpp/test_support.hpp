@@ -1,5 +1,7 @@
 #pragma once
 // Shared helpers for the C++ tests: missions built in code, file locations.
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "mslv/simulation/mission.hpp"
@@ -7,6 +9,14 @@
 namespace mslv_test {
 
 inline std::string source_path(const std::string& rel) { return std::string(MSLV_SOURCE_DIR) + "/" + rel; }
+
+/// Whole contents of a text file.
+inline std::string read_text(const std::string& path) {
+  std::ifstream f(path);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
 
 /// One stage, constant vacuum thrust, no nozzle back-pressure, C_D = `cd`, non-rotating Earth of
 /// radius `radius_m` with inverse-square gravity g0 (R/r)^2, a single vertical burn to depletion.

@@ -35,6 +35,7 @@ struct BatchResult {
   std::vector<Status> status;           ///< how each run ended (kRunning: not flown, see error)
   std::vector<std::string> error;       ///< "" or why the run could not be flown (bad value, failed integration)
   std::vector<long> steps;              ///< integrator steps of each run
+  std::vector<char> alpha_limited;      ///< 1: a steering law held alpha at its alpha_max somewhere
   Eigen::VectorXd cpu_time_s;           ///< CPU time of each run (building the Simulation and flying it)
   double wall_time_s = 0.0;             ///< of the whole batch
   int threads = 0;                      ///< worker threads used (0 for an empty batch)

@@ -25,4 +25,9 @@ Mission load_mission(const std::string& path, const LoadOptions& options = {});
 Mission load_mission_string(const std::string& toml_text, const std::string& base_dir = ".",
                             const std::string& name = "<string>", const LoadOptions& options = LoadOptions{true});
 
+/// Replaces the dispersions and correlations of `mission` with the [[dispersion]] and
+/// [[correlation]] entries of TOML text (nothing else may be in it), checked as in a mission
+/// file. On error the mission is unchanged. Python's dispersion dicts come this way.
+void load_dispersions_string(Mission& mission, const std::string& toml_text, const std::string& name = "<dispersions>");
+
 }  // namespace mslv

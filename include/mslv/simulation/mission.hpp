@@ -247,6 +247,31 @@ struct OptimiseConfig {
   int max_iterations = 100;
 };
 
+// ---- dispersions (Monte Carlo campaigns, docs/monte-carlo.md) ------------------------------
+/// [[dispersion]]: how the field at `path` varies from run to run. A draw x changes the nominal
+/// value v0 of the field (in the path's unit) to v0 + x (additive), v0 (1 + x) (multiplicative:
+/// x is a fraction) or x (absolute). A path may hold `[*]` for "every index" (expanded by the
+/// sampler, campaign/dispersion.hpp).
+struct DispersionConfig {
+  enum class Distribution { kNormal, kUniform, kChoice };
+  enum class Mode { kAdditive, kMultiplicative, kAbsolute };
+  std::string path;
+  Distribution distribution = Distribution::kNormal;
+  Mode mode = Mode::kAdditive;
+  double mean = 0.0;   ///< normal: mean of x
+  double sigma = 0.0;  ///< normal: standard deviation of x (> 0)
+  /// normal: x stays within mean +- truncation_sigma sigma (a draw beyond is redrawn); inf = none.
+  double truncation_sigma = std::numeric_limits<double>::infinity();
+  double lower = 0.0, upper = 0.0;  ///< uniform: x in [lower, upper)
+  std::vector<double> values;       ///< choice: x is one of these
+  std::vector<double> weights;      ///< choice: relative probabilities (empty: equal)
+};
+/// [[correlation]]: correlation coefficient of two normal dispersions (by their paths).
+struct CorrelationConfig {
+  std::string first, second;
+  double coefficient = 0.0;  ///< in (-1, 1)
+};
+
 struct Mission {
   std::string name = "mission";
   std::string source_file;      ///< file it was loaded from, empty if built in code
@@ -261,6 +286,9 @@ struct Mission {
   OutputSettings output;
   std::optional<TargetConfig> target;       ///< [target] of the file, if any
   std::optional<OptimiseConfig> optimise;   ///< [optimise] of the file, if any
+  /// [[dispersion]] and [[correlation]] of the file: what a campaign varies (a plain run ignores them).
+  std::vector<DispersionConfig> dispersions;
+  std::vector<CorrelationConfig> correlations;
 };
 
 /// Checks a mission built in code or loaded from a file. Throws ConfigError whose key() is

@@ -32,5 +32,8 @@ double get_parameter(const Mission& mission, const std::string& path);
 /// Sets the field at `path` to `value` (in the path's unit; non-finite values are refused).
 /// The mission is validated when a Simulation is built from it.
 void set_parameter(Mission& mission, const std::string& path, double value);
+/// Sets the fields at `paths` to `values[k]` in one walk over the mission (what a batch run
+/// does: cheaper than one set_parameter per path). Throws as set_parameter.
+void set_parameters(Mission& mission, const std::vector<std::string>& paths, const double* values);
 
 }  // namespace mslv
