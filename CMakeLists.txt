@@ -74,6 +74,7 @@ add_library(mslv
   src/batch.cpp
   src/dispersion.cpp
   src/campaign.cpp
+  src/drop_body.cpp
   src/csv_table.cpp
   src/input_file.cpp
   src/output_writers.cpp)

@@ -39,7 +39,7 @@ void bind_io(py::module_& m) {
         [](const std::string& path, const PySimulation& s) { mslv::write_trajectory_csv(path, s.sim->trajectory()); },
         py::arg("path"), py::arg("simulation"), "Writes the trajectory CSV atomically (as mslv-run -o).");
   m.def("write_events_csv",
-        [](const std::string& path, const PySimulation& s) { mslv::write_events_csv(path, s.sim->events()); },
+        [](const std::string& path, const PySimulation& s) { mslv::write_events_csv(path, s.sim->event_table()); },
         py::arg("path"), py::arg("simulation"), "Writes the event table CSV atomically (as mslv-run --events).");
   m.def("write_summary_json",
         [](const std::string& path, const PySimulation& s) {
@@ -54,7 +54,7 @@ void bind_io(py::module_& m) {
         const mslv::Simulation& sim = *s.sim;
         if (trajectory)
           outputs.push_back({"trajectory", *trajectory, [&](std::ostream& o) { mslv::write_trajectory_csv(o, sim.trajectory()); }});
-        if (events) outputs.push_back({"events", *events, [&](std::ostream& o) { mslv::write_events_csv(o, sim.events()); }});
+        if (events) outputs.push_back({"events", *events, [&](std::ostream& o) { mslv::write_events_csv(o, sim.event_table()); }});
         if (summary)
           outputs.push_back(
               {"summary", *summary, [&](std::ostream& o) { mslv::write_summary_json(o, sim.summary(), sim.mission()); }});
@@ -76,7 +76,7 @@ void bind_io(py::module_& m) {
   m.def("events_csv",
         [](const PySimulation& s) {
           std::ostringstream os;
-          mslv::write_events_csv(os, s.sim->events());
+          mslv::write_events_csv(os, s.sim->event_table());
           return os.str();
         },
         py::arg("simulation"), "The event table CSV as text.");

@@ -35,6 +35,22 @@ Trigger::Kind trigger_kind_from_name(const std::string& name) {
 
 }  // namespace
 
+namespace {
+
+/// drop_cd / drop_area_m2 of a stage or an item: None = the default.
+template <class C>
+void def_drop(py::class_<C>& c, const char* body, const char* cd_default, const char* area_default) {
+  c.def_property(
+       "drop_cd", [](const C& x) { return x.drop.cd; }, [](C& x, std::optional<double> v) { x.drop.cd = v; },
+       (std::string("Drag coefficient of ") + body + " falling to the ground [-]; None: " + cd_default + ".").c_str())
+      .def_property(
+          "drop_area_m2", [](const C& x) { return x.drop.area_m2; },
+          [](C& x, std::optional<double> v) { x.drop.area_m2 = v; },
+          (std::string("Reference area of ") + body + " falling [m^2]; None: " + area_default + ".").c_str());
+}
+
+}  // namespace
+
 void bind_mission(py::module_& m) {
   // ---- tables ------------------------------------------------------------------------------
   py::class_<Table1D> t1(m, "Table1D", "y(x) by linear interpolation, held constant beyond the end knots.");
@@ -167,12 +183,14 @@ void bind_mission(py::module_& m) {
   def_value(stage, "thrust_curve", &StageConfig::thrust_vac_N,
             "Vacuum thrust [N] against burn time [s] (Table1D, a copy; one knot = constant thrust).");
   def_member(stage, "aerodynamics", &StageConfig::aerodynamics, "AerodynamicsConfig (by reference).");
+  def_drop(stage, "the spent stage", "its own aerodynamics", "its reference area");
   bind_list<StageConfig>(m, "StageList", "Stages in burn order (list-like; elements by reference).");
 
   py::class_<JettisonItemConfig> item(m, "JettisonItemConfig", "An item that can be jettisoned (fairing, interstage).");
   def_kwargs_init(item);
   item.def_readwrite("name", &JettisonItemConfig::name, "Name used by phases and jettison events.")
       .def_readwrite("mass_kg", &JettisonItemConfig::mass_kg, "Mass removed when dropped [kg].");
+  def_drop(item, "the item", "1", "the reference area of the stage it is dropped from");
   bind_list<JettisonItemConfig>(m, "JettisonItemList", "JettisonItemConfig list (list-like; elements by reference).");
 
   py::class_<VehicleConfig> veh(m, "VehicleConfig", "Stages, payload and jettisonable items.");
@@ -296,7 +314,9 @@ void bind_mission(py::module_& m) {
       .def_readwrite("max_steps", &IntegratorSettings::max_steps, "Most internal steps of the whole run [-].")
       .def_readwrite("max_order", &IntegratorSettings::max_order, "Highest method order; 0 = the method's maximum [-].")
       .def_readwrite("integrals_in_error_test", &IntegratorSettings::integrals_in_error_test,
-                     "Whether downrange, the losses and the delta-v integrals take part in the error test.");
+                     "Whether downrange, the losses and the delta-v integrals take part in the error test.")
+      .def_readwrite("drop_rtol", &IntegratorSettings::drop_rtol,
+                     "Relative tolerance of the dropped bodies' flights to the ground [-].");
   py::enum_<IntegratorSettings::Formulation>(integ, "Formulation", "Equations of motion integrated.")
       .value("flight_path", IntegratorSettings::Formulation::kFlightPath, "spherical flight-path form")
       .value("inertial", IntegratorSettings::Formulation::kInertial, "inertial Cartesian form");
@@ -309,7 +329,9 @@ void bind_mission(py::module_& m) {
       .def_readwrite("record_trajectory", &OutputSettings::record_trajectory,
                      "Keep the trajectory rows (False: events and summary only, the same summary).")
       .def_readwrite("columns", &OutputSettings::columns,
-                     "Trajectory columns to record (docs/outputs.md names); empty = all.");
+                     "Trajectory columns to record (docs/outputs.md names); empty = all.")
+      .def_readwrite("drop_impacts", &OutputSettings::drop_impacts,
+                     "Fly every dropped body (spent stage, jettisoned item) to the ground after the flight.");
 
   // ---- mission -----------------------------------------------------------------------------
   py::class_<Mission> mis(m, "Mission",

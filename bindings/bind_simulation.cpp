@@ -100,7 +100,9 @@ void bind_simulation(py::module_& m) {
       .def_readonly("alt_m", &EventRecord::alt_m, "Altitude [m].")
       .def_readonly("speed_mps", &EventRecord::speed_mps, "Earth-relative speed [m/s].")
       .def_readonly("gamma_rad", &EventRecord::gamma_rad, "Flight-path angle just before [rad].")
-      .def_readonly("downrange_m", &EventRecord::downrange_m, "Downrange [m].")
+      .def_readonly("downrange_m", &EventRecord::downrange_m, "Downrange [m] (an impact: range from the pad).")
+      .def_readonly("lat_rad", &EventRecord::lat_rad, "Geocentric latitude [rad].")
+      .def_readonly("lon_rad", &EventRecord::lon_rad, "Longitude [rad].")
       .def_readonly("mass_before_kg", &EventRecord::mass_before_kg)
       .def_readonly("mass_after_kg", &EventRecord::mass_after_kg)
       .def_readonly("alpha_before_rad", &EventRecord::alpha_before_rad)
@@ -110,6 +112,8 @@ void bind_simulation(py::module_& m) {
       .def_readonly("thrust_before_N", &EventRecord::thrust_before_N)
       .def_readonly("thrust_after_N", &EventRecord::thrust_after_N)
       .def_property_readonly("gamma_deg", [](const EventRecord& e) { return rad2deg(e.gamma_rad); }, "[deg]")
+      .def_property_readonly("lat_deg", [](const EventRecord& e) { return rad2deg(e.lat_rad); }, "[deg]")
+      .def_property_readonly("lon_deg", [](const EventRecord& e) { return rad2deg(e.lon_rad); }, "[deg]")
       .def_property_readonly("alpha_before_deg", [](const EventRecord& e) { return rad2deg(e.alpha_before_rad); })
       .def_property_readonly("alpha_after_deg", [](const EventRecord& e) { return rad2deg(e.alpha_after_rad); })
       .def("__repr__", [](const EventRecord& e) {
@@ -246,6 +250,8 @@ void bind_simulation(py::module_& m) {
       .def("trajectory_column", [](PySimulation& s, const std::string& name) { return to_array(s.sim->trajectory().column(name)); },
            py::arg("name"), "One column as a numpy array (a copy). Raises ConfigError for an unknown name.")
       .def_property_readonly("events", [](PySimulation& s) { return s.sim->events(); }, "List of EventRecord (copies).")
+      .def_property_readonly("event_table", [](PySimulation& s) { return s.sim->event_table(); },
+                             "events followed by the dropped bodies' impacts (what events.csv holds).")
       .def("summary", [](PySimulation& s) { return py::module_::import("json").attr("loads")(summary_text(s)); },
            "The summary as a dict, with the fields of summary.json (degrees, SI; None for non-finite).")
       .def("summary_json", &summary_text, "The summary as JSON text (what mslv-run --summary writes).")

@@ -284,9 +284,10 @@ const Keys kGravityKeys = {"model", "g0_m_s2", "radius_m", "j2"};
 const Keys kVehicleKeys = {"payload_mass_kg", "stage", "jettison"};
 const Keys kStageKeys = {"name", "inert_mass_kg", "propellant_mass_kg", "isp_vac_s", "thrust_vac_N", "thrust_curve",
                          "nozzle_exit_area_m2", "nozzle_exit_diameter_m", "nozzle_area_factor",
-                         "reference_area_m2", "diameter_m", "aero"};
+                         "reference_area_m2", "diameter_m", "aero", "drop"};
 const Keys kAeroKeys = {"drag", "cd", "file", "lift_slope_per_rad", "lift_slope_file"};
-const Keys kItemKeys = {"name", "mass_kg"};
+const Keys kItemKeys = {"name", "mass_kg", "drop"};
+const Keys kDropKeys = {"cd", "area_m2"};
 const Keys kFlightKeys = {"max_time_s", "impact_altitude_m", "min_perigee_altitude_m", "phase", "jettison"};
 const Keys kPhaseKeys = {"name", "thrust", "pitch_kick_deg", "separate", "jettison", "terminate", "end", "steering"};
 const Keys kTriggerKeys = {"depletion", "duration_s", "time_s", "altitude_m", "speed_m_s",
@@ -297,8 +298,9 @@ const Keys kSteeringKeys = {"law", "mu1", "mu2", "gamma_start_deg", "gamma_end_d
                             "pitch_deg", "yaw_deg", "pitch_start_deg", "b_per_s"};
 const Keys kJettisonEventKeys = {"item", "when"};
 const Keys kIntegratorKeys = {"method",    "formulation", "rtol",     "atol_scale",
-                              "max_step_s", "max_steps",  "max_order", "integrals_in_error_test"};
-const Keys kOutputKeys = {"dt_s", "record_trajectory", "columns"};
+                              "max_step_s", "max_steps",  "max_order", "integrals_in_error_test",
+                              "drop_rtol"};
+const Keys kOutputKeys = {"dt_s", "record_trajectory", "columns", "drop_impacts"};
 
 // ---- checks on table columns, reported at the row's line -----------------------------------
 void increasing(const Table& t, const std::string& k, const CsvTable& csv, const std::string& col) {
@@ -487,6 +489,17 @@ AerodynamicsConfig read_aero(Table t) {
   return a;
 }
 
+/// `drop = { cd = ..., area_m2 = ... }` of a stage or an item (values checked by validate()).
+DropConfig read_drop(Table& t) {
+  DropConfig d;
+  if (auto k = t.table("drop", kDropKeys)) {
+    d.cd = k->maybe_number("cd", "");
+    d.area_m2 = k->maybe_number("area_m2", "m^2");
+    k->finish();
+  }
+  return d;
+}
+
 StageConfig read_stage(Table t, std::size_t index) {
   StageConfig s;
   s.name = t.maybe_string("name").value_or("stage" + std::to_string(index + 1));
@@ -529,6 +542,7 @@ StageConfig read_stage(Table t, std::size_t index) {
     s.reference_area_m2 = t.required_number("reference_area_m2", "m^2");
   }
   if (auto a = t.table("aero", kAeroKeys)) s.aerodynamics = read_aero(*a);
+  s.drop = read_drop(t);
   t.finish();
   return s;
 }
@@ -542,6 +556,7 @@ void read_vehicle(Table t, VehicleConfig& v) {
     item.name = j.maybe_string("name").value_or("");
     if (item.name.empty()) j.missing("name", "a non-empty string, used by jettison lists and [[flight.jettison]]");
     item.mass_kg = j.required_number("mass_kg", "kg");
+    item.drop = read_drop(j);
     j.finish();
     v.jettison_items.push_back(item);
   }
@@ -689,6 +704,7 @@ void read_integrator(Table t, IntegratorSettings& s) {
   s.formulation = formulation == "inertial" ? IntegratorSettings::Formulation::kInertial
                                             : IntegratorSettings::Formulation::kFlightPath;
   s.rtol = t.number("rtol", s.rtol, "-");
+  s.drop_rtol = t.number("drop_rtol", s.drop_rtol, "-");
   s.atol_scale = t.number("atol_scale", s.atol_scale, "-");
   s.max_step_s = t.number("max_step_s", s.max_step_s, "s");
   const double steps = t.number("max_steps", static_cast<double>(s.max_steps), "-");
@@ -879,6 +895,7 @@ Mission read_root(const toml::table& root, Context& ctx) {
     m.output.dt_s = s->number("dt_s", m.output.dt_s, "s");
     m.output.record_trajectory = s->boolean("record_trajectory", m.output.record_trajectory);
     m.output.columns = s->strings("columns");  // names checked by validate()
+    m.output.drop_impacts = s->boolean("drop_impacts", m.output.drop_impacts);
     s->finish();
   }
   if (auto s = t.table("target", design_keys({"free", "max_iterations"}))) read_target(*s, m);

@@ -29,6 +29,12 @@ const char* trigger_unit(Trigger::Kind k) {
 /// Calls f(path, unit, per_unit, differentiable, field) for every numeric field, in file order.
 using FieldVisitor = std::function<void(const std::string&, const char*, double, bool, double&)>;
 
+/// A dropped body's C_D and area, when the mission sets them (they do not act on the flight).
+void drop_fields(const std::string& prefix, DropConfig& d, const FieldVisitor& f) {
+  if (d.cd) f(prefix + "cd", "-", 1.0, false, *d.cd);
+  if (d.area_m2) f(prefix + "area_m2", "m^2", 1.0, false, *d.area_m2);
+}
+
 void for_each_field(Mission& m, const FieldVisitor& f) {
   const double deg = kDegToRad;
   f("earth.radius_m", "m", 1.0, false, m.earth.radius_m);
@@ -59,9 +65,13 @@ void for_each_field(Mission& m, const FieldVisitor& f) {
     f(p + "nozzle_area_factor", "-", 1.0, true, s.exit_area_factor);
     f(p + "reference_area_m2", "m^2", 1.0, true, s.reference_area_m2);
     if (auto* c = std::get_if<ConstantDragConfig>(&s.aerodynamics.drag)) f(p + "aero.cd", "-", 1.0, false, c->cd);
+    drop_fields(p + "drop.", s.drop, f);
   }
-  for (std::size_t i = 0; i < m.vehicle.jettison_items.size(); ++i)
-    f("vehicle.jettison[" + std::to_string(i + 1) + "].mass_kg", "kg", 1.0, true, m.vehicle.jettison_items[i].mass_kg);
+  for (std::size_t i = 0; i < m.vehicle.jettison_items.size(); ++i) {
+    const std::string p = "vehicle.jettison[" + std::to_string(i + 1) + "].";
+    f(p + "mass_kg", "kg", 1.0, true, m.vehicle.jettison_items[i].mass_kg);
+    drop_fields(p + "drop.", m.vehicle.jettison_items[i].drop, f);
+  }
 
   f("flight.max_time_s", "s", 1.0, false, m.flight.max_time_s);
   f("flight.impact_altitude_m", "m", 1.0, false, m.flight.impact_altitude_m);
@@ -96,6 +106,7 @@ void for_each_field(Mission& m, const FieldVisitor& f) {
     trigger("flight.jettison[" + std::to_string(j + 1) + "].when.", m.flight.jettison_events[j].when);
 
   f("integrator.rtol", "-", 1.0, false, m.integrator.rtol);
+  f("integrator.drop_rtol", "-", 1.0, false, m.integrator.drop_rtol);
   f("integrator.atol_scale", "-", 1.0, false, m.integrator.atol_scale);
   f("integrator.max_step_s", "s", 1.0, false, m.integrator.max_step_s);
   f("output.dt_s", "s", 1.0, false, m.output.dt_s);

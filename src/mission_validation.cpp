@@ -51,6 +51,11 @@ const char* law_name(const SteeringConfig& s) {
 
 std::string idx(const std::string& base, std::size_t i) { return base + "[" + std::to_string(i + 1) + "]"; }
 
+void check_drop(const DropConfig& d, const std::string& key) {
+  if (d.cd) positive_up_to(key + ".cd", *d.cd, 100.0, "");
+  if (d.area_m2) positive_up_to(key + ".area_m2", *d.area_m2, 1e4, " m^2");
+}
+
 void check_trigger(const Trigger& tr, const std::string& key) {
   if (static_cast<int>(tr.kind) < 0 || tr.kind > Trigger::Kind::kStall)
     throw ConfigError("trigger kind " + std::to_string(static_cast<int>(tr.kind)) +
@@ -136,8 +141,11 @@ void validate(const Mission& m) {
   const auto& v = m.vehicle;
   if (v.stages.empty()) throw ConfigError("a vehicle needs at least one [[vehicle.stage]]", "", "vehicle.stage");
   in_range("vehicle.payload_mass_kg", v.payload_mass_kg, 0.0, kMaxMass_kg, " kg");
-  for (std::size_t i = 0; i < v.jettison_items.size(); ++i)
+  for (std::size_t i = 0; i < v.jettison_items.size(); ++i) {
     in_range(idx("vehicle.jettison", i) + ".mass_kg", v.jettison_items[i].mass_kg, 0.0, kMaxMass_kg, " kg");
+    check_drop(v.jettison_items[i].drop, idx("vehicle.jettison", i) + ".drop");
+  }
+  for (std::size_t i = 0; i < v.stages.size(); ++i) check_drop(v.stages[i].drop, idx("vehicle.stage", i) + ".drop");
   // Mass of the stack above stage i (upper stages, payload; jettison items conservatively left out).
   std::vector<double> above(v.stages.size() + 1, v.payload_mass_kg);
   for (std::size_t i = v.stages.size(); i-- > 0;)
@@ -288,6 +296,7 @@ void validate(const Mission& m) {
   }
   const auto& it = m.integrator;
   in_range("integrator.rtol", it.rtol, 1e-14, 1e-2);
+  in_range("integrator.drop_rtol", it.drop_rtol, 1e-14, 1e-2);
   in_range("integrator.atol_scale", it.atol_scale, 1e-6, 1e6);
   non_negative("integrator.max_step_s", it.max_step_s);
   require(it.max_steps > 0, "integrator.max_steps", static_cast<double>(it.max_steps), "> 0");

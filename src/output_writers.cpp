@@ -210,7 +210,7 @@ void write_trajectory_csv(std::ostream& out, const Trajectory& tr) {
 void write_events_csv(std::ostream& out, const std::vector<EventRecord>& events) {
   out << "index,name,trigger,t_s,phase_before,phase_after,stage_before,stage_after,alt_m,speed_m_s,"
          "gamma_deg,downrange_m,mass_before_kg,mass_after_kg,alpha_before_deg,alpha_after_deg,"
-         "gamma_rate_before_deg_s,gamma_rate_after_deg_s,thrust_before_N,thrust_after_N\n";
+         "gamma_rate_before_deg_s,gamma_rate_after_deg_s,thrust_before_N,thrust_after_N,lat_deg,lon_deg\n";
   for (std::size_t i = 0; i < events.size(); ++i) {
     const EventRecord& e = events[i];
     out << i + 1 << ',' << csv_text(e.name) << ',' << e.trigger << ',' << number(e.t_s) << ','
@@ -220,7 +220,8 @@ void write_events_csv(std::ostream& out, const std::vector<EventRecord>& events)
         << ',' << number(e.mass_after_kg) << ',' << number(e.alpha_before_rad * kRadToDeg) << ','
         << number(e.alpha_after_rad * kRadToDeg) << ',' << number(e.gamma_rate_before_radps * kRadToDeg) << ','
         << number(e.gamma_rate_after_radps * kRadToDeg) << ',' << number(e.thrust_before_N) << ','
-        << number(e.thrust_after_N) << '\n';
+        << number(e.thrust_after_N) << ',' << number(e.lat_rad * kRadToDeg) << ','
+        << number(wrap_longitude_deg(e.lon_rad)) << '\n';
   }
 }
 
@@ -260,6 +261,23 @@ void write_summary_json(std::ostream& o, const Summary& s, const Mission& m) {
   o << "  \"max_heat_flux_W_m2\": " << ext(s.max_heat_flux_Wpm2) << ",\n";
   o << "  \"alpha_limit\": {\"first_t_s\": " << (s.first_alpha_limited_t_s < 0 ? "null" : json_number(s.first_alpha_limited_t_s))
     << ", \"rows\": " << s.alpha_limited_rows << "},\n";
+  o << "  \"drops\": [";
+  for (std::size_t i = 0; i < s.drops.size(); ++i) {
+    const DropImpact& d = s.drops[i];
+    o << (i ? ",\n" : "\n") << "    {\"name\": " << json_string(d.name) << ", \"kind\": " << json_string(d.kind)
+      << ", \"separation\": {\"t_s\": " << json_number(d.separation_t_s) << ", \"alt_m\": "
+      << json_number(d.separation_alt_m) << ", \"lat_deg\": " << json_number(d.separation_lat_rad * kRadToDeg)
+      << ", \"lon_deg\": " << json_number(wrap_longitude_deg(d.separation_lon_rad)) << ", \"speed_m_s\": "
+      << json_number(d.separation_speed_mps) << ", \"gamma_deg\": " << json_number(d.separation_gamma_rad * kRadToDeg)
+      << ", \"chi_deg\": " << json_number(wrap_heading_deg(d.separation_chi_rad)) << "}, \"mass_kg\": " << json_number(d.mass_kg) << ", \"area_m2\": "
+      << json_number(d.area_m2) << ", \"cd\": " << json_number(d.cd) << ", \"impacted\": "
+      << (d.impacted ? "true" : "false") << ", \"message\": " << json_string(d.message) << ", \"t_s\": "
+      << json_number(d.t_s) << ", \"lat_deg\": " << json_number(d.lat_rad * kRadToDeg) << ", \"lon_deg\": "
+      << json_number(d.impacted ? wrap_longitude_deg(d.lon_rad) : d.lon_rad) << ", \"speed_m_s\": "
+      << json_number(d.speed_mps) << ", \"gamma_deg\": " << json_number(d.gamma_rad * kRadToDeg)
+      << ", \"range_m\": " << json_number(d.range_m) << "}";
+  }
+  o << (s.drops.empty() ? "],\n" : "\n  ],\n");
   const auto& st = s.integrator;
   o << "  \"integrator\": {\"method\": " << json_string(m.integrator.method == IntegratorSettings::Method::kBdf ? "bdf" : "adams")
     << ", \"rtol\": " << json_number(m.integrator.rtol) << ", \"steps\": " << st.steps

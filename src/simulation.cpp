@@ -10,6 +10,7 @@
 #include "mslv/core/frames.hpp"
 #include "mslv/dynamics/flight_path_eom.hpp"
 #include "mslv/dynamics/inertial_eom.hpp"
+#include "mslv/simulation/drop_body.hpp"
 #include "mslv/simulation/integrator.hpp"
 #include "mslv/simulation/mission_parameters.hpp"
 #include "mslv/simulation/model_factory.hpp"
@@ -120,6 +121,9 @@ struct Simulation::Impl final : OdeSystem {
   SteeringStart steering_start;      // how the current phase's law was started (rebuilt at its switches)
   Book<double> book;
   std::vector<char> ignited, item_attached, jettison_fired;
+  std::vector<DroppedBody> dropped;  ///< bodies left behind, in order, flown to the ground at the end
+  std::vector<DropImpact> drops;
+  bool drops_flown = false;
   int phase = 0, stage = 0;
 
   double t = 0.0;          // time of the published state
@@ -688,6 +692,8 @@ struct Simulation::Impl final : OdeSystem {
     e.speed_mps = x[kSpeed];
     e.gamma_rad = before.fc.x.gamma_rad;
     e.downrange_m = x[kDownrange];
+    e.lat_rad = x[kLatitude];
+    e.lon_rad = x[kLongitude];
     e.mass_before_kg = before.fc.x.mass_kg;
     e.alpha_before_rad = before.fc.alpha_rad;
     e.gamma_rate_before_radps = before.xdot[kFlightPathAngle];
@@ -715,6 +721,11 @@ struct Simulation::Impl final : OdeSystem {
       if (np > 0) min_jettison_alt_grad = x_ad[kRadius].derivatives();
     }
     const auto s = static_cast<std::size_t>(stage);
+    const JettisonItemConfig& ic = mission.vehicle.jettison_items[item];
+    DroppedBody body{ic.name, "item", t, x, ic.mass_kg, ic.drop.area_m2.value_or(mission.vehicle.stages[s].reference_area_m2),
+                     {}, ic.drop.cd.value_or(1.0)};
+    body.aerodynamics.drag = ConstantDragConfig{body.cd};
+    dropped.push_back(std::move(body));
     drop_mass(book, s, ignited[s] != 0, x.data(), vehicle.jettison_items[item].mass_kg);
     if (np > 0) drop_mass(book_ad, s, ignited[s] != 0, x_ad.data(), vehicle_ad.jettison_items[item].mass_kg);
   }
@@ -736,6 +747,12 @@ struct Simulation::Impl final : OdeSystem {
     }
     for (const auto& item : p.jettison) drop_item(item_index(item));
     if (p.separate) {
+      const StageConfig& sc = mission.vehicle.stages[s];
+      DroppedBody body{sc.name, "stage", t, x, sc.inert_mass_kg + book.propellant_left_kg[s],
+                       sc.drop.area_m2.value_or(sc.reference_area_m2), sc.aerodynamics,
+                       sc.drop.cd.value_or(std::numeric_limits<double>::quiet_NaN())};
+      if (sc.drop.cd) body.aerodynamics.drag = ConstantDragConfig{*sc.drop.cd};
+      dropped.push_back(std::move(body));
       separate_stage(book, vehicle, s, x.data());
       if (np > 0) separate_stage(book_ad, vehicle_ad, s, x_ad.data());
       ++stage;
@@ -1099,8 +1116,16 @@ struct Simulation::Impl final : OdeSystem {
       pending = outcome == Integrator::Outcome::kRoot ? Pending::kRoot
                 : outcome == Integrator::Outcome::kStop ? Pending::kStop : Pending::kNone;
     }
+    if (status != Status::kRunning && !drops_flown) fly_drops();
     cpu_s += thread_cpu_seconds() - c0;
     return status;
+  }
+
+  /// After the flight: every dropped body to the ground.
+  void fly_drops() {
+    drops_flown = true;
+    if (!mission.output.drop_impacts) return;
+    for (const DroppedBody& b : dropped) drops.push_back(fly_drop_body(mission, b));
   }
 
   Summary summary() const {
@@ -1140,6 +1165,7 @@ struct Simulation::Impl final : OdeSystem {
     s.alpha_limited_rows = alpha_limited_rows;
     s.integrator = integrator->stats();
     s.cpu_time_s = cpu_s;
+    s.drops = drops;
     return s;
   }
 };
@@ -1163,6 +1189,24 @@ int Simulation::stage_index() const { return impl_->stage; }
 Status Simulation::status() const { return impl_->status; }
 const Trajectory& Simulation::trajectory() const { return impl_->trajectory; }
 const std::vector<EventRecord>& Simulation::events() const { return impl_->events; }
+std::vector<EventRecord> Simulation::event_table() const {
+  std::vector<EventRecord> out = impl_->events;
+  for (const DropImpact& d : impl_->drops) {
+    if (!d.impacted) continue;
+    EventRecord e;
+    e.name = "impact " + d.name;
+    e.trigger = "drop_impact";
+    e.t_s = d.t_s;
+    e.speed_mps = d.speed_mps;
+    e.gamma_rad = d.gamma_rad;
+    e.lat_rad = d.lat_rad;
+    e.lon_rad = d.lon_rad;
+    e.downrange_m = d.range_m;
+    e.mass_before_kg = e.mass_after_kg = d.mass_kg;
+    out.push_back(e);
+  }
+  return out;
+}
 Summary Simulation::summary() const { return impl_->summary(); }
 const Mission& Simulation::mission() const { return impl_->mission; }
 FlightSensitivities Simulation::sensitivities() const { return impl_->sensitivities(); }

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AerodynamicsConfig', 'AlphaProgramConfig', 'AtmosphereSample', 'AttitudeTableConfig', 'ConstantDragConfig', 'EarthConstants', 'EventRecord', 'ExponentialAtmosphereConfig', 'ExponentialLayer', 'ExponentialLayerList', 'ExternalSteeringConfig', 'FlightConditions', 'FlightPlan', 'GammaProgramConfig', 'GravitySample', 'GravityTurnConfig', 'Igf1980GravityConfig', 'IntegratorSettings', 'InverseSquareGravityConfig', 'J2GravityConfig', 'JettisonEventConfig', 'JettisonEventList', 'JettisonItemConfig', 'JettisonItemList', 'KinematicState', 'LaunchSite', 'LinearTangentConfig', 'Mission', 'OutputSettings', 'PaperDragConfig', 'PhaseConfig', 'PhaseList', 'PointMassGravityConfig', 'Simulation', 'StageConfig', 'StageList', 'State', 'Status', 'SteeringCommand', 'SteeringInput', 'Table1D', 'Table2D', 'TableAtmosphereConfig', 'TableDragConfig', 'Trigger', 'TriggerList', 'Us76AtmosphereConfig', 'VehicleConfig', 'VerticalRiseConfig', 'compute_sensitivities', 'default_target_tolerance', 'design_problems', 'events_csv', 'flight_output_names', 'flight_outputs', 'get_parameter', 'load_mission', 'load_mission_string', 'mission_parameters', 'run_batch', 'set_parameter', 'solve_targets', 'trajectory_csv', 'validate', 'write_events_csv', 'write_outputs', 'write_summary_json', 'write_trajectory_csv']
+__all__: list[str] = ['AerodynamicsConfig', 'AlphaProgramConfig', 'AtmosphereSample', 'AttitudeTableConfig', 'ConstantDragConfig', 'EarthConstants', 'EventRecord', 'ExponentialAtmosphereConfig', 'ExponentialLayer', 'ExponentialLayerList', 'ExternalSteeringConfig', 'FlightConditions', 'FlightPlan', 'GammaProgramConfig', 'GravitySample', 'GravityTurnConfig', 'Igf1980GravityConfig', 'IntegratorSettings', 'InverseSquareGravityConfig', 'J2GravityConfig', 'JettisonEventConfig', 'JettisonEventList', 'JettisonItemConfig', 'JettisonItemList', 'KinematicState', 'LaunchSite', 'LinearTangentConfig', 'Mission', 'OutputSettings', 'PaperDragConfig', 'PhaseConfig', 'PhaseList', 'PointMassGravityConfig', 'Simulation', 'StageConfig', 'StageList', 'State', 'Status', 'SteeringCommand', 'SteeringInput', 'Table1D', 'Table2D', 'TableAtmosphereConfig', 'TableDragConfig', 'Trigger', 'TriggerList', 'Us76AtmosphereConfig', 'VehicleConfig', 'VerticalRiseConfig', 'campaign_uniform', 'compute_sensitivities', 'default_target_tolerance', 'design_problems', 'dispersion_paths', 'dispersions', 'draw_dispersions', 'events_csv', 'flight_output_names', 'flight_outputs', 'get_parameter', 'load_mission', 'load_mission_string', 'mission_parameters', 'run_batch', 'run_campaign', 'set_dispersions', 'set_parameter', 'solve_targets', 'trajectory_csv', 'validate', 'write_events_csv', 'write_outputs', 'write_summary_json', 'write_trajectory_csv']
 class Table1D:
     """
     y(x) by linear interpolation, held constant beyond the end knots.
@@ -523,6 +523,22 @@ class StageConfig:
     def aerodynamics(self, arg1: AerodynamicsConfig) -> None:
         ...
     @property
+    def drop_area_m2(self) -> float | None:
+        """
+        Reference area of the spent stage falling [m^2]; None: its reference area.
+        """
+    @drop_area_m2.setter
+    def drop_area_m2(self, arg1: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
+    def drop_cd(self) -> float | None:
+        """
+        Drag coefficient of the spent stage falling to the ground [-]; None: its own aerodynamics.
+        """
+    @drop_cd.setter
+    def drop_cd(self, arg1: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
     def exit_area_factor(self) -> float:
         """
         eps_n, the nozzle-exit-area uncertainty factor [-] (file key nozzle_area_factor).
@@ -680,6 +696,22 @@ class JettisonItemConfig:
         Creates the object with its defaults, then sets each keyword argument as an attribute.
         """
     def __repr__(self) -> str:
+        ...
+    @property
+    def drop_area_m2(self) -> float | None:
+        """
+        Reference area of the item falling [m^2]; None: the reference area of the stage it is dropped from.
+        """
+    @drop_area_m2.setter
+    def drop_area_m2(self, arg1: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
+        ...
+    @property
+    def drop_cd(self) -> float | None:
+        """
+        Drag coefficient of the item falling to the ground [-]; None: 1.
+        """
+    @drop_cd.setter
+    def drop_cd(self, arg1: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
     def mass_kg(self) -> float:
@@ -1563,6 +1595,14 @@ class IntegratorSettings:
     def atol_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def drop_rtol(self) -> float:
+        """
+        Relative tolerance of the dropped bodies' flights to the ground [-].
+        """
+    @drop_rtol.setter
+    def drop_rtol(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def formulation(self) -> IntegratorSettings.Formulation:
         """
         Equations of motion: IntegratorSettings.Formulation.flight_path or .inertial.
@@ -1635,6 +1675,14 @@ class OutputSettings:
         """
     @columns.setter
     def columns(self, arg0: collections.abc.Sequence[str]) -> None:
+        ...
+    @property
+    def drop_impacts(self) -> bool:
+        """
+        Fly every dropped body (spent stage, jettisoned item) to the ground after the flight.
+        """
+    @drop_impacts.setter
+    def drop_impacts(self, arg0: bool) -> None:
         ...
     @property
     def dt_s(self) -> float:
@@ -2064,7 +2112,7 @@ class EventRecord:
     @property
     def downrange_m(self) -> float:
         """
-        Downrange [m].
+        Downrange [m] (an impact: range from the pad).
         """
     @property
     def gamma_deg(self) -> float:
@@ -2082,6 +2130,26 @@ class EventRecord:
     @property
     def gamma_rate_before_radps(self) -> float:
         ...
+    @property
+    def lat_deg(self) -> float:
+        """
+        [deg]
+        """
+    @property
+    def lat_rad(self) -> float:
+        """
+        Geocentric latitude [rad].
+        """
+    @property
+    def lon_deg(self) -> float:
+        """
+        [deg]
+        """
+    @property
+    def lon_rad(self) -> float:
+        """
+        Longitude [rad].
+        """
     @property
     def mass_after_kg(self) -> float:
         ...
@@ -2450,6 +2518,11 @@ class Simulation:
         One column as a numpy array (a copy). Raises ConfigError for an unknown name.
         """
     @property
+    def event_table(self) -> list[EventRecord]:
+        """
+        events followed by the dropped bodies' impacts (what events.csv holds).
+        """
+    @property
     def events(self) -> list[EventRecord]:
         """
         List of EventRecord (copies).
@@ -2501,6 +2574,10 @@ class Simulation:
     @property
     def trajectory_rows(self) -> int:
         ...
+def campaign_uniform(seed: typing.SupportsInt | typing.SupportsIndex, run: typing.SupportsInt | typing.SupportsIndex, stream: typing.SupportsInt | typing.SupportsIndex, counter: typing.SupportsInt | typing.SupportsIndex) -> float:
+    """
+    The counter-based uniform number in (0, 1) behind every draw (docs/monte-carlo.md).
+    """
 def compute_sensitivities(mission: Mission, parameters: collections.abc.Sequence[str]) -> dict:
     """
     One flight with exact sensitivities to the parameters (key paths): dict of outputs, Jacobian, final state.
@@ -2512,6 +2589,18 @@ def default_target_tolerance(output: str) -> float:
 def design_problems(mission: Mission) -> dict:
     """
     The [target] and [optimise] sections of the mission file, as dicts (absent: no key).
+    """
+def dispersion_paths(mission: Mission) -> tuple[list[str], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+    """
+    (paths, nominal values) of the dispersed fields ([*] expanded), the columns of a draw.
+    """
+def dispersions(mission: Mission) -> tuple[list, list]:
+    """
+    (dispersions, correlations) of the mission as dicts with the file's keys.
+    """
+def draw_dispersions(mission: Mission, seed: typing.SupportsInt | typing.SupportsIndex, first: typing.SupportsInt | typing.SupportsIndex, count: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    """
+    Field values drawn for runs first .. first+count-1 with `seed` (runs x paths).
     """
 def events_csv(simulation: Simulation) -> str:
     """
@@ -2547,6 +2636,14 @@ def mission_parameters(mission: Mission) -> list:
 def run_batch(mission: Mission, parameters: collections.abc.Sequence[str], values: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], threads: typing.SupportsInt | typing.SupportsIndex = 0, progress: typing.Any = None, progress_interval_s: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> dict:
     """
     Flies the mission once per row of `values` (runs x parameters) with those key paths set, no trajectory kept, on `threads` worker threads (0 = all). progress(done, total) is called about every progress_interval_s; returning False stops. Dict of NumPy arrays (docs/python.md).
+    """
+def run_campaign(mission: Mission, seed: typing.SupportsInt | typing.SupportsIndex, first: typing.SupportsInt | typing.SupportsIndex, count: typing.SupportsInt | typing.SupportsIndex, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress: typing.Any = None, progress_interval_s: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> dict:
+    """
+    Flies runs first .. first+count-1 of the mission's campaign with `seed` (dispersions drawn per run) on `threads` worker threads. The run_batch dict plus seed and first.
+    """
+def set_dispersions(mission: Mission, toml_text: str, name: str = '<dispersions>') -> None:
+    """
+    Replaces the mission's dispersions and correlations with the [[dispersion]] / [[correlation]] entries of TOML text, checked as in a mission file (ConfigError names the entry's key).
     """
 def set_parameter(mission: Mission, path: str, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
     """

@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
     if (!traj_path.empty())
       outputs.push_back({"-o/--output", traj_path, [&](std::ostream& o) { mslv::write_trajectory_csv(o, sim.trajectory()); }});
     if (!events_path.empty())
-      outputs.push_back({"--events", events_path, [&](std::ostream& o) { mslv::write_events_csv(o, sim.events()); }});
+      outputs.push_back({"--events", events_path, [&](std::ostream& o) { mslv::write_events_csv(o, sim.event_table()); }});
     if (!summary_path.empty())
       outputs.push_back({"--summary", summary_path,
                          [&](std::ostream& o) { mslv::write_summary_json(o, sim.summary(), mission); }});

@@ -47,6 +47,15 @@ struct AerodynamicsConfig {
   Table1D lift_slope_per_rad;  ///< dC_L/dalpha against Mach; empty = no lift
 };
 
+/// How a body the vehicle drops (spent stage, jettisoned item) flies to the ground: its drag
+/// coefficient and reference area. Unset values take defaults (docs/monte-carlo.md, "Drop
+/// zones"): a stage its own aerodynamics and reference area, an item C_D = 1 on the reference
+/// area of the stage it was dropped from.
+struct DropConfig {
+  std::optional<double> cd;       ///< constant drag coefficient [-]
+  std::optional<double> area_m2;  ///< reference area [m^2]
+};
+
 struct StageConfig {
   std::string name;
   double inert_mass_kg = 0.0;
@@ -58,11 +67,13 @@ struct StageConfig {
   double exit_area_factor = 1.0;     ///< eps_n
   double reference_area_m2 = 0.0;
   AerodynamicsConfig aerodynamics;
+  DropConfig drop;                   ///< the spent stage's flight to the ground
 };
 
 struct JettisonItemConfig {
   std::string name;
   double mass_kg = 0.0;
+  DropConfig drop;
 };
 
 struct VehicleConfig {
@@ -188,6 +199,10 @@ struct IntegratorSettings {
   /// depends on them) and follow the steps the flight state needs: 18 % fewer steps on the
   /// default mission, but a larger error at a given rtol (docs/theory.md 13.1).
   bool integrals_in_error_test = true;
+  /// Relative tolerance of the dropped bodies' flights to the ground (output.drop_impacts):
+  /// 1e-8 puts the impact points within centimetres of a 1e-10 integration at a third of the
+  /// cost (docs/monte-carlo.md).
+  double drop_rtol = 1e-8;
 };
 
 struct OutputSettings {
@@ -198,6 +213,9 @@ struct OutputSettings {
   /// Trajectory columns to record (names of docs/outputs.md, kept in the standard order); empty
   /// = all. Columns not recorded are not computed (the pitch rate costs two model evaluations).
   std::vector<std::string> columns;
+  /// Fly every dropped body (spent stages, jettisoned items) ballistically to the ground after
+  /// the flight and report where it came down (Summary::drops, the event table).
+  bool drop_impacts = true;
 };
 
 /// Where and how the flight starts. The default is at rest on the pad, pointing up; a non-zero

@@ -65,7 +65,11 @@ class Simulation {
   bool finished() const { return status() != Status::kRunning; }
 
   const Trajectory& trajectory() const;
+  /// Events of the flight, in time order (the last one ends the flight).
   const std::vector<EventRecord>& events() const;
+  /// The event table of the outputs: events() followed by the impact of each dropped body that
+  /// reached the ground (trigger "drop_impact", in separation order; see Summary::drops).
+  std::vector<EventRecord> event_table() const;
   /// Summary of the flight so far (final once finished()).
   Summary summary() const;
   const Mission& mission() const;

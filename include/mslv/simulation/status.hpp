@@ -3,6 +3,7 @@
 
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "mslv/analysis/orbit.hpp"
 #include "mslv/simulation/integrator.hpp"
@@ -33,7 +34,8 @@ inline const char* status_name(Status s) {
   return "?";
 }
 
-/// One event: a phase ending, a stage separating, an item jettisoned, the flight terminating.
+/// One event: a phase ending, a stage separating, an item jettisoned, the flight terminating;
+/// in the event table also a dropped body reaching the ground (Simulation::event_table).
 /// "before"/"after" values bracket the discontinuity (the paper's hidden jump at separation).
 struct EventRecord {
   std::string name;                 ///< e.g. "stage1 burn end", "jettison fairing"
@@ -42,6 +44,7 @@ struct EventRecord {
   std::string phase_before, phase_after;
   int stage_before = 0, stage_after = 0;  ///< 1-based; 0 = none
   double alt_m = 0.0, speed_mps = 0.0, gamma_rad = 0.0, downrange_m = 0.0;
+  double lat_rad = 0.0, lon_rad = 0.0;
   double mass_before_kg = 0.0, mass_after_kg = 0.0;
   double alpha_before_rad = 0.0, alpha_after_rad = 0.0;
   double gamma_rate_before_radps = 0.0, gamma_rate_after_radps = 0.0;
@@ -59,6 +62,27 @@ struct LossBudget {
   double residual_mps() const {
     return ideal_mps - gravity_mps - drag_mps - steering_mps - back_pressure_mps + frame_mps - relative_speed_gain_mps;
   }
+};
+
+/// Where a body the vehicle left behind (a spent stage, a jettisoned item) came down, flown
+/// ballistically from its separation state to altitude 0 (simulation/drop_body.hpp).
+struct DropImpact {
+  std::string name;   ///< the stage's or item's name
+  std::string kind;   ///< "stage" or "item"
+  double separation_t_s = 0.0, separation_alt_m = 0.0;
+  /// The rest of the state it separated with: position, Earth-relative speed and direction.
+  double separation_lat_rad = 0.0, separation_lon_rad = 0.0, separation_speed_mps = 0.0;
+  double separation_gamma_rad = 0.0, separation_chi_rad = 0.0;
+  double mass_kg = 0.0, area_m2 = 0.0;
+  double cd = std::numeric_limits<double>::quiet_NaN();  ///< constant C_D flown; NaN: the stage's own model
+  bool impacted = false;   ///< reached the ground (else see message; the values below are NaN)
+  std::string message;     ///< why it did not (orbit, time limit, failed integration), "" if it did
+  double t_s = std::numeric_limits<double>::quiet_NaN();  ///< impact time (mission clock)
+  double lat_rad = std::numeric_limits<double>::quiet_NaN(), lon_rad = std::numeric_limits<double>::quiet_NaN();
+  double speed_mps = std::numeric_limits<double>::quiet_NaN();  ///< Earth-relative speed at impact
+  double gamma_rad = std::numeric_limits<double>::quiet_NaN();  ///< flight-path angle at impact
+  /// Great-circle distance from the launch site to the impact point, on the sphere [m].
+  double range_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Extremum {
@@ -86,6 +110,9 @@ struct Summary {
   long alpha_limited_rows = 0;
   IntegratorStats integrator;
   double cpu_time_s = 0.0;
+  /// Drop points of the bodies left behind, in the order they separated (empty when
+  /// output.drop_impacts is off, and until the flight has finished).
+  std::vector<DropImpact> drops;
 };
 
 }  // namespace mslv
