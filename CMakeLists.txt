@@ -75,6 +75,7 @@ add_library(mslv
   src/dispersion.cpp
   src/campaign.cpp
   src/drop_body.cpp
+  src/mission_archive.cpp
   src/csv_table.cpp
   src/input_file.cpp
   src/output_writers.cpp)

@@ -6,8 +6,10 @@
 #include <pybind11/functional.h>
 
 #include "bindings.hpp"
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "mslv/analysis/batch.hpp"
 #include "mslv/campaign/campaign.hpp"
@@ -75,6 +77,25 @@ py::dict batch_dict(const BatchResult& r) {
   d["error"] = r.error;
   d["steps"] = r.steps;
   d["alpha_limited"] = std::vector<bool>(r.alpha_limited.begin(), r.alpha_limited.end());
+  // Drop points as columns per body name (first seen in run order); NaN where a run has none.
+  std::vector<std::string> names;
+  for (const auto& run : r.drops)
+    for (const auto& b : run)
+      if (std::find(names.begin(), names.end(), b.name) == names.end()) names.push_back(b.name);
+  const auto n = static_cast<Eigen::Index>(r.drops.size());
+  py::dict drops;
+  for (const auto& name : names) {
+    Eigen::MatrixXd c = Eigen::MatrixXd::Constant(n, 5, std::numeric_limits<double>::quiet_NaN());
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (const auto& b : r.drops[static_cast<std::size_t>(i)])
+        if (b.name == name && b.impacted)
+          c.row(i) << b.t_s, b.lat_rad * kRadToDeg, std::remainder(b.lon_rad, 2 * kPi) * kRadToDeg, b.speed_mps, b.range_m;
+    py::dict body;
+    const char* cols[] = {"t_s", "lat_deg", "lon_deg", "speed_m_s", "range_m"};
+    for (int k = 0; k < 5; ++k) body[cols[k]] = Eigen::VectorXd(c.col(k));
+    drops[py::str(name)] = body;
+  }
+  d["drops"] = drops;
   d["cpu_time_s"] = r.cpu_time_s;
   d["wall_time_s"] = r.wall_time_s;
   d["threads"] = r.threads;

@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "bindings.hpp"
+#include "mslv/io/mission_archive.hpp"
 #include "lifetime.hpp"
 #include "mslv/core/errors.hpp"
 
@@ -362,7 +363,23 @@ void bind_mission(py::module_& m) {
           "key path of the bad value (e.g. 'vehicle.stage[2].isp_vac_s'), without file and line.")
       .def("copy", [](const Mission& mm) { return Mission(mm); }, "An independent deep copy.")
       .def("__copy__", [](const Mission& mm) { return Mission(mm); })
-      .def("__deepcopy__", [](const Mission& mm, py::dict) { return Mission(mm); }, py::arg("memo"));
+      .def("__deepcopy__", [](const Mission& mm, py::dict) { return Mission(mm); }, py::arg("memo"))
+      .def("uses_external_steering",
+           [](const Mission& mm) {
+             for (const auto& p : mm.flight.phases)
+               if (std::holds_alternative<ExternalSteeringConfig>(p.steering)) return true;
+             return false;
+           },
+           "True if a phase's steering law is 'external' (a function given to the Simulation).")
+      .def("to_bytes", [](const Mission& mm) { return py::bytes(mission_to_bytes(mm)); },
+           "Every field as bytes (bit for bit; private to this mslv version): what pickle uses.")
+      .def_static("from_bytes", [](const py::bytes& b) { return mission_from_bytes(std::string(b)); }, py::arg("data"),
+                  "The mission to_bytes() wrote. Raises ConfigError for other bytes.")
+      .def(py::pickle([](const Mission& mm) { return py::make_tuple(py::bytes(mission_to_bytes(mm))); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 1) throw ConfigError("cannot unpickle a Mission from this state");
+                        return mission_from_bytes(t[0].cast<std::string>());
+                      }));
 }
 
 }  // namespace mslv_py

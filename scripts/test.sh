@@ -16,6 +16,6 @@ ctest --test-dir "$BUILD_DIR" --output-on-failure
 
 WORK="$(mktemp -d "${TMPDIR:-/tmp}/mslv-pytest.XXXXXX")"
 trap 'rm -rf "$WORK"' EXIT
-"$ROOT/scripts/setup.sh" --packages-only --venv "$WORK/venv" --extras "test,pandas"
+"$ROOT/scripts/setup.sh" --packages-only --venv "$WORK/venv" --extras "test,pandas,campaign,dask"
 cd "$ROOT"
 MSLV_BUILD_DIR="$BUILD_DIR" MSLV_CPP_RUN="$BUILD_DIR/mslv-run" "$WORK/venv/bin/python" -m pytest -p no:cacheprovider -q -rs tests/python tests/bench

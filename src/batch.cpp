@@ -45,6 +45,7 @@ BatchResult run_batch(const Mission& mission, const std::vector<std::string>& pa
   r.error.assign(runs, "not flown: stopped");
   r.steps.assign(runs, 0);
   r.alpha_limited.assign(runs, 0);
+  r.drops.assign(runs, {});
   r.cpu_time_s = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(runs));
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t want = options.threads > 0 ? static_cast<std::size_t>(options.threads) : hw;
@@ -69,6 +70,7 @@ BatchResult run_batch(const Mission& mission, const std::vector<std::string>& pa
       const Summary sum = sim.summary();
       r.steps[i] = sum.integrator.steps;
       r.alpha_limited[i] = sum.first_alpha_limited_t_s >= 0.0;
+      r.drops[i] = sum.drops;
       r.error[i].clear();
     } catch (const Error& e) {
       r.error[i] = e.what();

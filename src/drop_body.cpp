@@ -87,8 +87,10 @@ DropImpact fly_drop_body(const Mission& parent, const DroppedBody& body) {
       d.range_m = 2.0 * parent.earth.radius_m * std::asin(std::min(1.0, std::sqrt(h)));
     } else if (st == Status::kTimeLimit) {
       d.message = "still flying " + std::to_string(static_cast<int>(kDropMaxFlightTime_s / 3600)) +
-                  " h after separation (in orbit: perigee " + std::to_string(static_cast<long>(s.perigee_alt_m / 1e3)) +
-                  " km)";
+                  " h after separation" +
+                  (std::isfinite(s.perigee_alt_m) && s.perigee_alt_m > 0.0
+                       ? " (in orbit: perigee " + std::to_string(static_cast<long>(s.perigee_alt_m / 1e3)) + " km)"
+                       : std::string());
     } else {
       d.message = std::string("fall ended as ") + status_name(st) + ": " + s.message;
     }

@@ -1707,9 +1707,16 @@ class Mission:
     Nested attributes are references into this mission: edits stick. SI units, radians
     (with *_deg properties where the mission file uses degrees).
     """
+    @staticmethod
+    def from_bytes(data: bytes) -> Mission:
+        """
+        The mission to_bytes() wrote. Raises ConfigError for other bytes.
+        """
     def __copy__(self) -> Mission:
         ...
     def __deepcopy__(self, memo: dict) -> Mission:
+        ...
+    def __getstate__(self) -> tuple[bytes]:
         ...
     def __init__(self, **kwargs) -> None:
         """
@@ -1717,9 +1724,19 @@ class Mission:
         """
     def __repr__(self) -> str:
         ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     def copy(self) -> Mission:
         """
         An independent deep copy.
+        """
+    def to_bytes(self) -> bytes:
+        """
+        Every field as bytes (bit for bit; private to this mslv version): what pickle uses.
+        """
+    def uses_external_steering(self) -> bool:
+        """
+        True if a phase's steering law is 'external' (a function given to the Simulation).
         """
     def validate(self) -> None:
         """

@@ -1,4 +1,5 @@
-"""The ``mslv`` command: run a mission (CSV, JSON, plots), plot a saved run, show a vehicle.
+"""The ``mslv`` command: run a mission (CSV, JSON, plots), plot a saved run, show a vehicle,
+solve its design problems, fly a Monte Carlo campaign.
 
 Exit codes as mslv-run: 0 ok (any ending of the flight), 2 bad input, 3 the simulation failed;
 ``target`` and ``optimise`` exit with 4 when the solver ends without meeting the problem.
@@ -24,7 +25,7 @@ def _parser() -> argparse.ArgumentParser:
         description="Launch-vehicle trajectory simulation (mslv). Exit codes: 0 ok, 2 bad input, "
                     "3 the simulation failed numerically.")
     p.add_argument("--version", action="version", version=f"mslv {__version__}")
-    sub = p.add_subparsers(dest="command", required=True, metavar="{run,plot,info,target,optimise}")
+    sub = p.add_subparsers(dest="command", required=True, metavar="{run,plot,info,target,optimise,montecarlo}")
 
     r = sub.add_parser("run", help="simulate a mission file: trajectory/events CSV, summary JSON, plots",
                        description="Simulates MISSION and writes DIR/trajectory.csv, DIR/events.csv, "
@@ -64,6 +65,26 @@ def _parser() -> argparse.ArgumentParser:
                            help="override the section's method")
             d.add_argument("--workers", type=int, default=1, metavar="N",
                            help="differential evolution: flights on N threads (default 1)")
+
+    mc = sub.add_parser("montecarlo", help="fly a Monte Carlo campaign of the mission's [[dispersion]] tables",
+                        description="Flies RUNS runs of MISSION with its [[dispersion]] / [[correlation]] tables drawn "
+                                    "per run (docs/monte-carlo.md) and writes DIR/runs-*.parquet|csv (one record per "
+                                    "run, in chunks), DIR/statistics.csv, DIR/drop_zones.csv, DIR/summary.md and "
+                                    "DIR/plots/. Killed, the same command with --resume continues it.")
+    mc.add_argument("mission", help="mission file (TOML) with [[dispersion]] tables")
+    mc.add_argument("--runs", type=int, required=True, metavar="N", help="number of runs (a larger N extends a campaign)")
+    mc.add_argument("--seed", type=int, default=0, metavar="S", help="campaign seed (default 0)")
+    mc.add_argument("-o", "--output", required=True, metavar="DIR", help="campaign folder")
+    mc.add_argument("--resume", action="store_true", help="continue the campaign already in DIR")
+    mc.add_argument("--threads", type=int, default=0, metavar="N", help="worker threads (default: all cores)")
+    mc.add_argument("--dask", default=None, metavar="ADDRESS|local",
+                    help="fly on a Dask cluster: a scheduler address, or 'local' for a LocalCluster")
+    mc.add_argument("--chunk-size", type=int, default=1000, metavar="N", help="runs per record file (default 1000)")
+    mc.add_argument("--format", choices=("parquet", "csv"), default=None,
+                    help="record files (default parquet when pyarrow is installed, else csv)")
+    mc.add_argument("--no-plots", action="store_true", help="write no plots")
+    mc.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    mc.add_argument("--untrusted", action="store_true", help="the mission comes from an untrusted source: its table files must lie inside its folder")
 
     i = sub.add_parser("info", help="print the validated vehicle without simulating",
                        description="Validates MISSION and prints stage masses, T/W and ideal delta-v per stage.")
@@ -222,6 +243,46 @@ def _design(args: argparse.Namespace) -> int:
     return EXIT_OK if solved else EXIT_NOT_SOLVED
 
 
+def _montecarlo(args: argparse.Namespace) -> int:
+    from . import ConfigError, Error, load_mission, simulate
+    from . import campaign
+    if not os.path.isfile(args.mission):
+        _err(f"error: mission file not found: {args.mission}")
+        return EXIT_BAD_INPUT
+    t0 = time.perf_counter()
+    try:
+        mission = load_mission(args.mission, confine_tables=args.untrusted)
+        records = campaign.monte_carlo(mission, args.runs, seed=args.seed, out=args.output, resume=args.resume,
+                                       backend="dask" if args.dask else "threads", threads=args.threads,
+                                       dask=args.dask, chunk_size=args.chunk_size, format=args.format,
+                                       progress=not args.quiet)
+        wall = time.perf_counter() - t0
+        stats = campaign.campaign_statistics(records)
+        ellipses = campaign.drop_ellipses(records, radius_m=mission.earth.radius_m)
+        campaign._write_atomic(os.path.join(args.output, "statistics.csv"), lambda p: stats.to_csv(p))
+        campaign._write_atomic(os.path.join(args.output, "drop_zones.csv"), lambda p: ellipses.to_csv(p))
+        plots: List[str] = []
+        if not args.no_plots:
+            nominal = mission.copy()
+            plots = campaign.plot_campaign(records, os.path.join(args.output, "plots"), nominal=simulate(nominal))
+        text = campaign.summary_page(mission, records, stats, ellipses, args.seed, plots, args.output)
+        campaign._write_atomic(os.path.join(args.output, "summary.md"),
+                               lambda p: open(p, "w", encoding="utf-8").write(text))
+    except ConfigError as e:
+        _err(f"error: {e}")
+        return EXIT_BAD_INPUT
+    except (ValueError, ImportError) as e:
+        _err(f"error: {e}")
+        return EXIT_BAD_INPUT
+    except (Error, OSError) as e:
+        _err(f"error: {e}")
+        return EXIT_BAD_INPUT
+    failed = int((records["error"] != "").sum())
+    print(f"mslv: {mission.name}: {len(records)} runs ({failed} not flown), {wall:.1f} s; wrote {args.output}/summary.md, "
+          f"statistics.csv, drop_zones.csv" + (f", {len(plots)} plots" if plots else ""), file=sys.stderr)
+    return EXIT_OK
+
+
 class _Terminated(Exception):
     """SIGTERM, raised in the main thread like KeyboardInterrupt for SIGINT."""
 
@@ -239,7 +300,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     if main_thread:
         previous = (signal.signal(signal.SIGINT, signal.default_int_handler), signal.signal(signal.SIGTERM, _on_sigterm))
     try:
-        return {"run": _run, "plot": _plot, "info": _info, "target": _design, "optimise": _design}[args.command](args)
+        return {"run": _run, "plot": _plot, "info": _info, "target": _design, "optimise": _design,
+                "montecarlo": _montecarlo}[args.command](args)
     except KeyboardInterrupt:
         _err("interrupted (SIGINT); no output file was left half-written")
         return 130

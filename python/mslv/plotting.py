@@ -320,3 +320,98 @@ def plot_all(source: Any, directory: "os.PathLike[str] | str", fmt: str = "png",
                 os.remove(part)
         paths.append(path)
     return paths
+
+
+# ---- Monte Carlo campaigns ------------------------------------------------------------------
+
+_CAMPAIGN_HISTOGRAMS = [("perigee_alt_m", 1e-3, "perigee altitude [km]"), ("apogee_alt_m", 1e-3, "apogee altitude [km]"),
+                        ("inclination_deg", 1.0, "inclination [deg]"), ("mass_kg", 1.0, "final mass [kg]"),
+                        ("max_q_Pa", 1e-3, "max dynamic pressure [kPa]"), ("max_axial_accel_g", 1.0, "max axial load [g]")]
+
+
+def _save(fig: Any, directory: str, name: str, fmt: str, dpi: int = 110) -> str:
+    path = os.path.join(directory, f"{name}.{fmt}")
+    part = os.path.join(directory, f".{name}.{fmt}.part-{os.getpid()}")
+    try:
+        fig.savefig(part, format=fmt, dpi=dpi)
+        os.replace(part, path)
+    finally:
+        if os.path.exists(part):
+            os.remove(part)
+    return path
+
+
+def plot_campaign(records: Any, directory: "os.PathLike[str] | str", fmt: str = "png", nominal: Any = None,
+                  ellipses: Any = None) -> List[str]:
+    """Campaign plots into `directory`: ``campaign_histograms`` (injection orbit, final mass,
+    loads, with mean and +-3 sigma lines), ``campaign_injection`` (perigee against apogee) and,
+    when bodies were dropped, ``campaign_drop_zones`` (impact points with their 3-sigma ellipses
+    from :func:`mslv.campaign.drop_ellipses`, over the nominal ground track of `nominal`)."""
+    if fmt not in _FORMATS:
+        raise ValueError(f"unknown plot format {fmt!r} (allowed: {', '.join(_FORMATS)})")
+    d = os.fspath(directory)
+    os.makedirs(d, exist_ok=True)
+    ok = records[records["error"] == ""] if "error" in records else records
+    paths = []
+    fig, axes = _figure(2, 3, (12.0, 6.5))
+    for ax, (col, scale, label) in zip(axes.flat, _CAMPAIGN_HISTOGRAMS):
+        v = ok[col].to_numpy(dtype=float) * scale if col in ok else np.array([])
+        v = v[np.isfinite(v)]
+        if len(v) == 0:
+            ax.set_visible(False)
+            continue
+        ax.hist(v, bins=min(60, max(10, int(np.sqrt(len(v))))), color="tab:blue", alpha=0.8)
+        mean, sd = v.mean(), v.std(ddof=1) if len(v) > 1 else 0.0
+        for x, style in ((mean, "-"), (mean - 3 * sd, "--"), (mean + 3 * sd, "--")):
+            ax.axvline(x, color="k", linestyle=style, linewidth=1)
+        ax.set_xlabel(label)
+        ax.set_ylabel("runs")
+        ax.set_title(f"mean {mean:.4g}, sigma {sd:.3g}", fontsize=9)
+    fig.suptitle(f"Monte Carlo: {len(ok)} runs flown of {len(records)}")
+    paths.append(_save(fig, d, "campaign_histograms", fmt))
+
+    if "perigee_alt_m" in ok and "apogee_alt_m" in ok:
+        fig, axes = _figure(1, 1, (6.5, 5.5))
+        ax = axes[0, 0]
+        colours = {"orbit": "tab:blue", "suborbital": "tab:red"}
+        for status, group in ok.groupby("status"):
+            ax.scatter(group["perigee_alt_m"] / 1e3, group["apogee_alt_m"] / 1e3, s=4,
+                       color=colours.get(status, "tab:gray"), label=f"{status} ({len(group)})")
+        ax.set_xlabel("perigee altitude [km]")
+        ax.set_ylabel("apogee altitude [km]")
+        ax.set_title("Injection dispersion")
+        ax.legend(loc="best", fontsize=8)
+        paths.append(_save(fig, d, "campaign_injection", fmt))
+
+    bodies = [c[5:-len("].lat_deg")] for c in records.columns if c.startswith("drop[") and c.endswith("].lat_deg")]
+    if bodies:
+        fig, axes = _figure(1, 1, (9.0, 6.0))
+        ax = axes[0, 0]
+        if nominal is not None:
+            cols, _ = _data(nominal)
+            ax.plot((np.asarray(cols["lon_deg"]) + 180.0) % 360.0 - 180.0, cols["lat_deg"], color="k", linewidth=1,
+                    label="nominal ground track")
+        for i, b in enumerate(bodies):
+            colour = f"C{i % 10}"
+            ax.scatter(ok[f"drop[{b}].lon_deg"], ok[f"drop[{b}].lat_deg"], s=3, color=colour, alpha=0.6, label=b)
+            if ellipses is not None and b in getattr(ellipses, "index", []):
+                e = ellipses.loc[b]
+                th = np.linspace(0.0, 2.0 * np.pi, 200)
+                az = np.radians(e["azimuth_deg"])
+                major_en = np.array([np.sin(az), np.cos(az)])
+                minor_en = np.array([np.cos(az), -np.sin(az)])
+                pts = (np.outer(major_en, np.cos(th)) * e["semi_major_km"] + np.outer(minor_en, np.sin(th)) * e["semi_minor_km"])
+                lat0 = np.radians(e["lat_deg"])
+                km_per_deg = 6378.137 * np.pi / 180.0
+                ax.plot(e["lon_deg"] + pts[0] / (km_per_deg * np.cos(lat0)), e["lat_deg"] + pts[1] / km_per_deg,
+                        color=colour, linewidth=1.5)
+                ax.annotate(f"{b}: 3σ {e['semi_major_km']:.1f} x {e['semi_minor_km']:.1f} km",
+                            (e["lon_deg"], e["lat_deg"]), xytext=(6, 6), textcoords="offset points", fontsize=8,
+                            color=colour)
+        ax.set_xlabel("longitude [deg]")
+        ax.set_ylabel("latitude [deg]")
+        ax.set_title("Drop zones (3-sigma ellipses)")
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.legend(loc="best", fontsize=8)
+        paths.append(_save(fig, d, "campaign_drop_zones", fmt))
+    return paths

@@ -98,6 +98,15 @@ class Result:
         self.events = simulation.events
         self.summary: Dict[str, Any] = simulation.summary()
 
+    def __reduce__(self):
+        """Pickles as the mission it flew: unpickling flies it again (a few milliseconds), which
+        gives the same result bit for bit. A flight with Python steering cannot be replayed."""
+        mission = self.simulation.mission
+        if mission.uses_external_steering():
+            raise TypeError("a Result of a flight steered by a Python function cannot be pickled "
+                            "(the function is not part of the mission); pickle its summary or trajectory")
+        return (_replay, (mission,))
+
     @property
     def status(self) -> str:
         """How the flight ended: 'orbit', 'suborbital', 'impact', 'stalled', 'time_limit', 'no_liftoff'."""
@@ -150,3 +159,9 @@ class Result:
 
     def __repr__(self) -> str:
         return f"Result(status={self.status!r}, {self.trajectory.rows} rows, {len(self.events)} events)"
+
+
+def _replay(mission: "_core.Mission") -> Result:
+    sim = _core.Simulation(mission)
+    sim.run()
+    return Result(sim)

@@ -36,6 +36,7 @@ struct BatchResult {
   std::vector<std::string> error;       ///< "" or why the run could not be flown (bad value, failed integration)
   std::vector<long> steps;              ///< integrator steps of each run
   std::vector<char> alpha_limited;      ///< 1: a steering law held alpha at its alpha_max somewhere
+  std::vector<std::vector<DropImpact>> drops;  ///< where each run's dropped bodies came down (Summary::drops)
   Eigen::VectorXd cpu_time_s;           ///< CPU time of each run (building the Simulation and flying it)
   double wall_time_s = 0.0;             ///< of the whole batch
   int threads = 0;                      ///< worker threads used (0 for an empty batch)

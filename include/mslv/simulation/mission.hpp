@@ -200,8 +200,8 @@ struct IntegratorSettings {
   /// default mission, but a larger error at a given rtol (docs/theory.md 13.1).
   bool integrals_in_error_test = true;
   /// Relative tolerance of the dropped bodies' flights to the ground (output.drop_impacts):
-  /// 1e-8 puts the impact points within centimetres of a 1e-10 integration at a third of the
-  /// cost (docs/monte-carlo.md).
+  /// 1e-8 puts the impact points within centimetres of an independent 1e-12 integration with
+  /// 62 % of the steps 1e-10 takes (docs/monte-carlo.md).
   double drop_rtol = 1e-8;
 };
 
@@ -280,7 +280,7 @@ struct DispersionConfig {
   double sigma = 0.0;  ///< normal: standard deviation of x (> 0)
   /// normal: x stays within mean +- truncation_sigma sigma (a draw beyond is redrawn); inf = none.
   double truncation_sigma = std::numeric_limits<double>::infinity();
-  double lower = 0.0, upper = 0.0;  ///< uniform: x in [lower, upper)
+  double lower = 0.0, upper = 0.0;  ///< uniform: x in (lower, upper)
   std::vector<double> values;       ///< choice: x is one of these
   std::vector<double> weights;      ///< choice: relative probabilities (empty: equal)
 };
