@@ -332,7 +332,9 @@ void bind_mission(py::module_& m) {
       .def_readwrite("columns", &OutputSettings::columns,
                      "Trajectory columns to record (docs/outputs.md names); empty = all.")
       .def_readwrite("drop_impacts", &OutputSettings::drop_impacts,
-                     "Fly every dropped body (spent stage, jettisoned item) to the ground after the flight.");
+                     "Fly every dropped body (spent stage, jettisoned item) to the ground after the flight.")
+      .def_readwrite("step_maxima", &OutputSettings::step_maxima,
+                     "Locate max q and max heat flux inside every step (False: sampled at rows and events only).");
 
   // ---- mission -----------------------------------------------------------------------------
   py::class_<Mission> mis(m, "Mission",

@@ -53,6 +53,7 @@ Mission drop_mission(const Mission& parent, const DroppedBody& body) {
   c.output.record_trajectory = false;
   c.output.dt_s = 60.0;  // rows are not kept; the grid only samples maxima nobody reads
   c.output.drop_impacts = false;
+  c.output.step_maxima = false;  // nobody reads a fall's max q
   return c;
 }
 

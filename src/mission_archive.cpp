@@ -10,7 +10,7 @@
 namespace mslv {
 namespace {
 
-constexpr const char* kTag = "mslv-mission-archive-2";
+constexpr const char* kTag = "mslv-mission-archive-3";
 
 struct Writer {
   std::string out;
@@ -190,6 +190,7 @@ void visit(A& a, Mission& m) {
   a(it.rtol); a(it.atol_scale); a(it.max_step_s); a(it.max_steps); a(it.max_order); a(it.integrals_in_error_test);
   a(it.drop_rtol);
   a(m.output.dt_s); a(m.output.record_trajectory); strings(a, m.output.columns); a(m.output.drop_impacts);
+  a(m.output.step_maxima);
   bool has_target = m.target.has_value();
   a(has_target);
   if (has_target) {

@@ -300,7 +300,7 @@ const Keys kJettisonEventKeys = {"item", "when"};
 const Keys kIntegratorKeys = {"method",    "formulation", "rtol",     "atol_scale",
                               "max_step_s", "max_steps",  "max_order", "integrals_in_error_test",
                               "drop_rtol"};
-const Keys kOutputKeys = {"dt_s", "record_trajectory", "columns", "drop_impacts"};
+const Keys kOutputKeys = {"dt_s", "record_trajectory", "columns", "drop_impacts", "step_maxima"};
 
 // ---- checks on table columns, reported at the row's line -----------------------------------
 void increasing(const Table& t, const std::string& k, const CsvTable& csv, const std::string& col) {
@@ -896,6 +896,7 @@ Mission read_root(const toml::table& root, Context& ctx) {
     m.output.record_trajectory = s->boolean("record_trajectory", m.output.record_trajectory);
     m.output.columns = s->strings("columns");  // names checked by validate()
     m.output.drop_impacts = s->boolean("drop_impacts", m.output.drop_impacts);
+    m.output.step_maxima = s->boolean("step_maxima", m.output.step_maxima);
     s->finish();
   }
   if (auto s = t.table("target", design_keys({"free", "max_iterations"}))) read_target(*s, m);

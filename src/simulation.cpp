@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "mslv/analysis/impact_point.hpp"
 #include "mslv/analysis/orbit.hpp"
 #include "mslv/core/frames.hpp"
 #include "mslv/dynamics/flight_path_eom.hpp"
@@ -145,7 +146,7 @@ struct Simulation::Impl final : OdeSystem {
   Trajectory trajectory;
   std::vector<EventRecord> events;
   long next_row = 1;
-  bool records_pitch_rate = true, records_inertial_speed = true;  // output.columns asks for them
+  bool records_pitch_rate = true, records_inertial_speed = true, records_iip = true;  // output.columns asks for them
   long rows_sampled = 0;   // grid and event rows sampled (recorded unless output.record_trajectory is off)
   double last_row_t = -std::numeric_limits<double>::infinity();
   Status status = Status::kRunning;
@@ -529,6 +530,7 @@ struct Simulation::Impl final : OdeSystem {
     trajectory.select(mission.output.columns);
     records_pitch_rate = trajectory.records("pitch_rate_deg_s");
     records_inertial_speed = trajectory.records("inertial_speed_m_s");
+    records_iip = trajectory.records("iip_lat_deg") || trajectory.records("iip_lon_deg");
     inertial_form = mission.integrator.formulation == IntegratorSettings::Formulation::kInertial;
     hold_heading = ls.azimuth_rad;
     std::vector<double> atol(kStateSize);
@@ -1031,7 +1033,15 @@ struct Simulation::Impl final : OdeSystem {
     row.phase = phase + 1;
     row.stage = stage + 1;
     row.event = event_id;
-    if (records_inertial_speed) row.inertial_speed_mps = inertial(t, x.data()).v_I.norm();
+    if (records_inertial_speed || records_iip) {
+      const InertialState is = inertial(t, x.data());
+      row.inertial_speed_mps = is.v_I.norm();
+      if (records_iip) {
+        const ImpactPoint ip = instantaneous_impact_point(is, t, orbit_mu, env.earth.radius_m, env.earth.rotation_radps);
+        row.iip_lat_rad = ip.lat_rad;
+        row.iip_lon_rad = ip.lon_rad;
+      }
+    }
     if (records_pitch_rate) row.pitch_rate_radps = pitch_rate(sn, side);
     row.g0_mps2 = mission.earth.g0_mps2;
     trajectory.append(row);
@@ -1111,7 +1121,7 @@ struct Simulation::Impl final : OdeSystem {
           const std::string q = non_finite_quantity(t_int, flight_path(t_int, x_int));
           throw IntegrationError("the state became non-finite in phase '" + phase_cfg().name + "': " + q, t_int);
         }
-      track_step_maxima();
+      if (mission.output.step_maxima) track_step_maxima();
       if (np > 0 && max_q.t_s != max_q_grad_t) update_max_q_sensitivity();
       pending = outcome == Integrator::Outcome::kRoot ? Pending::kRoot
                 : outcome == Integrator::Outcome::kStop ? Pending::kStop : Pending::kNone;

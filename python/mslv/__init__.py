@@ -39,7 +39,9 @@ from .design import (  # noqa: F401
 )
 from .result import Result, Trajectory
 from .batch import BatchResult, run_batch
-from .campaign import campaign_statistics, drop_ellipses, monte_carlo, plot_campaign, read_campaign, with_dispersions
+from .campaign import (  # noqa: F401
+    campaign_statistics, drop_ellipses, load_dispersions, monte_carlo, plot_campaign, read_campaign, with_dispersions,
+)
 
 __version__: str = _core.__version__
 
@@ -52,7 +54,7 @@ __all__ = [
     "mission_to_toml", "simulate", "vehicle_info", "format_vehicle_info", "data_path", "validate", "plot",
     "sensitivities", "target", "optimise", "OptimiseResult", "parameters", "get_parameter", "set_parameter", "outputs", "save_mission",
     "Sensitivities", "TargetResult", "OUTPUT_NAMES", "STATE_NAMES", "run_batch", "BatchResult", "__version__",
-    "monte_carlo", "with_dispersions", "campaign_statistics", "drop_ellipses", "read_campaign", "plot_campaign",
+    "monte_carlo", "with_dispersions", "load_dispersions", "campaign_statistics", "drop_ellipses", "read_campaign", "plot_campaign",
 ]
 
 

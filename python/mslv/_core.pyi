@@ -1700,6 +1700,14 @@ class OutputSettings:
     @record_trajectory.setter
     def record_trajectory(self, arg0: bool) -> None:
         ...
+    @property
+    def step_maxima(self) -> bool:
+        """
+        Locate max q and max heat flux inside every step (False: sampled at rows and events only).
+        """
+    @step_maxima.setter
+    def step_maxima(self, arg0: bool) -> None:
+        ...
 class Mission:
     """
     A whole mission: vehicle, launch site, environment, flight plan, numerics, output.

@@ -45,6 +45,17 @@ def with_dispersions(mission: Any, dispersions: Sequence[Mapping[str, Any]],
     return m
 
 
+def load_dispersions(mission: Any, path: str) -> "_core.Mission":
+    """A copy of ``mission`` with the [[dispersion]] / [[correlation]] tables of the TOML file
+    at ``path`` (nothing else may be in it) instead of its own; errors name the file and line."""
+    from . import _as_mission
+    m = _as_mission(mission).copy()
+    with open(path, encoding="utf-8") as f:
+        text = f.read()
+    _core.set_dispersions(m, text, name=os.fspath(path))
+    return m
+
+
 def _records(d: Mapping[str, Any]):
     """The DataFrame of one chunk (a run_campaign dict)."""
     import pandas as pd
@@ -406,7 +417,7 @@ def summary_page(mission: "_core.Mission", records, stats, ellipses, seed: int, 
                   "| body | runs | lat [deg] | lon [deg] | semi-major [km] | semi-minor [km] | azimuth [deg] | inside |",
                   "|---|---|---|---|---|---|---|---|"]
         for b, e in ellipses.iterrows():
-            lines.append(f"| {b} | {e['n']} | {e['lat_deg']:.4f} | {e['lon_deg']:.4f} | {e['semi_major_km']:.2f} | "
+            lines.append(f"| {b} | {int(e['n'])} | {e['lat_deg']:.4f} | {e['lon_deg']:.4f} | {e['semi_major_km']:.2f} | "
                          f"{e['semi_minor_km']:.2f} | {e['azimuth_deg']:.1f} | {100 * e['inside']:.1f} % |")
     if plots:
         lines += ["", "## Plots", ""] + [f"![{os.path.basename(p)}]({os.path.relpath(p, out)})" for p in plots]

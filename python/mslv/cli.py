@@ -72,6 +72,8 @@ def _parser() -> argparse.ArgumentParser:
                                     "run, in chunks), DIR/statistics.csv, DIR/drop_zones.csv, DIR/summary.md and "
                                     "DIR/plots/. Killed, the same command with --resume continues it.")
     mc.add_argument("mission", help="mission file (TOML) with [[dispersion]] tables")
+    mc.add_argument("--dispersions", default=None, metavar="FILE",
+                    help="TOML file of [[dispersion]] / [[correlation]] tables to use instead of the mission's own")
     mc.add_argument("--runs", type=int, required=True, metavar="N", help="number of runs (a larger N extends a campaign)")
     mc.add_argument("--seed", type=int, default=0, metavar="S", help="campaign seed (default 0)")
     mc.add_argument("-o", "--output", required=True, metavar="DIR", help="campaign folder")
@@ -252,6 +254,8 @@ def _montecarlo(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     try:
         mission = load_mission(args.mission, confine_tables=args.untrusted)
+        if args.dispersions is not None:
+            mission = campaign.load_dispersions(mission, args.dispersions)
         records = campaign.monte_carlo(mission, args.runs, seed=args.seed, out=args.output, resume=args.resume,
                                        backend="dask" if args.dask else "threads", threads=args.threads,
                                        dask=args.dask, chunk_size=args.chunk_size, format=args.format,
@@ -271,10 +275,7 @@ def _montecarlo(args: argparse.Namespace) -> int:
     except ConfigError as e:
         _err(f"error: {e}")
         return EXIT_BAD_INPUT
-    except (ValueError, ImportError) as e:
-        _err(f"error: {e}")
-        return EXIT_BAD_INPUT
-    except (Error, OSError) as e:
+    except (Error, OSError, ValueError, ImportError) as e:
         _err(f"error: {e}")
         return EXIT_BAD_INPUT
     failed = int((records["error"] != "").sum())

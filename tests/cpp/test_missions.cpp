@@ -1,6 +1,8 @@
 // Whole missions: Curtis gravity turn (published table), the default MSLV and VEGA reaching orbit,
 // event accuracy, the delta-v budget, the gamma program, determinism, the stepping API.
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <thread>
 
 #include "catch_compat.hpp"
@@ -173,8 +175,19 @@ TEST_CASE("two simulations on two threads give the same bits as run one after th
   std::thread t2([&] { tb.run(); });
   t1.join();
   t2.join();
-  REQUIRE(ta.trajectory().columns() == sa.trajectory().columns());
-  REQUIRE(tb.trajectory().columns() == sb.trajectory().columns());
+  // Bit for bit (NaN columns included: the impact point is NaN where there is none).
+  auto bits = [](const Trajectory& t) {
+    std::vector<std::uint64_t> out;
+    for (const auto& c : t.columns())
+      for (double v : c) {
+        std::uint64_t u;
+        std::memcpy(&u, &v, sizeof u);
+        out.push_back(u);
+      }
+    return out;
+  };
+  REQUIRE(bits(ta.trajectory()) == bits(sa.trajectory()));
+  REQUIRE(bits(tb.trajectory()) == bits(sb.trajectory()));
   CHECK(ta.summary().integrator.steps == sa.summary().integrator.steps);
 }
 

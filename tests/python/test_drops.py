@@ -130,3 +130,32 @@ def test_drop_settings_are_checked():
     with pytest.raises(mslv.ConfigError, match=r"drop\.area"):
         text = DEFAULT_MISSION.read_text().replace('name = "S1"', 'name = "S1"\ndrop = { cd = 1.0, area = 2.0 }', 1)
         mslv.load_mission_string(text, str(DEFAULT_MISSION.parent), confine_tables=False)
+
+
+def test_instantaneous_impact_point_is_where_a_vacuum_fall_lands():
+    """In a near vacuum with point-mass gravity, the IIP column at a separation (a Kepler-orbit
+    formula) and the dropped body's integrated fall (the full equations, ~no drag) must agree."""
+    m = mslv.load_mission(str(DEFAULT_MISSION))
+    m.atmosphere = mslv.ExponentialAtmosphereConfig()
+    m.atmosphere.layers[0].density_kgpm3 = 1e-30
+    m.atmosphere.layers[1].density_kgpm3 = 1e-30
+    m.gravity = mslv.PointMassGravityConfig()
+    for s in m.stages:
+        s.drop_cd = 1e-9
+    m.integrator.drop_rtol = 1e-11
+    r = mslv.simulate(m)
+    t = r.trajectory
+    drops = {d["name"]: d for d in r.summary["drops"]}
+    for e in r.events:
+        if "separation" not in e.name:
+            continue
+        body = e.name.split(", ")[1].split(" ")[0]
+        # The row just after the event: the state the stage left with.
+        row = int(np.flatnonzero((t["t_s"] == e.t_s))[-1])
+        d = drops[body]
+        assert d["impacted"]
+        assert t["iip_lat_deg"][row] == pytest.approx(d["lat_deg"], abs=1e-7), body
+        assert t["iip_lon_deg"][row] == pytest.approx(d["lon_deg"], abs=1e-7), body
+    # Before lift-off the IIP is the pad; in orbit there is none.
+    assert t["iip_lat_deg"][0] == pytest.approx(math.degrees(m.launch.latitude_rad), abs=1e-9)
+    assert math.isnan(t["iip_lat_deg"][-1]) == (r.summary["orbit"]["perigee_alt_m"] > 0)

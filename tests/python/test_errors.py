@@ -38,7 +38,7 @@ def test_config_error_unknown_key_suggests(tmp_path):
     p, line = _bad_file(tmp_path, "dt_s = 1.0", "dt = 1.0")
     with pytest.raises(mslv.ConfigError) as e:
         mslv.load_mission(p)
-    assert str(e.value) == f"{p}:{line}: output.dt: unknown key 'dt'; did you mean 'dt_s'? (allowed here: columns, drop_impacts, dt_s, record_trajectory)"
+    assert str(e.value) == f"{p}:{line}: output.dt: unknown key 'dt'; did you mean 'dt_s'? (allowed here: columns, drop_impacts, dt_s, record_trajectory, step_maxima)"
 
 
 def test_config_error_toml_syntax(tmp_path):

@@ -81,7 +81,7 @@ def test_stepping_gives_the_same_flight_as_run(default_result):
     got = mslv.Result(sim).trajectory
     assert got.names == ref.names
     for name in ref:
-        assert np.array_equal(got[name], ref[name]), name
+        assert np.array_equal(got[name], ref[name], equal_nan=True), name
 
 
 def _external_mission(law):

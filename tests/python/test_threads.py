@@ -35,7 +35,7 @@ def test_two_threads_simulate_concurrently_and_match_serial():
     for got, ref in zip(results, serial):
         assert got.trajectory.names == ref.trajectory.names
         for name in ref.trajectory:
-            assert np.array_equal(got.trajectory[name], ref.trajectory[name]), name
+            assert np.array_equal(got.trajectory[name], ref.trajectory[name], equal_nan=True), name
         assert got.summary["orbit"] == ref.summary["orbit"]
     assert serial[0].status == "orbit" and serial[1].status == "orbit"
 

@@ -216,6 +216,10 @@ struct OutputSettings {
   /// Fly every dropped body (spent stages, jettisoned items) ballistically to the ground after
   /// the flight and report where it came down (Summary::drops, the event table).
   bool drop_impacts = true;
+  /// Locate the maxima of dynamic pressure and heat flux inside every integrator step (root of
+  /// their rates). Off: those two maxima are only sampled at output rows and events, which
+  /// saves about a quarter of a run's cost (the dropped bodies' falls run so).
+  bool step_maxima = true;
 };
 
 /// Where and how the flight starts. The default is at rest on the pad, pointing up; a non-zero

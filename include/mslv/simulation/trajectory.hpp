@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ struct TrajectoryRow {
   int phase = 0, stage = 0, event = 0;  ///< event: 0 on grid rows, k on the rows of event k (1-based)
   double inertial_speed_mps = 0.0;
   double pitch_rate_radps = 0.0;
+  /// Instantaneous impact point (analysis/impact_point.hpp) [rad]; NaN when there is none.
+  double iip_lat_rad = std::numeric_limits<double>::quiet_NaN(), iip_lon_rad = std::numeric_limits<double>::quiet_NaN();
   double g0_mps2 = kG0_mps2;
 };
 
@@ -118,6 +121,8 @@ void for_each_column(const TrajectoryRow& row, F&& f) {
   f("loss_back_pressure_m_s", x[kLossBackPressure]);
   f("ideal_delta_v_m_s", x[kIdealDeltaV]);
   f("frame_delta_v_m_s", x[kFrameDeltaV]);
+  f("iip_lat_deg", row.iip_lat_rad * kRadToDeg);
+  f("iip_lon_deg", row.iip_lon_rad * kRadToDeg);
 }
 
 /// Names of every output column, in order (docs/outputs.md).
