@@ -4,7 +4,10 @@
 //
 //   bench_mslv single     MISSION [--reps N] [--warmup N] [--rtol R] [--dt S] [--method adams|bdf]
 //                         [--no-trajectory] [--integrals-out-of-error-test] [--columns C1,C2,...]
-//                         (these three also for the other commands)
+//                         [--drops]
+//                         (these also for the other commands; the dropped bodies' falls to the
+//                         ground, output.drop_impacts, are left out unless --drops is given:
+//                         the numbers are the vehicle's flight)
 //   bench_mslv ladder     MISSION --rtols R1,R2,... [--reps N] [--dt S]
 //   bench_mslv duration   MISSION --times T1,T2,...       [--reps N]  (advance_to(T): truncated ascent)
 //   bench_mslv coast      MISSION --durations D1,D2,...   [--reps N]  (an orbital coast appended)
@@ -270,6 +273,7 @@ mslv::Mission load(const Args& a, double& load_cpu) {
     for (std::string c; std::getline(ss, c, ',');) m.output.columns.push_back(c);
   }
   if (a.flag("--integrals-out-of-error-test")) m.integrator.integrals_in_error_test = false;
+  m.output.drop_impacts = a.flag("--drops");
   m.integrator.max_steps = std::max<long>(m.integrator.max_steps, 10000000);
   return m;
 }

@@ -221,7 +221,8 @@ void bind_analysis(py::module_& m) {
         "One flight with exact sensitivities to the parameters (key paths): dict of outputs, Jacobian, final state.");
   m.def("flight_outputs", [](const Mission& mission) {
           SensitivityReport r;
-          const Mission copy = mission;
+          Mission copy = mission;
+          copy.output.drop_impacts = false;  // the outputs do not depend on where the stages fall
           {
             py::gil_scoped_release nogil;
             Simulation sim(copy);

@@ -80,7 +80,9 @@ SensitivityReport flight_report(const Simulation& sim) {
 }
 
 SensitivityReport compute_sensitivities(const Mission& mission, const std::vector<std::string>& parameters) {
-  Simulation sim(mission, parameters);
+  Mission m = mission;
+  m.output.drop_impacts = false;  // none of the outputs depends on where the stages fall
+  Simulation sim(std::move(m), parameters);
   sim.run();
   return flight_report(sim);
 }

@@ -121,6 +121,7 @@ class Solver {
 
   Mission mission_at(const Eigen::VectorXd& p) const {
     Mission m = mission_;
+    m.output.drop_impacts = false;  // no output of a design problem depends on where stages fall
     for (Eigen::Index j = 0; j < p.size(); ++j) set_parameter(m, paths_[static_cast<std::size_t>(j)], p(j));
     return m;
   }
