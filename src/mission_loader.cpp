@@ -1029,12 +1029,19 @@ Mission load_mission(const std::string& path, const LoadOptions& options) {
   return parse(text, ctx);
 }
 
-Mission load_mission_string(const std::string& toml_text, const std::string& base_dir, const std::string& name,
-                            const LoadOptions& options) {
-  if (toml_text.size() > kMaxMissionFileBytes)
-    throw ConfigError("mission text is " + std::to_string(toml_text.size()) + " bytes; the limit is " +
+namespace {
+/// Text given in memory is held to the size limit of a mission file.
+void check_text_size(const std::string& text, const char* what, const std::string& name) {
+  if (text.size() > kMaxMissionFileBytes)
+    throw ConfigError(std::string(what) + " text is " + std::to_string(text.size()) + " bytes; the limit is " +
                           std::to_string(kMaxMissionFileBytes),
                       name);
+}
+}  // namespace
+
+Mission load_mission_string(const std::string& toml_text, const std::string& base_dir, const std::string& name,
+                            const LoadOptions& options) {
+  check_text_size(toml_text, "mission", name);
   Context ctx;
   ctx.options = options;
   ctx.file = name;
@@ -1043,10 +1050,7 @@ Mission load_mission_string(const std::string& toml_text, const std::string& bas
 }
 
 void load_dispersions_string(Mission& mission, const std::string& toml_text, const std::string& name) {
-  if (toml_text.size() > kMaxMissionFileBytes)
-    throw ConfigError("dispersion text is " + std::to_string(toml_text.size()) + " bytes; the limit is " +
-                          std::to_string(kMaxMissionFileBytes),
-                      name);
+  check_text_size(toml_text, "dispersion", name);
   Context ctx;
   ctx.file = name;
   const toml::table root = parse_toml(toml_text, ctx);
