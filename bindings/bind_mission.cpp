@@ -155,6 +155,7 @@ void bind_mission(py::module_& m) {
               "PaperDragConfig, ConstantDragConfig or TableDragConfig (returned by reference: edits stick).");
   def_value(aero, "lift_slope_per_rad", &AerodynamicsConfig::lift_slope_per_rad,
             "dC_L/dalpha against Mach [1/rad] (Table1D, a copy; empty = no lift).");
+  aero.def_readwrite("cd_scale", &AerodynamicsConfig::cd_scale, "Multiplies C_D, whatever the drag model [-].");
 
   py::class_<StageConfig> stage(m, "StageConfig", "One stage ([[vehicle.stage]] in a mission file). SI units.");
   def_kwargs_init(stage);
@@ -179,6 +180,9 @@ void bind_mission(py::module_& m) {
                      "eps_n, the nozzle-exit-area uncertainty factor [-] (file key nozzle_area_factor).")
       .def_readwrite("nozzle_area_factor", &StageConfig::exit_area_factor, "Same as exit_area_factor (file name).")
       .def_readwrite("reference_area_m2", &StageConfig::reference_area_m2, "Aerodynamic reference area S [m^2].")
+      .def_readwrite("thrust_scale", &StageConfig::thrust_scale, "Multiplies the thrust (curve or constant) [-].")
+      .def_readwrite("burn_time_scale", &StageConfig::burn_time_scale,
+                     "k: thrust(t) = curve(t / k) / k, the burn k times longer at the same impulse [-].")
       .def_property_readonly("mass_kg", [](const StageConfig& s) { return s.inert_mass_kg + s.propellant_mass_kg; },
                              "Inert + propellant mass [kg].");
   def_value(stage, "thrust_curve", &StageConfig::thrust_vac_N,

@@ -10,7 +10,7 @@
 namespace mslv {
 namespace {
 
-constexpr const char* kTag = "mslv-mission-archive-3";
+constexpr const char* kTag = "mslv-mission-archive-4";
 
 struct Writer {
   std::string out;
@@ -152,7 +152,7 @@ void visit(A& a, Mission& m) {
   vec(a, m.vehicle.stages, [&](StageConfig& s) {
     a(s.name); a(s.inert_mass_kg); a(s.propellant_mass_kg); a(s.isp_vac_s);
     table(a, s.thrust_vac_N);
-    a(s.thrust_source); a(s.nozzle_exit_area_m2); a(s.exit_area_factor); a(s.reference_area_m2);
+    a(s.thrust_source); a(s.thrust_scale); a(s.burn_time_scale); a(s.nozzle_exit_area_m2); a(s.exit_area_factor); a(s.reference_area_m2);
     variant(a, s.aerodynamics.drag, [&](auto& c) {
       using T = std::decay_t<decltype(c)>;
       if constexpr (std::is_same_v<T, ConstantDragConfig>) a(c.cd);
@@ -162,6 +162,7 @@ void visit(A& a, Mission& m) {
       }
     });
     table(a, s.aerodynamics.lift_slope_per_rad);
+    a(s.aerodynamics.cd_scale);
     drop(a, s.drop);
   });
   a(m.vehicle.payload_mass_kg);

@@ -284,8 +284,9 @@ const Keys kGravityKeys = {"model", "g0_m_s2", "radius_m", "j2"};
 const Keys kVehicleKeys = {"payload_mass_kg", "stage", "jettison"};
 const Keys kStageKeys = {"name", "inert_mass_kg", "propellant_mass_kg", "isp_vac_s", "thrust_vac_N", "thrust_curve",
                          "nozzle_exit_area_m2", "nozzle_exit_diameter_m", "nozzle_area_factor",
-                         "reference_area_m2", "diameter_m", "aero", "drop"};
-const Keys kAeroKeys = {"drag", "cd", "file", "lift_slope_per_rad", "lift_slope_file"};
+                         "reference_area_m2", "diameter_m", "aero", "drop", "thrust_scale",
+                         "burn_time_scale"};
+const Keys kAeroKeys = {"drag", "cd", "file", "lift_slope_per_rad", "lift_slope_file", "cd_scale"};
 const Keys kItemKeys = {"name", "mass_kg", "drop"};
 const Keys kDropKeys = {"cd", "area_m2"};
 const Keys kFlightKeys = {"max_time_s", "impact_altitude_m", "min_perigee_altitude_m", "phase", "jettison"};
@@ -423,6 +424,7 @@ GravityConfig read_gravity(Table t, const EarthConstants& earth) {
 
 AerodynamicsConfig read_aero(Table t) {
   AerodynamicsConfig a;
+  a.cd_scale = t.number("cd_scale", a.cd_scale, "-");
   const std::string drag = t.choice("drag", "paper", {"paper", "constant", "table"});
   if (drag == "paper") a.drag = PaperDragConfig{};
   if (drag == "constant") a.drag = ConstantDragConfig{t.required_number("cd", "-")};
@@ -530,6 +532,8 @@ StageConfig read_stage(Table t, std::size_t index) {
     s.nozzle_exit_area_m2 = t.number("nozzle_exit_area_m2", 0.0, "m^2");
   }
   s.exit_area_factor = t.number("nozzle_area_factor", 1.0, "-");
+  s.thrust_scale = t.number("thrust_scale", s.thrust_scale, "-");
+  s.burn_time_scale = t.number("burn_time_scale", s.burn_time_scale, "-");
   const bool ar = t.has("reference_area_m2"), di = t.has("diameter_m");
   if (ar && di) t.fail("diameter_m", "give reference_area_m2 or diameter_m, not both");
   if (!ar && !di) t.missing("diameter_m", "a number in m, or reference_area_m2 in m^2");

@@ -63,6 +63,9 @@ void for_each_field(Mission& m, const FieldVisitor& f) {
     if (double* t = s.thrust_vac_N.constant_value()) f(p + "thrust_vac_N", "N", 1.0, true, *t);
     f(p + "nozzle_exit_area_m2", "m^2", 1.0, true, s.nozzle_exit_area_m2);
     f(p + "nozzle_area_factor", "-", 1.0, true, s.exit_area_factor);
+    f(p + "thrust_scale", "-", 1.0, false, s.thrust_scale);
+    f(p + "burn_time_scale", "-", 1.0, false, s.burn_time_scale);
+    f(p + "aero.cd_scale", "-", 1.0, false, s.aerodynamics.cd_scale);
     f(p + "reference_area_m2", "m^2", 1.0, true, s.reference_area_m2);
     if (auto* c = std::get_if<ConstantDragConfig>(&s.aerodynamics.drag)) f(p + "aero.cd", "-", 1.0, false, c->cd);
     drop_fields(p + "drop.", s.drop, f);

@@ -164,6 +164,9 @@ void validate(const Mission& m) {
     positive_up_to(k + ".reference_area_m2", s.reference_area_m2, kMaxArea_m2, " m^2");
     in_range(k + ".nozzle_exit_area_m2", s.nozzle_exit_area_m2, 0.0, kMaxArea_m2, " m^2");
     in_range(k + ".nozzle_area_factor", s.exit_area_factor, 0.0, 10.0);
+    positive_up_to(k + ".thrust_scale", s.thrust_scale, 10.0, "");
+    positive_up_to(k + ".burn_time_scale", s.burn_time_scale, 10.0, "");
+    positive_up_to(k + ".aero.cd_scale", s.aerodynamics.cd_scale, 10.0, "");
     if (s.propellant_mass_kg > 0.0) {
       positive_up_to(k + ".isp_vac_s", s.isp_vac_s, kMaxIsp_s, " s");
       const std::string tk = k + (s.thrust_source.empty() ? ".thrust_vac_N" : ".thrust_curve");
@@ -175,6 +178,7 @@ void validate(const Mission& m) {
         if (!(f >= 0.0 && f <= kMaxThrust_N)) require(false, tk, f, "between 0 and " + num(kMaxThrust_N) + " N");
         peak = std::max(peak, f);
       }
+      peak *= s.thrust_scale / s.burn_time_scale;
       require(peak > 0.0, tk, peak, tx.size() == 1 ? "> 0 N" : "> 0 N at some point of the curve");
       const double burnout_g = peak / (burnout_kg * m.earth.g0_mps2);
       if (!(burnout_g <= kMaxAcceleration_g))
@@ -191,6 +195,7 @@ void validate(const Mission& m) {
           const double fa = ty[j - 1] + slope * (a - tx[j - 1]);
           impulse += 0.5 * (fa + ty[j]) * (b - a);
         }
+        impulse *= s.thrust_scale;  // burn_time_scale keeps the impulse
         const double burned = impulse / (s.isp_vac_s * m.earth.g0_mps2);
         if (burned < s.propellant_mass_kg * (1.0 - 1e-9))
           throw ConfigError("the curve" + (s.thrust_source.empty() ? std::string() : " " + s.thrust_source) +
@@ -199,7 +204,8 @@ void validate(const Mission& m) {
                                 " kg propellant at Isp " + num(s.isp_vac_s) + " s and g0 " + num(m.earth.g0_mps2) +
                                 " m/s^2: the impulse must be >= " +
                                 num(s.propellant_mass_kg * s.isp_vac_s * m.earth.g0_mps2) +
-                                " N s (scale the curve or lower propellant_mass_kg)",
+                                " N s (scale the curve or lower propellant_mass_kg; thrust_scale " +
+                                num(s.thrust_scale) + " is included)",
                             "", tk);
       }
     }

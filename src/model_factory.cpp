@@ -102,8 +102,11 @@ VehicleT<T> build_vehicle(const VehicleConfig& config, const Numbers& number) {
     st.engine.nozzle_exit_area_m2 = number(s.nozzle_exit_area_m2);
     st.engine.exit_area_factor = number(s.exit_area_factor);
     st.engine.thrust_vac_N = s.thrust_vac_N;
+    st.engine.time_scale = number(s.burn_time_scale);
+    st.engine.thrust_scale = number(s.thrust_scale) / st.engine.time_scale;  // the impulse stays with burn_time_scale
     if (s.thrust_vac_N.y().size() == 1 && s.thrust_vac_N.y()[0] != 0.0)  // constant thrust: its value may be free
-      st.engine.thrust_scale = number(s.thrust_vac_N.y()[0]) / s.thrust_vac_N.y()[0];
+      st.engine.thrust_scale = st.engine.thrust_scale * (number(s.thrust_vac_N.y()[0]) / s.thrust_vac_N.y()[0]);
+    st.cd_scale = number(s.aerodynamics.cd_scale);
     st.aerodynamics = make_aerodynamics(s.aerodynamics);
     v.stages.push_back(std::move(st));
   }

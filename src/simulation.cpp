@@ -753,7 +753,10 @@ struct Simulation::Impl final : OdeSystem {
       DroppedBody body{sc.name, "stage", t, x, sc.inert_mass_kg + book.propellant_left_kg[s],
                        sc.drop.area_m2.value_or(sc.reference_area_m2), sc.aerodynamics,
                        sc.drop.cd.value_or(std::numeric_limits<double>::quiet_NaN())};
-      if (sc.drop.cd) body.aerodynamics.drag = ConstantDragConfig{*sc.drop.cd};
+      if (sc.drop.cd) {  // the body's own C_D replaces the model and its scale
+        body.aerodynamics.drag = ConstantDragConfig{*sc.drop.cd};
+        body.aerodynamics.cd_scale = 1.0;
+      }
       dropped.push_back(std::move(body));
       separate_stage(book, vehicle, s, x.data());
       if (np > 0) separate_stage(book_ad, vehicle_ad, s, x_ad.data());

@@ -489,6 +489,14 @@ class AerodynamicsConfig:
     def __repr__(self) -> str:
         ...
     @property
+    def cd_scale(self) -> float:
+        """
+        Multiplies C_D, whatever the drag model [-].
+        """
+    @cd_scale.setter
+    def cd_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def drag(self) -> typing.Any:
         """
         PaperDragConfig, ConstantDragConfig or TableDragConfig (returned by reference: edits stick).
@@ -521,6 +529,14 @@ class StageConfig:
         """
     @aerodynamics.setter
     def aerodynamics(self, arg1: AerodynamicsConfig) -> None:
+        ...
+    @property
+    def burn_time_scale(self) -> float:
+        """
+        k: thrust(t) = curve(t / k) / k, the burn k times longer at the same impulse [-].
+        """
+    @burn_time_scale.setter
+    def burn_time_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def drop_area_m2(self) -> float | None:
@@ -614,6 +630,14 @@ class StageConfig:
         """
     @thrust_curve.setter
     def thrust_curve(self, arg1: Table1D) -> None:
+        ...
+    @property
+    def thrust_scale(self) -> float:
+        """
+        Multiplies the thrust (curve or constant) [-].
+        """
+    @thrust_scale.setter
+    def thrust_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def thrust_source(self) -> str:

@@ -281,3 +281,49 @@ TEST_CASE("campaign chunks fly the same runs however the campaign is cut or thre
   sim.run();
   CHECK(flight_report(sim).values.transpose() == whole.runs.outputs.row(4));
 }
+
+TEST_CASE("thrust, burn-time and drag scales act as their definitions say", "[dispersion][models]") {
+  // A thrust curve falling from 200 kN to 0 over 100 s: burn_time_scale k stretches the burn by k
+  // at the same impulse (depletion k times later, the same ideal delta-v); thrust_scale and
+  // aero.cd_scale equal scaling the constant thrust and the constant C_D themselves.
+  Mission curve = mslv_test::vertical_burn(1000.0, 4000.0, 250.0, 200e3, 9.80665, 6371e3, 0.4);
+  curve.vehicle.stages[0].thrust_vac_N = Table1D({0.0, 100.0}, {200e3, 0.0});
+  curve.vehicle.stages[0].thrust_source = "test curve";
+  auto burn = [](const Mission& m) {
+    Simulation s(m);
+    s.run();
+    const EventRecord& e = s.events().front();
+    return std::pair<double, double>(e.t_s, s.summary().losses.ideal_mps);
+  };
+  const auto [t1, dv1] = burn(curve);
+  Mission slow = curve;
+  slow.vehicle.stages[0].burn_time_scale = 1.25;
+  const auto [t2, dv2] = burn(slow);
+  auto rel = [](double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); };
+  CHECK(rel(t2, 1.25 * t1) < 1e-9);
+  CHECK(rel(dv2, dv1) < 1e-10);
+  CHECK(rel(dv1, 250.0 * 9.80665 * std::log(5000.0 / 1000.0)) < 1e-10);
+  // A weaker curve cannot burn the propellant: a clear error naming the curve and the scale.
+  Mission weak = curve;
+  weak.vehicle.stages[0].thrust_scale = 0.9;
+  try {
+    validate(weak);
+    FAIL("accepted a curve that cannot burn its propellant");
+  } catch (const ConfigError& e) {
+    CHECK_THAT(std::string(e.what()), mslv_test::contains("thrust_scale 0.9"));
+  }
+
+  Mission base = mslv_test::vertical_burn(1000.0, 4000.0, 250.0, 150e3, 9.80665, 6371e3, 0.4);
+  Mission scaled = base, direct = base;
+  scaled.vehicle.stages[0].thrust_scale = 1.1;
+  scaled.vehicle.stages[0].aerodynamics.cd_scale = 1.7;
+  direct.vehicle.stages[0].thrust_vac_N = Table1D({0.0}, {150e3 * 1.1});
+  direct.vehicle.stages[0].aerodynamics.drag = ConstantDragConfig{0.4 * 1.7};
+  Simulation a(scaled), b(direct);
+  a.run();
+  b.run();
+  for (std::size_t i = 0; i < kStateSize; ++i)
+    CHECK(std::abs(a.state()[i] - b.state()[i]) <= 1e-10 * std::abs(b.state()[i]) + 1e-9);
+  CHECK(std::abs(a.time_s() - b.time_s()) <= 1e-12 * b.time_s());
+  CHECK(get_parameter(scaled, "vehicle.stage[1].aero.cd_scale") == 1.7);
+}

@@ -204,7 +204,7 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
   }
   const T ca = fc.cos_alpha;
   const T total_alpha = total_angle_of_attack(fc.alpha_rad, fc.beta_rad, fc.sin_alpha, ca, fc.sin_beta, fc.cos_beta);
-  fc.cd = stage.aerodynamics->drag_coefficient(fc.mach, total_alpha);
+  fc.cd = stage.cd_scale * stage.aerodynamics->drag_coefficient(fc.mach, total_alpha);
   fc.drag_N = qs * fc.cd;
   fc.lift_N = qs * fc.cl_alpha_per_rad * fc.alpha_rad;
   fc.side_force_N = qs * fc.cl_alpha_per_rad * fc.beta_rad;

@@ -45,6 +45,7 @@ struct TableDragConfig {
 struct AerodynamicsConfig {
   std::variant<PaperDragConfig, ConstantDragConfig, TableDragConfig> drag;
   Table1D lift_slope_per_rad;  ///< dC_L/dalpha against Mach; empty = no lift
+  double cd_scale = 1.0;       ///< multiplies C_D, whatever the drag model (a drag dispersion)
 };
 
 /// How a body the vehicle drops (spent stage, jettisoned item) flies to the ground: its drag
@@ -63,6 +64,10 @@ struct StageConfig {
   double isp_vac_s = 0.0;
   Table1D thrust_vac_N;              ///< against burn time [s]; one knot = constant thrust
   std::string thrust_source;         ///< thrust-curve file, if any (for messages)
+  /// Thrust dispersions that work for curves too: thrust(t) = thrust_scale / k * curve(t / k)
+  /// with k = burn_time_scale, so k stretches the burn and keeps its impulse.
+  double thrust_scale = 1.0;
+  double burn_time_scale = 1.0;
   double nozzle_exit_area_m2 = 0.0;
   double exit_area_factor = 1.0;     ///< eps_n
   double reference_area_m2 = 0.0;

@@ -17,10 +17,15 @@ struct EngineT {
   T nozzle_exit_area_m2 = 0.0;         ///< A_e [m^2]
   T exit_area_factor = 1.0;            ///< eps_n, nozzle exit-area uncertainty factor [-]
   Table1D thrust_vac_N;                ///< T_vac against burn time [s]; one knot = constant
-  T thrust_scale = 1.0;                ///< multiplies the curve: 1, with the derivative of a free constant thrust
+  /// Multiplies the curve: the stage's thrust_scale / burn_time_scale, with the derivative of a
+  /// free constant thrust.
+  T thrust_scale = 1.0;
+  T time_scale = 1.0;                  ///< the stage's burn_time_scale: the curve runs k times slower
 
   /// Vacuum thrust `burn_time_s` after ignition [N] (held at the curve's last value after it).
-  T thrust_vac(const T& burn_time_s) const { return thrust_scale * thrust_vac_N(burn_time_s); }
+  T thrust_vac(const T& burn_time_s) const {
+    return thrust_scale * thrust_vac_N(time_scale == 1.0 ? burn_time_s : T(burn_time_s / time_scale));
+  }
   /// Thrust at ambient pressure `p_a` [N], never negative.
   T thrust(const T& thrust_vac_N_now, const T& ambient_pressure_Pa) const {
     const T t = thrust_vac_N_now - exit_area_factor * nozzle_exit_area_m2 * ambient_pressure_Pa;

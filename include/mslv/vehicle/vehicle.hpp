@@ -20,6 +20,7 @@ struct StageT {
   T reference_area_m2 = 0.0;           ///< S for q S C_D while this stage is the lowest
   EngineT<T> engine;
   std::shared_ptr<const Aerodynamics> aerodynamics;
+  T cd_scale = 1.0;                    ///< multiplies the aerodynamics' C_D (a dispersion of the drag)
 };
 
 /// A mass carried until a jettison event (fairing, interstage, adapter).
