@@ -77,19 +77,35 @@ py::dict batch_dict(const BatchResult& r) {
   d["error"] = r.error;
   d["steps"] = r.steps;
   d["alpha_limited"] = std::vector<bool>(r.alpha_limited.begin(), r.alpha_limited.end());
-  // Drop points as columns per body name (first seen in run order); NaN where a run has none.
+  // Drop points as columns per body (first seen in run order); NaN where a run has none. A name
+  // that two bodies of one run share (a stage and an item) gets " #2", " #3" on its repeats.
+  auto keys_of = [](const std::vector<DropImpact>& run) {
+    std::vector<std::string> keys;
+    for (const auto& b : run) {
+      const auto repeats = std::count_if(keys.begin(), keys.end(), [&](const std::string& k) {
+        return k == b.name || k.rfind(b.name + " #", 0) == 0;
+      });
+      keys.push_back(repeats ? b.name + " #" + std::to_string(repeats + 1) : b.name);
+    }
+    return keys;
+  };
   std::vector<std::string> names;
   for (const auto& run : r.drops)
-    for (const auto& b : run)
-      if (std::find(names.begin(), names.end(), b.name) == names.end()) names.push_back(b.name);
+    for (const auto& k : keys_of(run))
+      if (std::find(names.begin(), names.end(), k) == names.end()) names.push_back(k);
   const auto n = static_cast<Eigen::Index>(r.drops.size());
   py::dict drops;
   for (const auto& name : names) {
     Eigen::MatrixXd c = Eigen::MatrixXd::Constant(n, 5, std::numeric_limits<double>::quiet_NaN());
-    for (Eigen::Index i = 0; i < n; ++i)
-      for (const auto& b : r.drops[static_cast<std::size_t>(i)])
-        if (b.name == name && b.impacted)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const auto& run = r.drops[static_cast<std::size_t>(i)];
+      const std::vector<std::string> keys = keys_of(run);
+      for (std::size_t k = 0; k < run.size(); ++k) {
+        const DropImpact& b = run[k];
+        if (keys[k] == name && b.impacted)
           c.row(i) << b.t_s, b.lat_rad * kRadToDeg, std::remainder(b.lon_rad, 2 * kPi) * kRadToDeg, b.speed_mps, b.range_m;
+      }
+    }
     py::dict body;
     const char* cols[] = {"t_s", "lat_deg", "lon_deg", "speed_m_s", "range_m"};
     for (int k = 0; k < 5; ++k) body[cols[k]] = Eigen::VectorXd(c.col(k));

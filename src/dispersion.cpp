@@ -91,7 +91,8 @@ DispersionSampler::DispersionSampler(const Mission& nominal) {
       case D::kNormal:
         if (!(std::isfinite(d.sigma) && d.sigma > 0.0)) fail("sigma", "invalid value " + num(d.sigma) + ": must be > 0");
         if (!std::isfinite(d.mean)) fail("mean", "must be a finite number");
-        if (!(d.truncation_sigma > 0.0)) fail("truncate_sigma", "invalid value " + num(d.truncation_sigma) + ": must be > 0");
+        if (!(d.truncation_sigma >= 0.5))  // keeps >= 38 % of the draws; tighter, a uniform is the distribution meant
+          fail("truncate_sigma", "invalid value " + num(d.truncation_sigma) + ": must be >= 0.5");
         break;
       case D::kUniform:
         if (!(std::isfinite(d.lower) && std::isfinite(d.upper) && d.lower < d.upper))
@@ -121,7 +122,10 @@ DispersionSampler::DispersionSampler(const Mission& nominal) {
         const double total = std::accumulate(w.begin(), w.end(), 0.0);
         double c = 0.0;
         for (double x : w) e.cumulative.push_back(c += x / total);
-        e.cumulative.back() = 1.0;
+        // 1 from the last value with a chance on: rounding can never pick a zero-weight tail.
+        std::size_t last = w.size() - 1;
+        while (last > 0 && w[last] == 0.0) --last;
+        for (std::size_t k = last; k < w.size(); ++k) e.cumulative[k] = 1.0;
       }
       entries_.push_back(e);
       paths_.push_back(p);

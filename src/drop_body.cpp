@@ -95,7 +95,7 @@ DropImpact fly_drop_body(const Mission& parent, const DroppedBody& body) {
     } else {
       d.message = std::string("fall ended as ") + status_name(st) + ": " + s.message;
     }
-  } catch (const Error& e) {
+  } catch (const std::exception& e) {  // never out of the parent's run: the body is reported
     d.message = std::string("could not be flown: ") + e.what();
   }
   return d;

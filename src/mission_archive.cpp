@@ -10,7 +10,11 @@
 namespace mslv {
 namespace {
 
-constexpr const char* kTag = "mslv-mission-archive-4";
+#ifndef MSLV_VERSION
+#define MSLV_VERSION "unknown"
+#endif
+/// The layout's revision and the mslv version: bytes of another build are refused.
+constexpr const char* kTag = "mslv-mission-archive-4 " MSLV_VERSION;
 
 struct Writer {
   std::string out;
@@ -40,21 +44,25 @@ struct Reader {
   std::size_t size(std::size_t = 0) {
     std::uint64_t w = 0;
     raw(&w, sizeof w);
-    if (w > in.size() - pos + 1) throw ConfigError("mission archive: corrupted length");
+    // Every element of a list takes at least 8 bytes: a longer count is corrupted data.
+    if (w > (in.size() - pos) / 8) throw ConfigError("mission archive: corrupted length");
     return static_cast<std::size_t>(w);
   }
   void operator()(std::string& s) {
-    const std::size_t n = size();
+    std::uint64_t n = 0;
+    raw(&n, sizeof n);
     if (in.size() - pos < n) throw ConfigError("mission archive: truncated data");
     s.assign(in, pos, n);
     pos += n;
   }
 };
 
+/// An enumeration whose last value is `last`; out-of-range values are corrupted data.
 template <class A, class E>
-void enumeration(A& a, E& e) {
+void enumeration(A& a, E& e, E last) {
   int v = static_cast<int>(e);
   a(v);
+  if (v < 0 || v > static_cast<int>(last)) throw ConfigError("mission archive: corrupted enumeration");
   e = static_cast<E>(v);
 }
 template <class A, class T, class F>
@@ -111,7 +119,7 @@ void variant(A& a, V& v, F&& each) {
 
 template <class A>
 void trigger(A& a, Trigger& t) {
-  enumeration(a, t.kind);
+  enumeration(a, t.kind, Trigger::Kind::kMachCrossing);
   a(t.value);
 }
 template <class A>
@@ -187,7 +195,8 @@ void visit(A& a, Mission& m) {
   vec(a, m.flight.jettison_events, [&](JettisonEventConfig& j) { a(j.item); trigger(a, j.when); });
   a(m.flight.max_time_s); a(m.flight.impact_altitude_m); a(m.flight.min_perigee_altitude_m);
   IntegratorSettings& it = m.integrator;
-  enumeration(a, it.method); enumeration(a, it.formulation);
+  enumeration(a, it.method, IntegratorSettings::Method::kBdf);
+  enumeration(a, it.formulation, IntegratorSettings::Formulation::kInertial);
   a(it.rtol); a(it.atol_scale); a(it.max_step_s); a(it.max_steps); a(it.max_order); a(it.integrals_in_error_test);
   a(it.drop_rtol);
   a(m.output.dt_s); a(m.output.record_trajectory); strings(a, m.output.columns); a(m.output.drop_impacts);
@@ -212,7 +221,9 @@ void visit(A& a, Mission& m) {
     a(o.method); a(o.max_iterations);
   }
   vec(a, m.dispersions, [&](DispersionConfig& d) {
-    a(d.path); enumeration(a, d.distribution); enumeration(a, d.mode);
+    a(d.path);
+    enumeration(a, d.distribution, DispersionConfig::Distribution::kChoice);
+    enumeration(a, d.mode, DispersionConfig::Mode::kAbsolute);
     a(d.mean); a(d.sigma); a(d.truncation_sigma); a(d.lower); a(d.upper); doubles(a, d.values); doubles(a, d.weights);
   });
   vec(a, m.correlations, [&](CorrelationConfig& c) { a(c.first); a(c.second); a(c.coefficient); });

@@ -53,7 +53,7 @@ std::string idx(const std::string& base, std::size_t i) { return base + "[" + st
 
 void check_drop(const DropConfig& d, const std::string& key) {
   if (d.cd) positive_up_to(key + ".cd", *d.cd, 100.0, "");
-  if (d.area_m2) positive_up_to(key + ".area_m2", *d.area_m2, 1e4, " m^2");
+  if (d.area_m2) positive_up_to(key + ".area_m2", *d.area_m2, kMaxArea_m2, " m^2");
 }
 
 void check_trigger(const Trigger& tr, const std::string& key) {
@@ -174,11 +174,13 @@ void validate(const Mission& m) {
       const auto& tx = s.thrust_vac_N.x();
       const auto& ty = s.thrust_vac_N.y();
       double peak = 0.0;
+      const double scale = s.thrust_scale / s.burn_time_scale;
       for (double f : ty) {
-        if (!(f >= 0.0 && f <= kMaxThrust_N)) require(false, tk, f, "between 0 and " + num(kMaxThrust_N) + " N");
+        if (!(f >= 0.0 && f * scale <= kMaxThrust_N))
+          require(false, tk, f * scale, "between 0 and " + num(kMaxThrust_N) + " N (thrust_scale / burn_time_scale included)");
         peak = std::max(peak, f);
       }
-      peak *= s.thrust_scale / s.burn_time_scale;
+      peak *= scale;
       require(peak > 0.0, tk, peak, tx.size() == 1 ? "> 0 N" : "> 0 N at some point of the curve");
       const double burnout_g = peak / (burnout_kg * m.earth.g0_mps2);
       if (!(burnout_g <= kMaxAcceleration_g))

@@ -23,7 +23,7 @@ from . import _core, _toml
 __all__ = ["monte_carlo", "with_dispersions", "campaign_statistics", "drop_ellipses", "read_campaign",
            "plot_campaign"]
 
-_CHUNK = re.compile(r"^runs-(\d{9})-(\d{9})\.(csv|parquet)$")
+_CHUNK = re.compile(r"^runs-(\d{9,})-(\d{9,})\.(csv|parquet)$")
 _MANIFEST = "campaign.json"
 _FORMAT = 1
 
@@ -82,8 +82,14 @@ def _records(d: Mapping[str, Any]):
 
 def _fingerprint(mission: "_core.Mission") -> str:
     m = mission.copy()
-    m.source_file = ""  # where the mission was read from does not change the runs
+    m.source_file = ""  # where the mission and its tables were read from does not change the runs
     m.input_files = []
+    for s in m.stages:
+        s.thrust_source = ""
+        if hasattr(s.aerodynamics.drag, "source"):
+            s.aerodynamics.drag.source = ""
+    if hasattr(m.atmosphere, "source"):
+        m.atmosphere.source = ""
     return hashlib.sha256(m.to_bytes()).hexdigest()
 
 
@@ -246,8 +252,8 @@ def monte_carlo(mission: Any, runs: int, *, seed: int = 0, dispersions: Optional
     fmt = format
     if out is not None:
         os.makedirs(out, exist_ok=True)
-        for name in os.listdir(out):  # chunks a killed campaign was writing
-            if name.startswith(".runs-") and name.endswith(".tmp"):
+        for name in os.listdir(out):  # files a killed campaign was writing (one campaign per folder at a time)
+            if (name.startswith(".runs-") or name.startswith("." + _MANIFEST)) and name.endswith(".tmp"):
                 os.remove(os.path.join(out, name))
         manifest = {"format": _FORMAT, "mslv_version": _core.__version__, "mission": m.name,
                     "mission_sha256": _fingerprint(m), "seed": seed, "parameters": list(paths)}

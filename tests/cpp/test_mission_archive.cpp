@@ -1,5 +1,8 @@
 // Missions as bytes and back: every shipped mission, edited in every optional part, comes back
 // with the same bytes and flies the same flight bit for bit; foreign bytes are refused.
+#include <cstdint>
+#include <cstring>
+
 #include "catch_compat.hpp"
 #include "mslv/core/errors.hpp"
 #include "mslv/io/mission_archive.hpp"
@@ -48,4 +51,23 @@ TEST_CASE("bytes a mission archive did not write are refused", "[archive]") {
   CHECK_THROWS_AS(mission_from_bytes(bytes.substr(0, bytes.size() / 2)), ConfigError);
   CHECK_THROWS_AS(mission_from_bytes(bytes + "x"), ConfigError);
   CHECK_THROWS_AS(mission_from_bytes(""), ConfigError);
+}
+
+TEST_CASE("corrupted enumerations and lengths in an archive are refused", "[archive]") {
+  Mission m = load_mission(mslv_test::source_path("data/missions/mslv_default.toml"));
+  m.dispersions.push_back({});
+  m.dispersions.back().path = "launch.azimuth_deg";
+  m.dispersions.back().sigma = 1.0;
+  const std::string good = mission_to_bytes(m);
+  // The last dispersion's mode is the 8-byte integer after its path and distribution: the
+  // archive ends with [mode][mean .. weights][correlation count]; overwrite the mode with 7.
+  std::string bad = good;
+  const std::size_t tail = 8 /*mode*/ + 5 * 8 /*mean sigma trunc lower upper*/ + 8 + 8 /*values weights*/ + 8 /*corr*/;
+  const std::int64_t seven = 7;
+  std::memcpy(&bad[bad.size() - tail], &seven, sizeof seven);
+  CHECK_THROWS_AS(mission_from_bytes(bad), ConfigError);
+  std::string huge = good;
+  const std::uint64_t lots = 1ULL << 60;
+  std::memcpy(&huge[huge.size() - 8], &lots, sizeof lots);  // the correlation count
+  CHECK_THROWS_AS(mission_from_bytes(huge), ConfigError);
 }

@@ -206,3 +206,28 @@ def test_a_run_that_cannot_be_flown_is_a_record(tmp_path):
     assert len(bad) > 0 and (bad["error"].str.contains("payload_mass_kg")).all()
     assert bad["perigee_alt_m"].isna().all()
     assert (r[r["vehicle.payload_mass_kg"] > 0]["error"] == "").all()
+
+
+def test_the_campaign_fingerprint_ignores_where_files_were_read(tmp_path, monkeypatch):
+    from mslv import campaign
+    a = campaign._fingerprint(_mission())
+    monkeypatch.chdir(DEFAULT_MISSION.parent)
+    b = campaign._fingerprint(mslv.with_dispersions(DEFAULT_MISSION.name, SPEC, CORR))
+    assert a == b
+    other = _mission()
+    mslv.set_parameter(other, "vehicle.payload_mass_kg", 201.0)
+    assert campaign._fingerprint(other) != a
+
+
+def test_bodies_sharing_a_name_keep_their_own_drop_columns():
+    m = _mission()
+    m.vehicle.jettison_items[0].name = "S1"  # the fairing now shares the first stage's name
+    for p in m.phases:
+        p.jettison = ["S1" if j == "fairing" else j for j in p.jettison]
+    for e in m.flight.jettison_events:
+        if e.item == "fairing":
+            e.item = "S1"
+    r = mslv.monte_carlo(m, 4, seed=3, progress=False)
+    assert (r["error"] == "").all(), r["error"].iloc[0]
+    assert r["drop[S1].lat_deg"].notna().all() and r["drop[S1 #2].lat_deg"].notna().all()
+    assert not np.array_equal(r["drop[S1].lat_deg"], r["drop[S1 #2].lat_deg"])

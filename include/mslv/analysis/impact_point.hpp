@@ -55,7 +55,7 @@ inline ImpactPoint instantaneous_impact_point(const InertialState& s, double t_s
   const double a = p / (1.0 - e * e);
   auto mean_anomaly = [&](double nu) {
     const double E = 2.0 * std::atan2(std::sqrt(1.0 - e) * std::sin(0.5 * nu), std::sqrt(1.0 + e) * std::cos(0.5 * nu));
-    return E - e * std::sin(E);  // E in (-pi, pi]
+    return E - e * std::sin(E);  // wrapped below: only the difference matters
   };
   double dm = mean_anomaly(nu_i) - mean_anomaly(nu0);
   while (dm < 0.0) dm += 2.0 * kPi;
