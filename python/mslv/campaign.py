@@ -105,6 +105,14 @@ def _write_atomic(path: str, write: Callable[[str], None]) -> None:
             os.remove(tmp)
 
 
+def _write_text(path: str, text: str) -> None:
+    """`text` into `path`, all or nothing (_write_atomic)."""
+    def write(p: str) -> None:
+        with open(p, "w", encoding="utf-8") as f:
+            f.write(text)
+    _write_atomic(path, write)
+
+
 def _write_chunk(out: str, frame, fmt: str) -> str:
     first, last = int(frame["run"].iloc[0]), int(frame["run"].iloc[-1])
     path = os.path.join(out, f"runs-{first:09d}-{last:09d}.{fmt}")
@@ -273,7 +281,7 @@ def monte_carlo(mission: Any, runs: int, *, seed: int = 0, dispersions: Optional
             raise ValueError(f"{out} already holds {n} runs of this campaign: pass resume=True (--resume) to continue "
                              "it, or give another folder")
         if not os.path.exists(mpath):
-            _write_atomic(mpath, lambda p: open(p, "w", encoding="utf-8").write(json.dumps(manifest, indent=2) + "\n"))
+            _write_text(mpath, json.dumps(manifest, indent=2) + "\n")
         done = [(a, b) for a, b, _ in on_disk]
         kinds = {p.rsplit(".", 1)[1] for _, _, p in on_disk}
         if fmt is None:

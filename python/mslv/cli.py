@@ -270,8 +270,7 @@ def _montecarlo(args: argparse.Namespace) -> int:
             nominal = mission.copy()
             plots = campaign.plot_campaign(records, os.path.join(args.output, "plots"), nominal=simulate(nominal))
         text = campaign.summary_page(mission, records, stats, ellipses, args.seed, plots, args.output)
-        campaign._write_atomic(os.path.join(args.output, "summary.md"),
-                               lambda p: open(p, "w", encoding="utf-8").write(text))
+        campaign._write_text(os.path.join(args.output, "summary.md"), text)
     except ConfigError as e:
         _err(f"error: {e}")
         return EXIT_BAD_INPUT

@@ -278,6 +278,20 @@ def plot_loss_budget(source: Any) -> Any:
     return figure("loss_budget", source)
 
 
+def _save(fig: Any, directory: str, name: str, fmt: str, dpi: int = 110) -> str:
+    """Writes `fig` as directory/name.fmt through a temporary renamed when complete: an
+    interrupted plot never looks finished."""
+    path = os.path.join(directory, f"{name}.{fmt}")
+    part = os.path.join(directory, f".{name}.{fmt}.part-{os.getpid()}")
+    try:
+        fig.savefig(part, format=fmt, dpi=dpi)
+        os.replace(part, path)
+    finally:
+        if os.path.exists(part):
+            os.remove(part)
+    return path
+
+
 def plot_all(source: Any, directory: "os.PathLike[str] | str", fmt: str = "png",
              events: Optional[Sequence[Any]] = None, dpi: int = 110) -> List[str]:
     """Writes every plot of :data:`PLOTS` plus ``overview`` into `directory` as NAME.FMT.
@@ -310,15 +324,7 @@ def plot_all(source: Any, directory: "os.PathLike[str] | str", fmt: str = "png",
             fig = figure(name, cols, ev_tuples)
         except KeyError:  # a trajectory recorded with output.columns lacks this plot's columns
             continue
-        path = os.path.join(d, f"{name}.{fmt}")
-        part = os.path.join(d, f".{name}.{fmt}.part-{os.getpid()}")
-        try:  # a temporary renamed when complete: an interrupted plot never looks finished
-            fig.savefig(part, format=fmt, dpi=dpi)
-            os.replace(part, path)
-        finally:
-            if os.path.exists(part):
-                os.remove(part)
-        paths.append(path)
+        paths.append(_save(fig, d, name, fmt, dpi))
     return paths
 
 
@@ -327,18 +333,6 @@ def plot_all(source: Any, directory: "os.PathLike[str] | str", fmt: str = "png",
 _CAMPAIGN_HISTOGRAMS = [("perigee_alt_m", 1e-3, "perigee altitude [km]"), ("apogee_alt_m", 1e-3, "apogee altitude [km]"),
                         ("inclination_deg", 1.0, "inclination [deg]"), ("mass_kg", 1.0, "final mass [kg]"),
                         ("max_q_Pa", 1e-3, "max dynamic pressure [kPa]"), ("max_axial_accel_g", 1.0, "max axial load [g]")]
-
-
-def _save(fig: Any, directory: str, name: str, fmt: str, dpi: int = 110) -> str:
-    path = os.path.join(directory, f"{name}.{fmt}")
-    part = os.path.join(directory, f".{name}.{fmt}.part-{os.getpid()}")
-    try:
-        fig.savefig(part, format=fmt, dpi=dpi)
-        os.replace(part, path)
-    finally:
-        if os.path.exists(part):
-            os.remove(part)
-    return path
 
 
 def plot_campaign(records: Any, directory: "os.PathLike[str] | str", fmt: str = "png", nominal: Any = None,
