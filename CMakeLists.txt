@@ -46,12 +46,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Debian's libsundials-dev (shared), or an optimised static build from scripts/build-sundials.sh
 # (-DSUNDIALS_DIR=PREFIX/lib/cmake/sundials): whichever the SUNDIALS package found provides.
 find_package(SUNDIALS REQUIRED)
-if(TARGET SUNDIALS::cvode_shared)
-  set(MSLV_SUNDIALS_LIBS SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
-elseif(TARGET SUNDIALS::cvode_static)
-  set(MSLV_SUNDIALS_LIBS SUNDIALS::cvode_static SUNDIALS::nvecserial_static)
+# CVODES (CVODE with forward sensitivities) serves plain and sensitivity runs alike.
+if(TARGET SUNDIALS::cvodes_shared)
+  set(MSLV_SUNDIALS_LIBS SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared)
+elseif(TARGET SUNDIALS::cvodes_static)
+  set(MSLV_SUNDIALS_LIBS SUNDIALS::cvodes_static SUNDIALS::nvecserial_static)
 else()
-  message(FATAL_ERROR "the SUNDIALS package at ${SUNDIALS_DIR} has no CVODE library")
+  message(FATAL_ERROR "the SUNDIALS package at ${SUNDIALS_DIR} has no CVODES library")
 endif()
 message(STATUS "mslv: SUNDIALS ${SUNDIALS_VERSION} from ${SUNDIALS_DIR} (${MSLV_SUNDIALS_LIBS})")
 find_package(tomlplusplus REQUIRED)

@@ -1,5 +1,6 @@
-// CVODE glue: the only translation unit that includes SUNDIALS.
-#include <cvode/cvode.h>
+// CVODES glue: the only translation unit that includes SUNDIALS. Plain runs use CVODES as
+// CVODE; a sensitivity run adds CVODES' forward sensitivities (simultaneous corrector).
+#include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_config.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -8,6 +9,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <algorithm>
 #include <exception>
 #include <string>
 
@@ -32,6 +34,29 @@ using NlsPtr = std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NlsDel
 using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
 using LinSolPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinSolDeleter>;
 
+/// An owned array of N_Vectors (the sensitivity columns and their tolerances).
+class VectorArray {
+ public:
+  VectorArray() = default;
+  VectorArray(int count, N_Vector like) : v_(count > 0 ? N_VCloneVectorArray(count, like) : nullptr), count_(count) {
+    if (count > 0 && !v_) throw IntegrationError("N_VCloneVectorArray failed", 0.0);
+  }
+  ~VectorArray() { if (v_) N_VDestroyVectorArray(v_, count_); }
+  VectorArray(const VectorArray&) = delete;
+  VectorArray& operator=(const VectorArray&) = delete;
+  VectorArray& operator=(VectorArray&& o) noexcept {
+    std::swap(v_, o.v_);
+    std::swap(count_, o.count_);
+    return *this;
+  }
+  N_Vector* get() const { return v_; }
+  N_Vector operator[](int j) const { return v_[j]; }
+
+ private:
+  N_Vector* v_ = nullptr;
+  int count_ = 0;
+};
+
 std::string flag_name(int flag) {
   char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
   std::string out = name ? name : "unknown flag";
@@ -44,13 +69,16 @@ std::string flag_name(int flag) {
 struct Integrator::Impl {
   OdeSystem* system = nullptr;
   std::size_t n = 0;
+  int ns = 0;                   // sensitivity columns (free parameters)
   IntegratorSettings settings;
   // Declaration order = reverse destruction order: context freed last.
   ContextPtr ctx;
   VectorPtr y, abstol, dky;
+  VectorArray yS, abstolS, dkyS;     // sensitivities: column j = dy/dp_j
+  std::vector<double> packed_y, packed_ydot;  // [y, S_1, ..., S_ns] for the system's callback
   double rtol = 0.0;
   double norm_scale = 1.0;      // sqrt(n / components in the error test): the norm over those only
-  NlsPtr nls;
+  NlsPtr nls, nls_sens;
   MatrixPtr matrix;
   LinSolPtr linsol;
   CvodePtr mem;
@@ -74,6 +102,11 @@ struct Integrator::Impl {
     CVodeGetNumGEvals(m, &st.root_evaluations);
     CVodeGetNumErrTestFails(m, &st.error_test_failures);
     CVodeGetNumNonlinSolvConvFails(m, &st.nonlinear_failures);
+    if (ns > 0) {  // the simultaneous corrector counts its failures with the state's
+      long sens_rhs = 0;
+      CVodeGetSensNumRhsEvals(m, &sens_rhs);
+      st.sensitivity_rhs_evaluations = sens_rhs;
+    }
     return st;
   }
 
@@ -102,6 +135,44 @@ struct Integrator::Impl {
     } catch (...) {
       self->pending = std::current_exception();
       return -1;
+    }
+  }
+  /// Sensitivity right-hand sides of all columns at once: packs y and the columns into one
+  /// vector for the system, unpacks the derivatives.
+  static int sens_rhs_cb(int count, sunrealtype t, N_Vector y, N_Vector, N_Vector* yS, N_Vector* ySdot, void* user,
+                         N_Vector, N_Vector) {
+    auto* self = static_cast<Impl*>(user);
+    try {
+      const std::size_t n = self->n;
+      double* packed = self->packed_y.data();
+      const double* yp = N_VGetArrayPointer(y);
+      std::copy(yp, yp + n, packed);
+      for (int j = 0; j < count; ++j) {
+        const double* sj = N_VGetArrayPointer(yS[j]);
+        std::copy(sj, sj + n, packed + n * (1 + static_cast<std::size_t>(j)));
+      }
+      self->system->sensitivity_rhs(t, packed, self->packed_ydot.data());
+      for (int j = 0; j < count; ++j) {
+        const double* src = self->packed_ydot.data() + n * (1 + static_cast<std::size_t>(j));
+        double* dj = N_VGetArrayPointer(ySdot[j]);
+        for (std::size_t i = 0; i < n; ++i) {
+          if (!std::isfinite(src[i])) return 1;  // recoverable
+          dj[i] = src[i];
+        }
+      }
+      return 0;
+    } catch (...) {
+      self->pending = std::current_exception();
+      return -1;
+    }
+  }
+  /// Copies the integrator's state and sensitivities (or their dense output) into `out`.
+  void pack(N_Vector state, const VectorArray& columns, double* out) const {
+    const double* yp = N_VGetArrayPointer(state);
+    std::copy(yp, yp + n, out);
+    for (int j = 0; j < ns; ++j) {
+      const double* sj = N_VGetArrayPointer(columns[j]);
+      std::copy(sj, sj + n, out + n * (1 + static_cast<std::size_t>(j)));
     }
   }
   /// Error weights: 1 / (rtol |y_i| + atol_i) times norm_scale, and 0 for a component whose
@@ -140,11 +211,14 @@ struct Integrator::Impl {
 };
 
 Integrator::Integrator(OdeSystem& system, std::size_t n, const IntegratorSettings& settings,
-                       const std::vector<double>& abs_tol)
+                       const std::vector<double>& abs_tol, int sensitivities)
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   s.system = &system;
   s.n = n;
+  s.ns = sensitivities;
+  if (sensitivities < 0 || abs_tol.size() != n * (1 + static_cast<std::size_t>(sensitivities)))
+    throw IntegrationError("absolute tolerances do not match the state and its sensitivities", 0.0);
   s.settings = settings;
   SUNContext raw_ctx = nullptr;
 #if SUNDIALS_VERSION_MAJOR >= 7
@@ -201,7 +275,36 @@ Integrator::Integrator(OdeSystem& system, std::size_t n, const IntegratorSetting
     if (!s.nls) throw IntegrationError("SUNNonlinSol_FixedPoint failed", 0.0);
     s.check(CVodeSetNonlinearSolver(s.mem.get(), s.nls.get()), "CVodeSetNonlinearSolver", 0.0);
   }
+  if (s.ns > 0) init_sensitivities(abs_tol, bdf);
   s.initialised = true;
+}
+
+/// Forward sensitivities (CVODES, simultaneous corrector, the columns in the error test with
+/// the state's rtol and their own absolute tolerances; the same fixed-point or Newton iteration
+/// as the state).
+void Integrator::init_sensitivities(const std::vector<double>& abs_tol, bool bdf) {
+  Impl& s = *impl_;
+  s.yS = VectorArray(s.ns, s.y.get());
+  s.abstolS = VectorArray(s.ns, s.y.get());
+  s.dkyS = VectorArray(s.ns, s.y.get());
+  s.packed_y.assign(abs_tol.size(), 0.0);
+  s.packed_ydot.assign(abs_tol.size(), 0.0);
+  for (int j = 0; j < s.ns; ++j) {
+    N_VConst(0.0, s.yS[j]);
+    double* a = N_VGetArrayPointer(s.abstolS[j]);
+    for (std::size_t i = 0; i < s.n; ++i) a[i] = abs_tol[s.n * (1 + static_cast<std::size_t>(j)) + i];
+    // The state's norm scale (components out of the test) applies to the columns too:
+    // 1 / (rtol |s| + atol) scaled by k is 1 / ((rtol/k) |s| + atol/k).
+    N_VScale(1.0 / s.norm_scale, s.abstolS[j], s.abstolS[j]);
+  }
+  s.check(CVodeSensInit(s.mem.get(), s.ns, CV_SIMULTANEOUS, &Impl::sens_rhs_cb, s.yS.get()), "CVodeSensInit", 0.0);
+  s.check(CVodeSensSVtolerances(s.mem.get(), s.rtol / s.norm_scale, s.abstolS.get()), "CVodeSensSVtolerances", 0.0);
+  s.check(CVodeSetSensErrCon(s.mem.get(), SUNTRUE), "CVodeSetSensErrCon", 0.0);
+  if (!bdf) {  // BDF keeps CVODES' default, Newton on the state's dense linear solver
+    s.nls_sens.reset(SUNNonlinSol_FixedPointSens(s.ns + 1, s.y.get(), 0, s.ctx.get()));
+    if (!s.nls_sens) throw IntegrationError("SUNNonlinSol_FixedPointSens failed", 0.0);
+    s.check(CVodeSetNonlinearSolverSensSim(s.mem.get(), s.nls_sens.get()), "CVodeSetNonlinearSolverSensSim", 0.0);
+  }
 }
 
 Integrator::~Integrator() = default;
@@ -210,13 +313,19 @@ void Integrator::reset(double t0, const double* y0, const std::vector<int>& dire
   Impl& s = *impl_;
   double* y = N_VGetArrayPointer(s.y.get());
   for (std::size_t i = 0; i < s.n; ++i) y[i] = y0[i];
+  for (int j = 0; j < s.ns; ++j) {
+    double* sj = N_VGetArrayPointer(s.yS[j]);
+    for (std::size_t i = 0; i < s.n; ++i) sj[i] = y0[s.n * (1 + static_cast<std::size_t>(j)) + i];
+  }
   const IntegratorStats c = s.current();
   s.done.steps += c.steps;
   s.done.rhs_evaluations += c.rhs_evaluations;
   s.done.root_evaluations += c.root_evaluations;
   s.done.error_test_failures += c.error_test_failures;
   s.done.nonlinear_failures += c.nonlinear_failures;
+  s.done.sensitivity_rhs_evaluations += c.sensitivity_rhs_evaluations;
   s.check(CVodeReInit(s.mem.get(), t0, s.y.get()), "CVodeReInit", t0);
+  if (s.ns > 0) s.check(CVodeSensReInit(s.mem.get(), CV_SIMULTANEOUS, s.yS.get()), "CVodeSensReInit", t0);
   if (s.started) ++s.reinits;
   s.started = true;
   const int nr = static_cast<int>(directions.size());
@@ -235,8 +344,11 @@ Integrator::Outcome Integrator::step(double t_stop, double& t, double* y_out, st
   const int flag = CVode(s.mem.get(), t_stop, s.y.get(), &t_reached, CV_ONE_STEP);
   s.check(flag, "CVode", t_reached);
   t = t_reached;
-  const double* y = N_VGetArrayPointer(s.y.get());
-  for (std::size_t i = 0; i < s.n; ++i) y_out[i] = y[i];
+  if (s.ns > 0) {
+    double t_sens = t;
+    s.check(CVodeGetSens(s.mem.get(), &t_sens, s.yS.get()), "CVodeGetSens", t);
+  }
+  s.pack(s.y.get(), s.yS, y_out);
   if (flag == CV_ROOT_RETURN) {
     if (!roots_found.empty()) s.check(CVodeGetRootInfo(s.mem.get(), roots_found.data()), "CVodeGetRootInfo", t);
     return Outcome::kRoot;
@@ -244,18 +356,28 @@ Integrator::Outcome Integrator::step(double t_stop, double& t, double* y_out, st
   return flag == CV_TSTOP_RETURN ? Outcome::kStop : Outcome::kStep;
 }
 
-void Integrator::interpolate(double t, double* y_out) const {
+void Integrator::interpolate(double t, double* y_out, Part part) const {
   Impl& s = *impl_;
   s.check(CVodeGetDky(s.mem.get(), t, 0, s.dky.get()), "CVodeGetDky", t);
-  const double* d = N_VGetArrayPointer(s.dky.get());
-  for (std::size_t i = 0; i < s.n; ++i) y_out[i] = d[i];
+  if (part == Part::kStateOnly) {
+    const double* d = N_VGetArrayPointer(s.dky.get());
+    std::copy(d, d + s.n, y_out);
+    return;
+  }
+  if (s.ns > 0) s.check(CVodeGetSensDky(s.mem.get(), t, 0, s.dkyS.get()), "CVodeGetSensDky", t);
+  s.pack(s.dky.get(), s.dkyS, y_out);
 }
 
-void Integrator::interpolate_rate(double t, double* ydot_out) const {
+void Integrator::interpolate_rate(double t, double* ydot_out, Part part) const {
   Impl& s = *impl_;
   s.check(CVodeGetDky(s.mem.get(), t, 1, s.dky.get()), "CVodeGetDky", t);
-  const double* d = N_VGetArrayPointer(s.dky.get());
-  for (std::size_t i = 0; i < s.n; ++i) ydot_out[i] = d[i];
+  if (part == Part::kStateOnly) {
+    const double* d = N_VGetArrayPointer(s.dky.get());
+    std::copy(d, d + s.n, ydot_out);
+    return;
+  }
+  if (s.ns > 0) s.check(CVodeGetSensDky(s.mem.get(), t, 1, s.dkyS.get()), "CVodeGetSensDky", t);
+  s.pack(s.dky.get(), s.dkyS, ydot_out);
 }
 
 IntegratorStats Integrator::stats() const {
@@ -266,6 +388,7 @@ IntegratorStats Integrator::stats() const {
   st.root_evaluations += s.done.root_evaluations;
   st.error_test_failures += s.done.error_test_failures;
   st.nonlinear_failures += s.done.nonlinear_failures;
+  st.sensitivity_rhs_evaluations += s.done.sensitivity_rhs_evaluations;
   st.reinitialisations = s.reinits;
   return st;
 }

@@ -160,6 +160,42 @@ int scale_add_multi(int nv, Real* a, N_Vector x, N_Vector* ys, N_Vector* zs) {
   return 0;
 }
 
+// Vector-array forms (CVODES' sensitivity columns): the same kernels, one call per array
+// instead of SUNDIALS' generic fall-back of one operation call per column.
+int linear_sum_array(int nv, Real a, N_Vector* x, Real b, N_Vector* y, N_Vector* z) {
+  for (int j = 0; j < nv; ++j) linear_sum(a, x[j], b, y[j], z[j]);
+  return 0;
+}
+int scale_array(int nv, Real* c, N_Vector* x, N_Vector* z) {
+  for (int j = 0; j < nv; ++j) scale(c[j], x[j], z[j]);
+  return 0;
+}
+int const_array(int nv, Real c, N_Vector* z) {
+  for (int j = 0; j < nv; ++j) constant(c, z[j]);
+  return 0;
+}
+int wrms_norm_array(int nv, N_Vector* x, N_Vector* w, Real* norms) {
+  for (int j = 0; j < nv; ++j) norms[j] = wrms_norm(x[j], w[j]);
+  return 0;
+}
+/// z[k][j] = a[k] x[j] + y[k][j] for k < nsum, j < nv.
+int scale_add_multi_array(int nv, int nsum, Real* a, N_Vector* x, N_Vector** y, N_Vector** z) {
+  for (int j = 0; j < nv; ++j)
+    for (int k = 0; k < nsum; ++k) linear_sum(a[k], x[j], Real(1), y[k][j], z[k][j]);
+  return 0;
+}
+/// z[j] = sum_k c[k] x[k][j] for j < nv.
+int linear_combination_array(int nv, int nsum, Real* c, N_Vector** x, N_Vector* z) {
+  constexpr int kMaxTerms = 16;  // CVODES combines at most q + 2 <= 14 vectors
+  if (nsum > kMaxTerms) return -1;
+  N_Vector terms[kMaxTerms];
+  for (int j = 0; j < nv; ++j) {
+    for (int k = 0; k < nsum; ++k) terms[k] = x[k][j];
+    linear_combination(nsum, c, terms, z[j]);
+  }
+  return 0;
+}
+
 }  // namespace
 
 void install_fast_serial_kernels(N_Vector v) {
@@ -185,6 +221,12 @@ void install_fast_serial_kernels(N_Vector v) {
   ops->nvminlocal = min_value;
   ops->nvinvtestlocal = inv_test;
   ops->nvwsqrsumlocal = wsqr_sum;
+  ops->nvlinearsumvectorarray = linear_sum_array;
+  ops->nvscalevectorarray = scale_array;
+  ops->nvconstvectorarray = const_array;
+  ops->nvwrmsnormvectorarray = wrms_norm_array;
+  ops->nvscaleaddmultivectorarray = scale_add_multi_array;
+  ops->nvlinearcombinationvectorarray = linear_combination_array;
 }
 
 }  // namespace mslv::detail

@@ -185,10 +185,6 @@ struct Simulation::Impl final : OdeSystem {
 
   // ---- OdeSystem ----------------------------------------------------------------------
   void rhs(double tt, const double* y, double* ydot) override {
-    if (np > 0) {
-      rhs_with_sensitivities(tt, y, ydot);
-      return;
-    }
     if (!inertial_form) {
       const FlightConditions fc = compute_flight_conditions(kinematic_state(tt, y), book.seg, env);
       flight_path_derivatives(fc, env, ydot);
@@ -232,7 +228,7 @@ struct Simulation::Impl final : OdeSystem {
   }
   /// Dense output at `tt`, in flight-path variables.
   StateVector interpolate_flight_path(double tt) const {
-    integrator->interpolate(tt, y_dense.data());
+    integrator->interpolate(tt, y_dense.data(), Integrator::Part::kStateOnly);
     StateVector y{};
     std::copy(y_dense.begin(), y_dense.begin() + kStateSize, y.begin());
     return flight_path(tt, y);
@@ -340,9 +336,9 @@ struct Simulation::Impl final : OdeSystem {
     return xa;
   }
 
-  /// Right-hand side of the state and its sensitivities: one AutoDiff evaluation of the same
-  /// model gives f and df/dx S + df/dp (the forward sensitivity equations) together.
-  void rhs_with_sensitivities(double tt, const double* y, double* ydot) const {
+  /// Right-hand side of the sensitivities: one AutoDiff evaluation of the same model gives
+  /// df/dx S + df/dp (the forward sensitivity equations) for every column together.
+  void sensitivity_rhs(double tt, const double* y, double* ydot) override {
     std::array<AutoDiff, kStateSize> xa, xd;
     for (std::size_t i = 0; i < kStateSize; ++i) xa[i] = AutoDiff(y[i], sensitivity_row(y, i));
     const FlightConditionsT<AutoDiff> fc = compute_flight_conditions(kinematic_state(AutoDiff(tt), xa.data()), book_ad.seg, env);
@@ -548,7 +544,7 @@ struct Simulation::Impl final : OdeSystem {
     }
     y_int.assign(atol.size(), 0.0);
     y_dense.assign(atol.size(), 0.0);
-    integrator = std::make_unique<Integrator>(*this, atol.size(), mission.integrator, atol);
+    integrator = std::make_unique<Integrator>(*this, kStateSize, mission.integrator, atol, np);
 
     begin_phase();
     if (status == Status::kRunning && ls.speed_mps == 0.0) check_liftoff();
@@ -960,11 +956,11 @@ struct Simulation::Impl final : OdeSystem {
       r = x_int[kRadius];
       v = x_int[kSpeed];
     } else {
-      integrator->interpolate(tt, y_dense.data());
+      integrator->interpolate(tt, y_dense.data(), Integrator::Part::kStateOnly);
       r = y_dense[kRadius];
       v = y_dense[kSpeed];
     }
-    integrator->interpolate_rate(tt, y_dense.data());
+    integrator->interpolate_rate(tt, y_dense.data(), Integrator::Part::kStateOnly);
     const double r_dot = y_dense[kRadius], v_dot = y_dense[kSpeed];
     alt = r - env.earth.radius_m;
     // d(rho)/dh one-sided from below (the side an ascent arrives from at a layer boundary).
