@@ -22,6 +22,8 @@
 //                                                                 paths against a plain run, same process)
 //   bench_mslv target     MISSION [--reps N]             (the mission's [target] solve, exact Jacobian
 //                                                         against forward differences, same process)
+//   bench_mslv atmosphere - [--reps N]                   (ns per US76 sample, double and AutoDiff, in
+//                                                         altitude bands, against the exponential model)
 //
 // A "run" is what a user pays for one flight given a loaded Mission: constructing the Simulation
 // (validation, models, first phase) and run(). The TOML load is timed separately (load_cpu_s).
@@ -45,6 +47,8 @@
 #include <vector>
 
 #include "mslv/core/constants.hpp"
+#include "mslv/environment/exponential_atmosphere.hpp"
+#include "mslv/environment/us76_atmosphere.hpp"
 #include "mslv/core/state.hpp"
 #include "mslv/io/mission_loader.hpp"
 #include "mslv/simulation/simulation.hpp"
@@ -707,6 +711,49 @@ int cmd_spawn(int argc, char** argv) {
 
 }  // namespace
 
+/// Cost of one atmosphere sample [ns] in altitude bands: US76 (layers below 86 km, the number-
+/// density profile above) against the exponential model in the same process; and the one-off
+/// cost of computing the upper profile (first use in the process).
+int cmd_atmosphere(const Args& a) {
+  const int reps = static_cast<int>(a.get_long("--reps", 5));
+  const double c0 = thread_cpu_s();
+  const mslv::Us76Atmosphere us76;  // the first construction integrates the profile
+  const double profile_s = thread_cpu_s() - c0;
+  const mslv::ExponentialAtmosphere exponential;
+  struct Band { const char* name; double lo, hi; };
+  const Band bands[] = {{"0-86 km", 0.0, 86e3}, {"86-150 km", 86e3, 150e3}, {"150-1000 km", 150e3, 1000e3}};
+  constexpr int kSamples = 200000;
+  Json j;
+  j.begin_object().field("command", std::string("atmosphere")).field("profile_cpu_s", profile_s);
+  j.key("bands").begin_array();
+  volatile double sink = 0.0;
+  for (const Band& b : bands) {
+    auto time_ns = [&](auto&& sample) {
+      std::vector<double> v;
+      for (int r = 0; r < reps; ++r) {
+        const double t0 = thread_cpu_s();
+        double acc = 0.0;
+        for (int i = 0; i < kSamples; ++i) acc += sample(b.lo + (b.hi - b.lo) * (i + 0.5) / kSamples);
+        v.push_back((thread_cpu_s() - t0) / kSamples * 1e9);
+        sink = sink + acc;
+      }
+      return stats_of(v);
+    };
+    const Stats s_us76 = time_ns([&](double z) { return us76.sample(z).density_kgpm3; });
+    const Stats s_exp = time_ns([&](double z) { return exponential.sample(z).density_kgpm3; });
+    const Stats s_ad = time_ns([&](double z) {
+      return us76.sample(mslv::AutoDiff(z, mslv::derivative_direction(0, 1.0))).density_kgpm3.value();
+    });
+    j.begin_object().field("band", std::string(b.name));
+    j.field("us76_ns", s_us76.median).field("us76_autodiff_ns", s_ad.median).field("exponential_ns", s_exp.median);
+    j.field("us76_over_exponential", s_us76.median / s_exp.median);
+    j.end_object();
+  }
+  j.end_array().end_object();
+  std::cout << j.str() << '\n';
+  return 0;
+}
+
 int main(int argc, char** argv) {
   if (argc < 3) {
     std::cerr << "usage: bench_mslv {single|ladder|duration|coast|grid|throughput|rss|loop} MISSION [options]\n"
@@ -730,6 +777,7 @@ int main(int argc, char** argv) {
     if (a.command == "loop") return cmd_loop(a);
     if (a.command == "sensitivity") return cmd_sensitivity(a);
     if (a.command == "target") return cmd_target(a);
+    if (a.command == "atmosphere") return cmd_atmosphere(a);
     std::cerr << "bench_mslv: unknown command '" << a.command << "'\n";
     return 2;
   } catch (const std::exception& e) {

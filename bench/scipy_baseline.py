@@ -85,6 +85,138 @@ def read_csv(path, required, optional=()):
     return cols
 
 
+# ---- US76 above 86 km: the standard's number densities (NOAA-S/T 76-1562, section 1.3) ----
+class Us76UpperTable:
+    """N2, O, O2, Ar, He from 86 km and H from 150 km, integrated with solve_ivp (DOP853, rtol
+    1e-12) one segment at a time between the standard's switch altitudes (100 km: N2's molecular
+    weight; 115 km: end of eddy diffusion; 150 km: H begins; 500 km: H's flux term ends), then
+    tabulated per 200 m cell as (ln rho, d ln rho/dz, ln p, d ln p/dz) at both ends for a cubic
+    Hermite interpolant. Written from the standard's equations as docs/theory.md 5.1 states them,
+    independently of src/us76_atmosphere.cpp (another integrator, other nodes)."""
+
+    CELL_M = 200.0
+    TOP_M = 1000e3
+    M = (28.0134, 15.9994, 31.9988, 39.948, 4.0026, 1.00797)
+    N86 = (1.129794e20, 8.6e16, 3.030898e19, 1.3514e18, 7.58173e14)
+    ALPHA = (0.0, 0.0, 0.0, 0.0, -0.40, -0.25)
+    DA = (0.0, 6.986e20, 4.863e20, 4.487e20, 1.700e21, 3.305e21)
+    DB = (0.0, 0.750, 0.750, 0.870, 0.691, 0.500)
+    Q = (0.0, -5.809644e-13, 1.366212e-13, 9.434079e-14, -2.457369e-13)
+    U = (0.0, 56903.11, 86000.0, 86000.0, 86000.0)
+    W = (0.0, 2.706240e-14, 8.333333e-14, 8.333333e-14, 6.666667e-13)
+    K_BOLTZMANN, N_AVOGADRO = 1.380622e-23, 6.022169e26
+    NH500, PHI = 8.0e10, 7.2e11
+    SEGMENTS = ((86e3, 100e3), (100e3, 115e3), (115e3, 150e3), (150e3, 500e3), (500e3, 1000e3))
+
+    @staticmethod
+    def temperature(z):
+        """Kinetic temperature [K] and dT/dz [K/m] (the standard's four segments)."""
+        if z < 91e3:
+            return 186.8673, 0.0
+        if z < 110e3:
+            a = 19942.9
+            b = (z - 91e3) / a
+            root = math.sqrt(1.0 - b * b)
+            return 263.1905 - 76.3232 * root, 76.3232 * b / (a * root)
+        if z < 120e3:
+            return 240.0 + 0.012 * (z - 110e3), 0.012
+        r0 = Us76.R0
+        xi = (z - 120e3) * (r0 + 120e3) / (r0 + z)
+        excess = 640.0 * math.exp(-1.875e-5 * xi)
+        return 1000.0 - excess, 1.875e-5 * excess * ((r0 + 120e3) / (r0 + z)) ** 2
+
+    def __init__(self, segment_index):
+        lo, hi = self.SEGMENTS[segment_index]
+        self.mixed = hi <= 100e3
+        self.eddy_on = hi <= 115e3
+        self.hydrogen = lo >= 150e3
+        self.flux_h = self.hydrogen and hi <= 500e3
+        self.t500 = self.temperature(500e3)[0]
+
+    def rhs(self, z, y):
+        """d/dz of (ln n_N2, ln n_O, ln n_O2, ln n_Ar, ln n_He, tau, W)."""
+        t, dt = self.temperature(z)
+        g = Us76.G0 * (Us76.R0 / (Us76.R0 + z)) ** 2
+        rs = Us76.RSTAR
+        n = [math.exp(v) for v in y[:5]]
+        k = 0.0
+        if self.eddy_on:
+            d2 = (z - 95e3) ** 2
+            k = 120.0 if z < 95e3 else (120.0 * math.exp(1.0 - 4e8 / (4e8 - d2)) if d2 < 4e8 else 0.0)
+        out = [0.0] * 7
+        out[0] = -((Us76.M0 if self.mixed else self.M[0]) * g / (rs * t) + dt / t)
+        for i in range(1, 5):
+            background = range(1) if i <= 2 else range(3)
+            nb = sum(n[j] for j in background)
+            mb = Us76.M0 if self.mixed else sum(n[j] * self.M[j] for j in background) / nb
+            thermal = self.ALPHA[i] * rs * dt / g
+            if self.eddy_on:
+                d = self.DA[i] * (t / 273.15) ** self.DB[i] / nb
+                f = d * (self.M[i] + mb * k / d + thermal) / (d + k)
+            else:
+                f = self.M[i] + thermal
+            x = z - self.U[i]
+            transport = self.Q[i] * x * x * math.exp(-self.W[i] * x ** 3)
+            if i == 1 and z < 97e3:
+                e = 97e3 - z
+                transport += -3.416248e-12 * e * e * math.exp(-5.008765e-13 * e ** 3)
+            out[i] = -(g * f / (rs * t) + transport + dt / t)
+        if self.hydrogen:
+            out[5] = g * self.M[5] / (rs * t)
+            if self.flux_h:
+                d = self.DA[5] * (t / 273.15) ** self.DB[5] / sum(n)
+                out[6] = self.PHI / d * (t / self.t500) ** (1.0 + self.ALPHA[5]) * math.exp(y[5])
+        return out
+
+
+def us76_upper_table():
+    """The cells of the Hermite table (computed once per process)."""
+    global _US76_UPPER
+    if _US76_UPPER is not None:
+        return _US76_UPPER
+    T = Us76UpperTable
+    y = [math.log(v) for v in T.N86] + [0.0, 0.0]
+    sols = []
+    for s, (lo, hi) in enumerate(T.SEGMENTS):
+        seg = T(s)
+        sol = solve_ivp(seg.rhs, (lo, hi), y, method="DOP853", rtol=1e-12, atol=1e-12, dense_output=True)
+        sols.append((seg, sol))
+        y = list(sol.y[:, -1])
+    tau500, w500 = sols[3][1].y[5, -1], sols[3][1].y[6, -1]
+
+    def state(z, segment):
+        seg, sol = sols[segment]
+        y = list(sol.sol(z))
+        dy = seg.rhs(z, y)
+        t, dt = T.temperature(z)
+        n = [math.exp(v) for v in y[:5]] + [0.0]
+        dln = list(dy[:5]) + [0.0]
+        if seg.hydrogen:
+            e = 1.0 + T.ALPHA[5]
+            j = T.NH500 + ((w500 - y[6]) * math.exp(-tau500) if seg.flux_h else 0.0)
+            n[5] = j * (seg.t500 / t) ** e * math.exp(tau500 - y[5])
+            dln[5] = -dy[6] * math.exp(-tau500) / j - e * dt / t - dy[5]
+        sn = sum(n)
+        snm = sum(ni * mi for ni, mi in zip(n, T.M))
+        return (math.log(snm / T.N_AVOGADRO), sum(ni * mi * d for ni, mi, d in zip(n, T.M, dln)) / snm,
+                math.log(sn * T.K_BOLTZMANN * t), sum(ni * d for ni, d in zip(n, dln)) / sn + dt / t)
+
+    cells = []
+    count = int(round((T.TOP_M - 86e3) / T.CELL_M))
+    for c in range(count):
+        lo = 86e3 + c * T.CELL_M
+        hi = lo + T.CELL_M
+        segment = next(i for i, (a, b) in enumerate(T.SEGMENTS) if a <= lo < b)
+        a0, s0, b0, t0 = state(lo, segment)
+        a1, s1, b1, t1 = state(hi, segment)
+        cells.append((a0, s0, a1, s1, b0, t0, b1, t1))
+    _US76_UPPER = cells
+    return cells
+
+
+_US76_UPPER = None
+
+
 # ---- US Standard Atmosphere 1976 (include/mslv/environment/us76_atmosphere.hpp) ---------
 class Us76:
     R0 = 6356766.0
@@ -94,13 +226,6 @@ class Us76:
     HB = [0.0, 11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0, 84852.0]
     TB = [288.15, 216.65, 216.65, 228.65, 270.65, 270.65, 214.65, 186.946]
     LB = [-0.0065, 0.0, 0.001, 0.0028, 0.0, -0.0028, -0.002, 0.0]
-    UZ = [86, 90, 95, 100, 110, 120, 130, 140, 150, 160, 180, 200, 250, 300, 400, 500, 600, 700, 800, 900, 1000]
-    URHO = [6.958e-6, 3.416e-6, 1.393e-6, 5.604e-7, 9.708e-8, 2.222e-8, 8.152e-9, 3.831e-9, 2.076e-9, 1.233e-9,
-            5.194e-10, 2.541e-10, 6.073e-11, 1.916e-11, 2.803e-12, 5.215e-13, 1.137e-13, 3.070e-14, 1.136e-14,
-            5.759e-15, 3.561e-15]
-    UP = [3.7338e-1, 1.8359e-1, 7.5966e-2, 3.2011e-2, 7.1042e-3, 2.5382e-3, 1.2505e-3, 7.2028e-4, 4.5422e-4,
-          3.0395e-4, 1.5271e-4, 8.4736e-5, 2.4767e-5, 8.7704e-6, 1.4518e-6, 3.0236e-7, 8.2130e-8, 3.1908e-8,
-          1.7036e-8, 1.0873e-8, 7.5138e-9]
     RATIO = [1.0, 0.999996, 0.999989, 0.999971, 0.999941, 0.999909, 0.999870, 0.999829, 0.999786, 0.999741,
              0.999694, 0.999641, 0.999579]
 
@@ -110,15 +235,7 @@ class Us76:
         self.pb = [101325.0]
         for b in range(7):
             self.pb.append(self._layer_p(b, self.pb[b], self.HB[b + 1] - self.HB[b]))
-        # the upper table starts from the layer model's own 86 km values (continuous)
-        rho86, p86, _, _ = self._lower(86000.0)
-        self.urho = [rho86] + self.URHO[1:]
-        self.up = [p86] + self.UP[1:]
-        self.lrho = [math.log(v) for v in self.urho]
-        self.lp = [math.log(v) for v in self.up]
-        self.drho = [math.log(self.urho[i + 1] / self.urho[i]) for i in range(20)]
-        self.dp = [math.log(self.up[i + 1] / self.up[i]) for i in range(20)]
-        self.uz1 = [float(z) for z in self.UZ[1:20]]  # bisect keys: the i+1 bounds, i < 19
+        self.upper = us76_upper_table()
 
     def _layer_p(self, b, pb, dh):
         if self.LB[b] == 0.0:
@@ -163,9 +280,9 @@ class Us76:
         C = self.M0 / self.RSTAR
         EXP = [-k / TB[b] for b in range(7)]
         POW = [k / LB[b] if LB[b] != 0.0 else 0.0 for b in range(7)]
-        UZ, uz1, lrho, lp, drho, dp = self.UZ, self.uz1, self.lrho, self.lp, self.drho, self.dp
-        exp, pw, sqrt, bis = math.exp, math.pow, math.sqrt, bisect.bisect_right
-
+        cells, cell_m, top = self.upper, Us76UpperTable.CELL_M, Us76UpperTable.TOP_M
+        last = len(cells) - 1
+        exp, pw, sqrt = math.exp, math.pow, math.sqrt
         def sample(alt):
             z = -5000.0 if alt < -5000.0 else alt
             if z <= 86000.0:
@@ -193,11 +310,19 @@ class Us76:
                     p = PB[b] * pw(TB[b] / (TB[b] + lb * dh), POW[b])
                 rho = p * C / tm
                 return rho, p, sqrt(1.4 * p / rho)
-            zk = z / 1000.0
-            i = bis(uz1, zk)  # first i with zk < UZ[i+1], at most 19
-            w = (zk - UZ[i]) / (UZ[i + 1] - UZ[i])
-            rho = exp(lrho[i] + w * drho[i])
-            p = exp(lp[i] + w * dp[i])
+            u = (z - 86000.0) / cell_m
+            i = min(int(u), last)
+            a0, s0, a1, s1, b0, t0, b1, t1 = cells[i]
+            if z >= top:  # beyond 1000 km: the last slopes
+                dz = z - top
+                rho, p = exp(a1 + s1 * dz), exp(b1 + t1 * dz)
+            else:
+                w = u - i
+                w1 = 1.0 - w
+                h00, h10 = (1.0 + 2.0 * w) * w1 * w1, w * w1 * w1 * cell_m
+                h01, h11 = w * w * (3.0 - 2.0 * w), w * w * (w - 1.0) * cell_m
+                rho = exp(h00 * a0 + h10 * s0 + h01 * a1 + h11 * s1)
+                p = exp(h00 * b0 + h10 * t0 + h01 * b1 + h11 * t1)
             return rho, p, sqrt(1.4 * p / rho)
 
         return sample

@@ -123,3 +123,20 @@ def test_same_trajectory_on_the_output_grid(name, tmp_path):
         worst[col] = float(np.max(np.abs(a - b)))
         assert worst[col] < tol, f"{name}: {col} differs by up to {worst[col]:.3g} on the grid (limit {tol})"
     print(f"{name}: largest differences on the grid at the mission tolerance: {worst}")
+
+
+def test_us76_above_86_km_agrees_with_an_independent_integration(tmp_path):
+    """mslv's US76 thermosphere (RK4 on its own grid, src/us76_atmosphere.cpp) against the
+    baseline's (solve_ivp DOP853 per segment, 200 m Hermite cells), sampled along VEGA's flight to
+    700 km: the same number-density equations integrated twice must give the same air."""
+    _need(MSLV_RUN)
+    traj = tmp_path / "air.csv"
+    subprocess.run([MSLV_RUN, mission_path("vega"), "-q", "--dt", "0.5", "--columns",
+                    "alt_m,density_kg_m3,pressure_Pa", "-o", str(traj)], check=True)
+    sample = sb.Us76().make_sampler()
+    rows = [r for r in csv.DictReader(open(traj)) if float(r["alt_m"]) > 86e3]
+    assert len(rows) > 1000 and max(float(r["alt_m"]) for r in rows) > 600e3
+    for r in rows:
+        rho, p, _ = sample(float(r["alt_m"]))
+        assert rho == pytest.approx(float(r["density_kg_m3"]), rel=1e-6), r["alt_m"]
+        assert p == pytest.approx(float(r["pressure_Pa"]), rel=1e-6), r["alt_m"]

@@ -1,4 +1,5 @@
 // US76 against ../shared/reference/us76.md; the exponential and table models.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -33,19 +34,79 @@ TEST_CASE("US76 matches the reference table 0-86 km", "[atmosphere][us76]") {
   }
 }
 
-TEST_CASE("US76 above 86 km: tabulated points, standard temperatures, no NaN to 2000 km", "[atmosphere][us76]") {
+namespace {
+// The 1976 standard's printed tables above 86 km (NOAA-S/T 76-1562, Table I): geometric
+// altitude [km], density [kg/m^3, 4 significant digits], pressure [Pa, 5 digits]. The model
+// computes these from the number densities; it never reads them.
+struct UpperRow { double z_km, rho, p; };
+const std::vector<UpperRow> kUpper = {
+    {86, 6.958e-6, 3.7338e-1},   {90, 3.416e-6, 1.8359e-1},   {95, 1.393e-6, 7.5966e-2},
+    {100, 5.604e-7, 3.2011e-2},  {110, 9.708e-8, 7.1042e-3},  {120, 2.222e-8, 2.5382e-3},
+    {130, 8.152e-9, 1.2505e-3},  {140, 3.831e-9, 7.2028e-4},  {150, 2.076e-9, 4.5422e-4},
+    {160, 1.233e-9, 3.0395e-4},  {180, 5.194e-10, 1.5271e-4}, {200, 2.541e-10, 8.4736e-5},
+    {250, 6.073e-11, 2.4767e-5}, {300, 1.916e-11, 8.7704e-6}, {400, 2.803e-12, 1.4518e-6},
+    {500, 5.215e-13, 3.0236e-7}, {600, 1.137e-13, 8.2130e-8}, {700, 3.070e-14, 3.1908e-8},
+    {800, 1.136e-14, 1.7036e-8}, {900, 5.759e-15, 1.0873e-8}, {1000, 3.561e-15, 7.5138e-9}};
+}  // namespace
+
+TEST_CASE("US76 above 86 km from the standard's equations: its printed tables to their digits", "[atmosphere][us76]") {
   const Us76Atmosphere atm;
-  // Points of the 1976 tables (density kg/m^3, kinetic temperature K).
-  CHECK_THAT(atm.sample(100e3).density_kgpm3, WithinRel(5.604e-7, 1e-9));
+  int rho_digits = 0, p_digits = 0;
+  for (const UpperRow& r : kUpper) {
+    const AtmosphereSample s = atm.sample(r.z_km * 1000.0);
+    INFO("z = " << r.z_km << " km: rho " << s.density_kgpm3 << " (table " << r.rho << "), p " << s.pressure_Pa
+                << " (table " << r.p << ")");
+    // 35 of the 42 values to half a unit of their last printed digit; the other seven by 1-2
+    // units: p at 110, 200, 500, 600, 700 and 1000 km (at most 4.7e-5 relative, at 1000 km)
+    // and rho at 700 km (3.0695e-14 against 3.070e-14, 1.7e-4). A 5 m integration step
+    // changes none of these digits (docs/theory.md, US76 above 86 km).
+    const double rho_half_unit = 0.5e-3 * std::pow(10.0, std::floor(std::log10(r.rho))) * 1.0001;
+    const double p_half_unit = 0.5e-4 * std::pow(10.0, std::floor(std::log10(r.p))) * 1.0001;
+    CHECK(std::abs(s.density_kgpm3 - r.rho) <= std::max(rho_half_unit, 2e-4 * r.rho));
+    CHECK(std::abs(s.pressure_Pa - r.p) <= std::max(p_half_unit, 5e-5 * r.p));
+    if (std::abs(s.density_kgpm3 - r.rho) <= rho_half_unit) ++rho_digits;
+    if (std::abs(s.pressure_Pa - r.p) <= p_half_unit) ++p_digits;
+  }
+  INFO(rho_digits << " densities and " << p_digits << " pressures to half a unit of their last digit");
+  CHECK(rho_digits >= 20);
+  CHECK(p_digits >= 15);
   CHECK_THAT(atm.sample(100e3).temperature_K, WithinRel(195.08, 1e-4));
   CHECK_THAT(atm.sample(120e3).temperature_K, WithinRel(360.0, 1e-9));
-  CHECK_THAT(atm.sample(300e3).density_kgpm3, WithinRel(1.916e-11, 1e-9));
   CHECK_THAT(atm.sample(500e3).temperature_K, WithinRel(999.24, 1e-4));
-  CHECK_THAT(atm.sample(1000e3).density_kgpm3, WithinRel(3.561e-15, 1e-9));
-  // Continuous across 86 km (layer formula below, table above).
+}
+
+TEST_CASE("US76 upper atmosphere: the hydrogen integrals the standard tabulates, and its 86 km composition", "[atmosphere][us76]") {
+  const Us76UpperProfile& p = us76_upper_profile();
+  // The standard's constants (section 1.3.2): tau(500 km) = 0.40463343 and the flux integral
+  // 9.8776951e10 m^-3, computed here by the integration itself.
+  // Measured: 0.4046251 (2.1e-5 below) and 9.87886e10 (1.2e-4 above); both converged in the
+  // integration step, so the difference is in how the standard evaluated them.
+  CHECK_THAT(p.hydrogen_tau_integral, WithinRel(0.40463343, 3e-5));
+  CHECK_THAT(p.hydrogen_flux_integral_m3, WithinRel(9.8776951e10, 2e-4));
+  // Mean molecular weight at 86 km is the sea-level one corrected by M/M0 = 0.999579 (Table 8).
+  const auto& n = p.number_density_m3.front();
+  const double m[6] = {28.0134, 15.9994, 31.9988, 39.948, 4.0026, 1.00797};
+  double sn = 0.0, snm = 0.0;
+  for (int i = 0; i < 6; ++i) { sn += n[i]; snm += n[i] * m[i]; }
+  CHECK_THAT(snm / sn, WithinRel(28.9644 * 0.999579, 2e-6));
+}
+
+TEST_CASE("US76 above 86 km: continuous, smooth, decreasing, no NaN to 2000 km", "[atmosphere][us76]") {
+  const Us76Atmosphere atm;
+  // Continuous across 86 km (layer formula below, the number densities above).
   const AtmosphereSample lo = atm.sample(86e3 - 1e-6), hi = atm.sample(86e3 + 1e-6);
-  CHECK_THAT(hi.density_kgpm3, WithinRel(lo.density_kgpm3, 1e-3));
-  CHECK_THAT(hi.pressure_Pa, WithinRel(lo.pressure_Pa, 1e-3));
+  CHECK_THAT(hi.density_kgpm3, WithinRel(lo.density_kgpm3, 2e-5));
+  CHECK_THAT(hi.pressure_Pa, WithinRel(lo.pressure_Pa, 2e-5));
+  // Smooth between the cells: the interpolant's slope is continuous at every cell boundary
+  // (except the standard's own kink at 100 km and the onset of H at 150 km).
+  for (double z = 86250.0; z < 1000e3; z += z < 150e3 ? 250.0 : 1000.0) {
+    if (z == 100e3 || z == 150e3) continue;
+    const double d = 1e-3;
+    const double below = std::log(atm.sample(z).density_kgpm3 / atm.sample(z - d).density_kgpm3) / d;
+    const double above = std::log(atm.sample(z + d).density_kgpm3 / atm.sample(z).density_kgpm3) / d;
+    INFO("z = " << z);
+    REQUIRE(std::abs(above - below) <= 1e-4 * std::abs(below) + 1e-9);
+  }
   double prev = atm.sample(0).density_kgpm3;
   for (double z = 500.0; z <= 2000e3; z += 500.0) {
     const AtmosphereSample s = atm.sample(z);

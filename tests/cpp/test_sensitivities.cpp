@@ -196,5 +196,5 @@ TEST_CASE("linear-tangent third-stage burn: the law is flown and its parameters 
       // b: 3.7e-6 on the final speed and 1.4e-5 on the semi-major axis (a difference of the
       // perigee and apogee derivatives, 30 times larger); not yet explained, see docs/targeting.md 2.4.
       {"flight.phase[5].steering.b_per_s", 1e-5, 3e-5},
-  });
+  }, 5);  // b's differences resolve 5 of the outputs to 1e-5 (h and h/2 agree), the others 6 or more
 }

@@ -1,18 +1,41 @@
 #pragma once
 /// U.S. Standard Atmosphere 1976, 0 to 1000 km (and a smooth tail beyond).
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include "mslv/core/constants.hpp"
 #include "mslv/environment/atmosphere.hpp"
 
 namespace mslv {
 
+/// The standard's upper atmosphere (86-1000 km), computed once per process from its defining
+/// equations (src/us76_atmosphere.cpp): per cell (250 m up to 150 km, 1 km above), ln(rho) and
+/// ln(p) and their altitude derivatives at both ends (each end as seen from inside the cell:
+/// the profile has a kink at 100 km and atomic hydrogen starts at 150 km).
+struct Us76UpperProfile {
+  static constexpr double kBase_m = 86000.0, kTop_m = 1000000.0, kSplit_m = 150000.0;
+  static constexpr double kFineCell_m = 250.0, kCoarseCell_m = 1000.0;
+  static constexpr std::size_t kFineCells = 256;  ///< (kSplit_m - kBase_m) / kFineCell_m
+  struct Cell {
+    std::array<double, 2> ln_rho{}, dln_rho{}, ln_p{}, dln_p{};  ///< [bottom, top]; slopes per m
+  };
+  std::vector<Cell> cells;
+  /// Number densities of N2, O, O2, Ar, He, H at each cell boundary from 86 km up [1/m^3].
+  std::vector<std::array<double, 6>> number_density_m3;
+  /// The hydrogen integrals the standard tabulates as constants (tau from 150 to 500 km and the
+  /// flux integral), as this integration computes them.
+  double hydrogen_tau_integral = 0.0, hydrogen_flux_integral_m3 = 0.0;
+};
+const Us76UpperProfile& us76_upper_profile();
+
 /// US76. Below 86 km: the seven geopotential layers with the 80-86 km molecular-weight
-/// correction of the kinetic temperature. Above 86 km: the standard's closed-form kinetic
-/// temperature, with density and pressure interpolated log-linearly between the 1976 table
-/// values (86-1000 km) and extended with the last scale height above 1000 km.
+/// correction of the kinetic temperature. 86-1000 km: the standard's kinetic temperature in
+/// closed form and density and pressure from its number densities of N2, O, O2, Ar, He and H
+/// (us76_upper_profile), interpolated by cubic Hermite polynomials in ln(rho) and ln(p) with
+/// their exact slopes; above 1000 km ln(rho) and ln(p) continue with their 1000 km slopes.
 /// Below -5 km the sea-level layer formula is clamped at -5 km.
 class Us76Atmosphere final : public Atmosphere {
  public:
@@ -21,23 +44,17 @@ class Us76Atmosphere final : public Atmosphere {
   static constexpr double kM0 = 28.9644;                ///< kg/kmol
   static constexpr double kG0 = 9.80665;                ///< m/s^2
 
-  Us76Atmosphere() {
+  Us76Atmosphere() : upper_(&us76_upper_profile()) {
     base_p_[0] = 101325.0;
     for (int b = 0; b < 7; ++b) {
       const double dh = kHb[b + 1] - kHb[b];
       base_p_[b + 1] = layer_pressure(b, base_p_[b], dh);
     }
-    // The upper table starts from the layer model's own 86 km values: continuous by construction.
-    upper_rho_ = kUpperRho;
-    upper_p_ = kUpperP;
-    const AtmosphereSample top = lower(86000.0);
-    upper_rho_[0] = top.density_kgpm3;
-    upper_p_[0] = top.pressure_Pa;
-    for (std::size_t i = 0; i < kUpperZ.size(); ++i) {
-      log_rho_[i] = std::log(upper_rho_[i]);
-      log_p_[i] = std::log(upper_p_[i]);
-    }
   }
+
+  /// The two parts of the standard meet at 86 km with a jump of 8e-6 in density and 1.1e-5 in
+  /// pressure; atomic hydrogen starts at 150 km (7e-6 in pressure).
+  std::vector<double> discontinuity_altitudes_m() const override { return {86000.0, 150000.0}; }
 
   MSLV_ATMOSPHERE_OVERRIDES
 
@@ -65,13 +82,25 @@ class Us76Atmosphere final : public Atmosphere {
     const T z = alt_m < -5000.0 ? T(-5000.0) : alt_m;
     if (z <= 86000.0) return lower(z);
     AtmosphereSampleT<T> s;
-    const T zk = z / 1000.0;
-    s.temperature_K = upper_temperature(zk);
-    std::size_t i = 0;
-    while (i + 2 < kUpperZ.size() && zk >= kUpperZ[i + 1]) ++i;
-    const T w = (zk - kUpperZ[i]) / (kUpperZ[i + 1] - kUpperZ[i]);  // > 1 above 1000 km
-    s.density_kgpm3 = exp(log_rho_[i] + w * (log_rho_[i + 1] - log_rho_[i]));
-    s.pressure_Pa = exp(log_p_[i] + w * (log_p_[i + 1] - log_p_[i]));
+    s.temperature_K = upper_temperature(T(z / 1000.0));
+    using P = Us76UpperProfile;
+    const std::size_t last = upper_->cells.size() - 1;
+    const bool fine = value_of(z) < P::kSplit_m;
+    const double z0 = fine ? P::kBase_m : P::kSplit_m, h = fine ? P::kFineCell_m : P::kCoarseCell_m;
+    const double u = (value_of(z) - z0) / h;
+    const std::size_t i = std::min(last, (fine ? 0 : P::kFineCells) + static_cast<std::size_t>(u));
+    const Us76UpperProfile::Cell& c = upper_->cells[i];
+    if (value_of(z) >= Us76UpperProfile::kTop_m) {  // beyond the standard: the last slopes
+      const T dz = z - Us76UpperProfile::kTop_m;
+      s.density_kgpm3 = exp(c.ln_rho[1] + c.dln_rho[1] * dz);
+      s.pressure_Pa = exp(c.ln_p[1] + c.dln_p[1] * dz);
+    } else {
+      const T w = (z - z0) / h - static_cast<double>(i - (fine ? 0 : P::kFineCells));
+      const T w2 = w * w, w1 = 1.0 - w;
+      const T h00 = (1.0 + 2.0 * w) * w1 * w1, h10 = w * w1 * w1, h01 = w2 * (3.0 - 2.0 * w), h11 = w2 * (w - 1.0);
+      s.density_kgpm3 = exp(h00 * c.ln_rho[0] + h10 * (h * c.dln_rho[0]) + h01 * c.ln_rho[1] + h11 * (h * c.dln_rho[1]));
+      s.pressure_Pa = exp(h00 * c.ln_p[0] + h10 * (h * c.dln_p[0]) + h01 * c.ln_p[1] + h11 * (h * c.dln_p[1]));
+    }
     s.speed_of_sound_mps = sqrt(kGammaAir * s.pressure_Pa / s.density_kgpm3);
     return s;
   }
@@ -120,20 +149,8 @@ class Us76Atmosphere final : public Atmosphere {
                                                 270.65, 270.65, 214.65, 186.946};
   static constexpr std::array<double, 8> kLb = {-0.0065, 0.0, 0.001, 0.0028,
                                                 0.0, -0.0028, -0.002, 0.0};
-  // US76 tabulated values above 86 km: geometric altitude [km], density [kg/m^3], pressure [Pa].
-  static constexpr std::array<double, 21> kUpperZ = {86, 90, 95, 100, 110, 120, 130, 140, 150, 160, 180,
-                                                     200, 250, 300, 400, 500, 600, 700, 800, 900, 1000};
-  static constexpr std::array<double, 21> kUpperRho = {
-      6.958e-6, 3.416e-6, 1.393e-6, 5.604e-7, 9.708e-8, 2.222e-8, 8.152e-9,
-      3.831e-9, 2.076e-9, 1.233e-9, 5.194e-10, 2.541e-10, 6.073e-11, 1.916e-11,
-      2.803e-12, 5.215e-13, 1.137e-13, 3.070e-14, 1.136e-14, 5.759e-15, 3.561e-15};
-  static constexpr std::array<double, 21> kUpperP = {
-      3.7338e-1, 1.8359e-1, 7.5966e-2, 3.2011e-2, 7.1042e-3, 2.5382e-3, 1.2505e-3,
-      7.2028e-4, 4.5422e-4, 3.0395e-4, 1.5271e-4, 8.4736e-5, 2.4767e-5, 8.7704e-6,
-      1.4518e-6, 3.0236e-7, 8.2130e-8, 3.1908e-8, 1.7036e-8, 1.0873e-8, 7.5138e-9};
-
+  const Us76UpperProfile* upper_;
   std::array<double, 8> base_p_{};
-  std::array<double, 21> upper_rho_{}, upper_p_{}, log_rho_{}, log_p_{};
 };
 
 }  // namespace mslv
