@@ -203,6 +203,8 @@ void bind_mission(py::module_& m) {
   def_member(veh, "stages", &VehicleConfig::stages, "StageList, burn order (stage 1 first).");
   def_member(veh, "jettison_items", &VehicleConfig::jettison_items, "JettisonItemList.");
   veh.def_readwrite("payload_mass_kg", &VehicleConfig::payload_mass_kg, "Payload above the last stage [kg].")
+      .def_readwrite("nose_radius_m", &VehicleConfig::nose_radius_m,
+                     "Nose (fairing tip) radius for the stagnation-point heat flux [m] (default 0.5; not in the dynamics).")
       .def_property_readonly(
           "liftoff_mass_kg",
           [](const VehicleConfig& v) {

@@ -281,7 +281,7 @@ const Keys kLaunchKeys = {"latitude_deg", "longitude_deg", "altitude_m", "azimut
 const Keys kAtmosphereKeys = {"model", "layers", "file"};
 const Keys kLayerKeys = {"base_alt_m", "density_kg_m3", "scale_height_m"};
 const Keys kGravityKeys = {"model", "g0_m_s2", "radius_m", "j2"};
-const Keys kVehicleKeys = {"payload_mass_kg", "stage", "jettison"};
+const Keys kVehicleKeys = {"payload_mass_kg", "nose_radius_m", "stage", "jettison"};
 const Keys kStageKeys = {"name", "inert_mass_kg", "propellant_mass_kg", "isp_vac_s", "thrust_vac_N", "thrust_curve",
                          "nozzle_exit_area_m2", "nozzle_exit_diameter_m", "nozzle_area_factor",
                          "reference_area_m2", "diameter_m", "aero", "drop", "thrust_scale",
@@ -553,6 +553,7 @@ StageConfig read_stage(Table t, std::size_t index) {
 
 void read_vehicle(Table t, VehicleConfig& v) {
   v.payload_mass_kg = t.number("payload_mass_kg", 0.0, "kg");
+  v.nose_radius_m = t.number("nose_radius_m", v.nose_radius_m, "m");
   std::size_t i = 0;
   for (auto& s : t.tables("stage", kStageKeys)) v.stages.push_back(read_stage(s, i++));
   for (auto& j : t.tables("jettison", kItemKeys)) {

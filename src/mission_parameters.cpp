@@ -54,6 +54,7 @@ void for_each_field(Mission& m, const FieldVisitor& f) {
   if (auto* g = std::get_if<J2GravityConfig>(&m.gravity)) f("gravity.j2", "-", 1.0, false, g->j2);
 
   f("vehicle.payload_mass_kg", "kg", 1.0, true, m.vehicle.payload_mass_kg);
+  f("vehicle.nose_radius_m", "m", 1.0, false, m.vehicle.nose_radius_m);
   for (std::size_t i = 0; i < m.vehicle.stages.size(); ++i) {
     StageConfig& s = m.vehicle.stages[i];
     const std::string p = "vehicle.stage[" + std::to_string(i + 1) + "].";

@@ -141,6 +141,7 @@ void validate(const Mission& m) {
   const auto& v = m.vehicle;
   if (v.stages.empty()) throw ConfigError("a vehicle needs at least one [[vehicle.stage]]", "", "vehicle.stage");
   in_range("vehicle.payload_mass_kg", v.payload_mass_kg, 0.0, kMaxMass_kg, " kg");
+  positive_up_to("vehicle.nose_radius_m", v.nose_radius_m, 100.0, " m");
   for (std::size_t i = 0; i < v.jettison_items.size(); ++i) {
     in_range(idx("vehicle.jettison", i) + ".mass_kg", v.jettison_items[i].mass_kg, 0.0, kMaxMass_kg, " kg");
     check_drop(v.jettison_items[i].drop, idx("vehicle.jettison", i) + ".drop");

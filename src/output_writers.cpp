@@ -259,6 +259,7 @@ void write_summary_json(std::ostream& o, const Summary& s, const Mission& m) {
   o << "  \"max_q_Pa\": " << ext(s.max_q_Pa) << ",\n";
   o << "  \"max_axial_accel_g\": " << ext(s.max_axial_accel_g) << ",\n";
   o << "  \"max_heat_flux_W_m2\": " << ext(s.max_heat_flux_Wpm2) << ",\n";
+  o << "  \"max_stagnation_heat_flux_W_m2\": " << ext(s.max_stagnation_heat_flux_Wpm2) << ",\n";
   o << "  \"alpha_limit\": {\"first_t_s\": " << (s.first_alpha_limited_t_s < 0 ? "null" : json_number(s.first_alpha_limited_t_s))
     << ", \"rows\": " << s.alpha_limited_rows << "},\n";
   o << "  \"drops\": [";

@@ -11,6 +11,7 @@
 #include "mslv/core/frames.hpp"
 #include "mslv/dynamics/flight_path_eom.hpp"
 #include "mslv/dynamics/inertial_eom.hpp"
+#include "mslv/environment/aeroheating.hpp"
 #include "mslv/simulation/drop_body.hpp"
 #include "mslv/simulation/integrator.hpp"
 #include "mslv/simulation/mission_parameters.hpp"
@@ -152,11 +153,12 @@ struct Simulation::Impl final : OdeSystem {
   Status status = Status::kRunning;
   std::string message;
 
-  Extremum max_q, max_g, max_heat;
+  Extremum max_q, max_g, max_heat, max_stagnation_heat;
   double min_jettison_alt = std::numeric_limits<double>::infinity();
   Extremum max_alpha, max_q_alpha;
   double load_rates_t = -1.0;               // time of load_rates (the last step's end)
-  std::array<double, 2> load_rates{};       // dq/dt [Pa/s], d(heat flux)/dt [W/m^2/s] there
+  std::array<double, 3> load_rates{};       // rates of q [Pa/s] and the two heat fluxes [W/m^2/s] there
+  double load_knudsen = 0.0;                // Knudsen number there
   double t_step_start = 0.0;
   long steps_taken = 0;  // start of the integrator's last step (dense output valid after it)
   double first_alpha_limited_t = -1.0;
@@ -923,33 +925,53 @@ struct Simulation::Impl final : OdeSystem {
     if (new_alpha) max_alpha = {alpha_total, fc.x.t_s, fc.alt_m};
     if (new_qa) max_q_alpha = {q_alpha, fc.x.t_s, fc.alt_m};
     if (np > 0 && (new_g || new_alpha || new_qa)) update_row_extrema_sensitivity(new_g, new_alpha, new_qa);
-    if (fc.q_Pa > max_q.value) max_q = {fc.q_Pa, fc.x.t_s, fc.alt_m};
-    if (fc.heat_flux_Wpm2 > max_heat.value) max_heat = {fc.heat_flux_Wpm2, fc.x.t_s, fc.alt_m};
+    AirLoads l;
+    l.value = {fc.q_Pa, fc.heat_flux_Wpm2,
+               stagnation_heat_flux_Wpm2(fc.air.density_kgpm3, fc.x.speed_mps, mission.vehicle.nose_radius_m)};
+    l.alt = fc.alt_m;
+    l.knudsen = knudsen_number(fc.air, body_length_m());
+    update_load_maxima(l, fc.x.t_s);
     if (fc.alpha_limited && first_alpha_limited_t < 0.0) first_alpha_limited_t = fc.x.t_s;
   }
 
-  /// Dynamic pressure and free-molecular heat flux [Pa, W/m^2] and altitude of a flight-path state.
-  void air_loads(const StateVector& xs, double& q, double& heat, double& alt) const {
-    alt = xs[kRadius] - env.earth.radius_m;
+  /// The loads tracked per step and their time derivatives at one time: dynamic pressure [Pa],
+  /// free-molecular and stagnation-point heat flux [W/m^2], with the altitude and the Knudsen
+  /// number that says which heat flux applies (environment/aeroheating.hpp).
+  struct AirLoads {
+    std::array<double, 3> value{}, rate{};  // q, free-molecular flux, stagnation flux
+    double alt = 0.0, knudsen = 0.0;
+  };
+  enum Load { kDynamicPressure = 0, kFreeMolecularFlux = 1, kStagnationFlux = 2 };
+  /// Characteristic length of the vehicle now (the lowest attached stage's reference diameter).
+  double body_length_m() const { return reference_length_m(vehicle.stages[static_cast<std::size_t>(stage)].reference_area_m2); }
+  /// Whether the free-molecular flux (rarefied flow) or the stagnation-point flux (continuum)
+  /// is the heat-flux measure at Knudsen number `kn`.
+  static bool rarefied(double kn) { return kn >= kRarefiedKnudsen; }
+
+  /// Loads (no rates) and altitude of a flight-path state.
+  AirLoads air_loads(const StateVector& xs) const {
+    AirLoads l;
+    l.alt = xs[kRadius] - env.earth.radius_m;
     const double v = xs[kSpeed];
-    q = 0.5 * env.atmosphere->sample(alt).density_kgpm3 * v * v;
-    heat = q * std::abs(v);
+    const AtmosphereSample air = env.atmosphere->sample(l.alt);
+    l.value[kDynamicPressure] = 0.5 * air.density_kgpm3 * v * v;
+    l.value[kFreeMolecularFlux] = free_molecular_heat_flux_Wpm2(air.density_kgpm3, v);
+    l.value[kStagnationFlux] = stagnation_heat_flux_Wpm2(air.density_kgpm3, v, mission.vehicle.nose_radius_m);
+    l.knudsen = knudsen_number(air, body_length_m());
+    return l;
   }
 
-  /// Dynamic pressure and free-molecular heat flux and their time derivatives [Pa, W/m^2 and
-  /// per second] from the dense output at `tt` (the interpolant's derivative: no model call;
-  /// in the inertial form a central difference on the interpolant).
-  void air_load_rates(double tt, double& q, double& q_rate, double& heat, double& heat_rate, double& alt) const {
+  /// Loads and their time derivatives [per second] from the dense output at `tt` (the
+  /// interpolant's derivative: no model call; in the inertial form a central difference on the
+  /// interpolant).
+  AirLoads air_load_rates(double tt) const {
     if (inertial_form) {
       const double dt = 1e-6 * (t_int - t_step_start);
       const double tp = std::min(tt + dt, t_int), tm = std::max(tt - dt, t_step_start);
-      double qp, hp, qm, hm, ap, am;
-      air_loads(interpolate_flight_path(tt), q, heat, alt);
-      air_loads(interpolate_flight_path(tp), qp, hp, ap);
-      air_loads(interpolate_flight_path(tm), qm, hm, am);
-      q_rate = tp > tm ? (qp - qm) / (tp - tm) : 0.0;
-      heat_rate = tp > tm ? (hp - hm) / (tp - tm) : 0.0;
-      return;
+      AirLoads l = air_loads(interpolate_flight_path(tt));
+      const AirLoads lp = air_loads(interpolate_flight_path(tp)), lm = air_loads(interpolate_flight_path(tm));
+      for (std::size_t k = 0; k < 3; ++k) l.rate[k] = tp > tm ? (lp.value[k] - lm.value[k]) / (tp - tm) : 0.0;
+      return l;
     }
     double r = 0.0, v = 0.0;
     if (tt == t_int) {
@@ -962,53 +984,87 @@ struct Simulation::Impl final : OdeSystem {
     }
     integrator->interpolate_rate(tt, y_dense.data(), Integrator::Part::kStateOnly);
     const double r_dot = y_dense[kRadius], v_dot = y_dense[kSpeed];
-    alt = r - env.earth.radius_m;
+    AirLoads l;
+    l.alt = r - env.earth.radius_m;
     // d(rho)/dh one-sided from below (the side an ascent arrives from at a layer boundary).
     const double dh = 1e-3;
-    const double rho = env.atmosphere->sample(alt).density_kgpm3;
-    const double rho_slope = (rho - env.atmosphere->sample(alt - dh).density_kgpm3) / dh;
-    const double av = std::abs(v);
-    q = 0.5 * rho * v * v;
-    q_rate = 0.5 * rho_slope * r_dot * v * v + rho * v * v_dot;
-    heat = q * av;
-    heat_rate = q_rate * av + q * (v < 0.0 ? -v_dot : v_dot);
+    const AtmosphereSample air = env.atmosphere->sample(l.alt);
+    const double rho = air.density_kgpm3;
+    const double rho_rate = (rho - env.atmosphere->sample(l.alt - dh).density_kgpm3) / dh * r_dot;
+    const double av = std::abs(v), av_dot = v < 0.0 ? -v_dot : v_dot;
+    const double q = 0.5 * rho * v * v, q_rate = 0.5 * rho_rate * v * v + rho * v * v_dot;
+    l.value[kDynamicPressure] = q;
+    l.rate[kDynamicPressure] = q_rate;
+    l.value[kFreeMolecularFlux] = q * av;
+    l.rate[kFreeMolecularFlux] = q_rate * av + q * av_dot;
+    // k sqrt(rho / R_n) |V|^3: d/dt = k / sqrt(R_n) (rho' |V|^3 / (2 sqrt(rho)) + 3 sqrt(rho) V^2 |V|')
+    const double c = kSuttonGravesAir / std::sqrt(mission.vehicle.nose_radius_m), root = std::sqrt(rho);
+    l.value[kStagnationFlux] = c * root * av * av * av;
+    l.rate[kStagnationFlux] = root > 0.0 ? c * (0.5 * rho_rate / root * av * av * av + 3.0 * root * av * av * av_dot) : 0.0;
+    l.knudsen = knudsen_number(air, body_length_m());
+    return l;
   }
 
-  /// After each step: maxima of q and heat flux over the step. A maximum inside the step is
-  /// where the load's rate changes from rising to falling: it is bracketed by the rates at the
+  /// Keeps `l`'s loads at time `tt` where they are the new maxima: q always, each heat flux
+  /// only in its regime (free-molecular in rarefied flow, stagnation-point in the continuum).
+  void update_load_maxima(const AirLoads& l, double tt) {
+    if (l.value[kDynamicPressure] > max_q.value) max_q = {l.value[kDynamicPressure], tt, l.alt};
+    const bool rare = rarefied(l.knudsen);
+    if (rare && l.value[kFreeMolecularFlux] > max_heat.value) max_heat = {l.value[kFreeMolecularFlux], tt, l.alt};
+    if (!rare && l.value[kStagnationFlux] > max_stagnation_heat.value)
+      max_stagnation_heat = {l.value[kStagnationFlux], tt, l.alt};
+  }
+
+  /// After each step: maxima of q and the heat fluxes over the step. A maximum inside the step
+  /// is where the load's rate changes from rising to falling: it is bracketed by the rates at the
   /// step's ends (dense output) and located by bisection on the rate, which also finds a
   /// maximum on a corner of the load (a kink of the atmosphere such as the tropopause).
   void track_step_maxima() {
     const double t0 = t_step_start, t1 = t_int;
-    double q0, qr0, h0, hr0, a0, q1, qr1, h1, hr1, a1;
-    air_load_rates(t1, q1, qr1, h1, hr1, a1);
-    if (q1 > max_q.value) max_q = {q1, t1, a1};
-    if (h1 > max_heat.value) max_heat = {h1, t1, a1};
+    const AirLoads end = air_load_rates(t1);
+    update_load_maxima(end, t1);
     // The rates at the step's start: the previous step's end unless the integrator restarted.
     const bool have_start = load_rates_t == t0;
-    qr0 = load_rates[0];
-    hr0 = load_rates[1];
+    const std::array<double, 3> start_rates = have_start ? load_rates : std::array<double, 3>{};
+    const double start_knudsen = load_knudsen;
     load_rates_t = t1;
-    load_rates = {qr1, hr1};
+    load_rates = end.rate;
+    load_knudsen = end.knudsen;
     if (!(t1 > t0)) return;
-    if (!have_start) air_load_rates(t0, q0, qr0, h0, hr0, a0);
-    auto locate = [&](Extremum& e, double rate0, double rate1, bool heat_flux) {
-      if (!(rate0 > 0.0 && rate1 < 0.0)) return;
+    AirLoads start;
+    if (have_start) {
+      start.rate = start_rates;
+      start.knudsen = start_knudsen;
+    } else {
+      start = air_load_rates(t0);
+    }
+    const std::array<double, 3>& rate0 = start.rate;
+    // A step across the rarefied/continuum boundary: each heat flux's maximum over its regime
+    // may sit on the boundary, so the crossing is located (bisection on the Knudsen number).
+    if (rarefied(start.knudsen) != rarefied(end.knudsen)) {
+      double a = t0, b = t1;
+      const bool rare_a = rarefied(start.knudsen);
+      for (int it = 0; it < 200 && (b - a) > 1e-12 * std::max(1.0, std::abs(b)); ++it) {
+        const double m = 0.5 * (a + b);
+        (rarefied(air_loads(interpolate_flight_path(m)).knudsen) == rare_a ? a : b) = m;
+      }
+      update_load_maxima(air_loads(interpolate_flight_path(a)), a);  // each side of the boundary
+      update_load_maxima(air_loads(interpolate_flight_path(b)), b);
+    }
+    for (int k = 0; k < 3; ++k) {
+      if (!(rate0[k] > 0.0 && end.rate[k] < 0.0)) continue;
       double a = t0, b = t1;
       for (int it = 0; it < 200 && (b - a) > 1e-12 * std::max(1.0, std::abs(b)); ++it) {
         const double m = 0.5 * (a + b);
-        double q, qr, h, hr, alt;
-        air_load_rates(m, q, qr, h, hr, alt);
-        ((heat_flux ? hr : qr) > 0.0 ? a : b) = m;
+        (air_load_rates(m).rate[k] > 0.0 ? a : b) = m;
       }
-      double q, qr, h, hr, alt;
       const double tm = 0.5 * (a + b);
-      air_load_rates(tm, q, qr, h, hr, alt);
-      const double v = heat_flux ? h : q;
-      if (v > e.value) e = {v, tm, alt};
-    };
-    locate(max_q, qr0, qr1, false);
-    locate(max_heat, hr0, hr1, true);
+      const AirLoads l = air_load_rates(tm);
+      AirLoads only = l;  // this load's maximum only: the others were not located here
+      for (int j = 0; j < 3; ++j)
+        if (j != k) only.value[j] = -std::numeric_limits<double>::infinity();
+      update_load_maxima(only, tm);
+    }
   }
 
   /// `side`: -1 the row just before an event, +1 just after, 0 a grid row (sets the difference).
@@ -1043,6 +1099,9 @@ struct Simulation::Impl final : OdeSystem {
     }
     if (records_pitch_rate) row.pitch_rate_radps = pitch_rate(sn, side);
     row.g0_mps2 = mission.earth.g0_mps2;
+    row.knudsen = knudsen_number(sn.fc.air, body_length_m());
+    row.stagnation_heat_flux_Wpm2 =
+        stagnation_heat_flux_Wpm2(sn.fc.air.density_kgpm3, sn.fc.x.speed_mps, mission.vehicle.nose_radius_m);
     trajectory.append(row);
     if (sn.fc.alpha_limited) ++alpha_limited_rows;
     track_extrema_at(sn.fc);
@@ -1167,6 +1226,7 @@ struct Simulation::Impl final : OdeSystem {
     s.max_q_Pa = max_q;
     s.max_axial_accel_g = max_g;
     s.max_heat_flux_Wpm2 = max_heat;
+    s.max_stagnation_heat_flux_Wpm2 = max_stagnation_heat;
     s.min_jettison_alt_m = min_jettison_alt;
     s.max_alpha_rad = max_alpha;
     s.max_q_alpha_Pa_rad = max_q_alpha;

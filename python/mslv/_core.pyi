@@ -833,6 +833,14 @@ class VehicleConfig:
         Payload + every stage + every jettison item [kg].
         """
     @property
+    def nose_radius_m(self) -> float:
+        """
+        Nose (fairing tip) radius for the stagnation-point heat flux [m] (default 0.5; not in the dynamics).
+        """
+    @nose_radius_m.setter
+    def nose_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def payload_mass_kg(self) -> float:
         """
         Payload above the last stage [kg].

@@ -85,6 +85,8 @@ struct VehicleConfig {
   std::vector<StageConfig> stages;
   double payload_mass_kg = 0.0;
   std::vector<JettisonItemConfig> jettison_items;
+  /// Nose (fairing tip) radius for the stagnation-point heat flux [m]; does not enter the dynamics.
+  double nose_radius_m = 0.5;
 };
 
 // ---- flight plan ---------------------------------------------------------------------------

@@ -100,7 +100,10 @@ struct Summary {
   OrbitElements orbit;
   double perigee_alt_m = 0.0, apogee_alt_m = 0.0;
   LossBudget losses;
-  Extremum max_q_Pa, max_axial_accel_g, max_heat_flux_Wpm2;
+  Extremum max_q_Pa, max_axial_accel_g;
+  /// Maximum free-molecular heat flux where the flow is rarefied (Knudsen >= 0.01), and maximum
+  /// stagnation-point (Sutton-Graves) heat flux where it is continuum [W/m^2].
+  Extremum max_heat_flux_Wpm2, max_stagnation_heat_flux_Wpm2;
   /// Maxima of the total angle of attack [rad] and of q times it [Pa rad], sampled at output
   /// rows and events (the path constraints of docs/targeting.md).
   Extremum max_alpha_rad, max_q_alpha_Pa_rad;

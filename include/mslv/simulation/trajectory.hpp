@@ -25,6 +25,8 @@ struct TrajectoryRow {
   /// Instantaneous impact point (analysis/impact_point.hpp) [rad]; NaN when there is none.
   double iip_lat_rad = std::numeric_limits<double>::quiet_NaN(), iip_lon_rad = std::numeric_limits<double>::quiet_NaN();
   double g0_mps2 = kG0_mps2;
+  double knudsen = 0.0;                      ///< Knudsen number on the vehicle's reference diameter
+  double stagnation_heat_flux_Wpm2 = 0.0;    ///< Sutton-Graves stagnation-point heat flux
 };
 
 /// The functions below read the sines and cosines that compute_flight_conditions stores in the
@@ -107,6 +109,8 @@ void for_each_column(const TrajectoryRow& row, F&& f) {
   f("mach", fc.mach);
   f("q_Pa", fc.q_Pa);
   f("heat_flux_W_m2", fc.heat_flux_Wpm2);
+  f("stagnation_heat_flux_W_m2", row.stagnation_heat_flux_Wpm2);
+  f("knudsen", row.knudsen);
   f("density_kg_m3", fc.air.density_kgpm3);
   f("pressure_Pa", fc.air.pressure_Pa);
   f("temperature_K", fc.air.temperature_K);
