@@ -287,7 +287,16 @@ void bind_mission(py::module_& m) {
   phase.def_readwrite("pitch_kick_rad", &PhaseConfig::pitch_kick_rad, "Gamma decrement as the phase begins [rad].")
       .def_readwrite("separate", &PhaseConfig::separate, "Drop the current stage when the phase ends.")
       .def_readwrite("jettison", &PhaseConfig::jettison, "Items dropped when the phase ends (assign a whole list).")
-      .def_readwrite("terminate", &PhaseConfig::terminate, "The flight ends with this phase.");
+      .def_readwrite("terminate", &PhaseConfig::terminate, "The flight ends with this phase.")
+      .def_readwrite("max_thrust_accel_g", &PhaseConfig::max_thrust_accel_g,
+                     "Throttle so that T/m <= this many g0 [g0]; 0 = no limit.")
+      .def_property(
+          "throttle_curve", [](const PhaseConfig& p) { return p.throttle_curve; },
+          [](PhaseConfig& p, std::optional<Table1D> t) {
+            p.throttle_curve = std::move(t);
+            p.throttle_source.clear();
+          },
+          "Throttle schedule against time since the phase began (Table1D of values 0-1), or None for full thrust.");
   def_member(phase, "end", &PhaseConfig::end, "TriggerList: the first to fire ends the phase.");
   def_degrees(phase, "pitch_kick_deg", &PhaseConfig::pitch_kick_rad, "Gamma decrement as the phase begins [deg].");
   bind_list<PhaseConfig>(m, "PhaseList", "Phases in flight order (elements by reference).");

@@ -14,7 +14,7 @@ namespace {
 #define MSLV_VERSION "unknown"
 #endif
 /// The layout's revision and the mslv version: bytes of another build are refused.
-constexpr const char* kTag = "mslv-mission-archive-5 " MSLV_VERSION;
+constexpr const char* kTag = "mslv-mission-archive-6 " MSLV_VERSION;
 
 struct Writer {
   std::string out;
@@ -192,6 +192,13 @@ void visit(A& a, Mission& m) {
     a(p.separate);
     strings(a, p.jettison);
     a(p.terminate);
+    a(p.max_thrust_accel_g);
+    bool has_throttle = p.throttle_curve.has_value();
+    a(has_throttle);
+    Table1D throttle = p.throttle_curve.value_or(Table1D());
+    table(a, throttle);
+    p.throttle_curve = has_throttle ? std::optional<Table1D>(throttle) : std::nullopt;
+    a(p.throttle_source);
   });
   vec(a, m.flight.jettison_events, [&](JettisonEventConfig& j) { a(j.item); trigger(a, j.when); });
   a(m.flight.max_time_s); a(m.flight.impact_altitude_m); a(m.flight.min_perigee_altitude_m);

@@ -290,7 +290,8 @@ const Keys kAeroKeys = {"drag", "cd", "file", "lift_slope_per_rad", "lift_slope_
 const Keys kItemKeys = {"name", "mass_kg", "drop"};
 const Keys kDropKeys = {"cd", "area_m2"};
 const Keys kFlightKeys = {"max_time_s", "impact_altitude_m", "min_perigee_altitude_m", "phase", "jettison"};
-const Keys kPhaseKeys = {"name", "thrust", "pitch_kick_deg", "separate", "jettison", "terminate", "end", "steering"};
+const Keys kPhaseKeys = {"name", "thrust", "pitch_kick_deg", "separate", "jettison", "terminate", "end", "steering",
+                         "max_thrust_accel_g", "throttle_curve"};
 const Keys kTriggerKeys = {"depletion", "duration_s", "time_s", "altitude_m", "speed_m_s",
                            "dynamic_pressure_below_Pa", "heat_flux_below_W_m2", "apogee", "apogee_altitude_m",
                            "perigee_altitude_m"};
@@ -320,6 +321,7 @@ void each_row(const Table& t, const std::string& k, const CsvTable& csv, const s
     if (!ok(c[r])) t.table_fail(k, csv.path, "column '" + col + "': invalid value " + fmt(c[r]) + ": must be " + allowed, csv.lines[r]);
 }
 bool is_non_negative(double v) { return v >= 0.0; }
+bool is_throttle(double v) { return v >= 0.0 && v <= 1.0; }
 // The ranges validate() applies to the same values (physical_limits.hpp), checked here per row so
 // that the message names the table's line.
 bool is_drag_coefficient(double v) { return v >= 0.0 && v <= limits::kMaxDragCoefficient; }
@@ -678,6 +680,14 @@ void read_flight(Table t, FlightPlan& f) {
     ph.separate = p.boolean("separate", false);
     ph.jettison = p.strings("jettison");
     ph.terminate = p.boolean("terminate", false);
+    ph.max_thrust_accel_g = p.number("max_thrust_accel_g", 0.0, "g");
+    if (p.has("throttle_curve")) {
+      const CsvTable csv = p.csv("throttle_curve", {"time_s", "throttle"});
+      each_row(p, "throttle_curve", csv, "time_s", is_non_negative, ">= 0 (time since the phase began)");
+      each_row(p, "throttle_curve", csv, "throttle", is_throttle, "between 0 and 1");
+      ph.throttle_source = csv.path;
+      ph.throttle_curve = table1d(p, "throttle_curve", csv, "time_s", "throttle");
+    }
     if (auto e = p.table("end", kTriggerKeys)) ph.end = read_triggers(*e);
     if (auto s = p.table("steering", kSteeringKeys)) ph.steering = read_steering(*s);
     else ph.steering = i == 0 ? SteeringConfig{VerticalRiseConfig{}} : SteeringConfig{GravityTurnConfig{}};

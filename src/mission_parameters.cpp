@@ -87,6 +87,7 @@ void for_each_field(Mission& m, const FieldVisitor& f) {
     PhaseConfig& ph = m.flight.phases[i];
     const std::string p = "flight.phase[" + std::to_string(i + 1) + "].";
     f(p + "pitch_kick_deg", "deg", deg, true, ph.pitch_kick_rad);
+    f(p + "max_thrust_accel_g", "g", 1.0, false, ph.max_thrust_accel_g);
     const std::string st = p + "steering.";
     if (auto* g = std::get_if<GammaProgramConfig>(&ph.steering)) {
       f(st + "mu1", "-", 1.0, true, g->mu1);

@@ -261,6 +261,10 @@ void validate(const Mission& m) {
     if (!p.thrust && p.end.empty())
       throw ConfigError("a coast phase needs an end condition (e.g. end = { duration_s = 10 })", "", k + ".end");
     in_range(k + ".pitch_kick_deg", p.pitch_kick_rad * kRadToDeg, 0.0, 89.0, " deg");
+    in_range(k + ".max_thrust_accel_g", p.max_thrust_accel_g, 0.0, 1000.0, " g (0 = no limit)");
+    if (!p.thrust && (p.max_thrust_accel_g > 0.0 || p.throttle_curve))
+      throw ConfigError("a throttle limit or schedule needs a burning phase (thrust = true)", "",
+                        k + (p.throttle_curve ? ".throttle_curve" : ".max_thrust_accel_g"));
     for (const auto& tr : p.end) {
       check_trigger(tr, k + ".end");
       if (tr.kind == Trigger::Kind::kDepletion && !p.thrust)

@@ -615,6 +615,8 @@ struct Simulation::Impl final : OdeSystem {
     const bool ignites_now = p.thrust && !ignited[s];
     if (ignites_now) ignited[s] = 1;
     start_segment(book, vehicle, s, p.thrust, ignites_now, ignited[s] != 0, t, x.data());
+    book.seg.max_thrust_accel_mps2 = p.max_thrust_accel_g * mission.earth.g0_mps2;
+    book.seg.throttle_curve = p.throttle_curve ? &*p.throttle_curve : nullptr;
     // A gamma(mu) program flies one branch at a time; root finding on mu switches them.
     const GammaProgramConfig* program = std::get_if<GammaProgramConfig>(&p.steering);
     const double mu_now = 1.0 - x[kMass] / book.seg.stage_ignition_mass_kg;
@@ -623,6 +625,8 @@ struct Simulation::Impl final : OdeSystem {
     if (np > 0) {
       x_ad[kFlightPathAngle] -= seeds(p.pitch_kick_rad);
       start_segment(book_ad, vehicle_ad, s, p.thrust, ignites_now, ignited[s] != 0, t_ad, x_ad.data());
+      book_ad.seg.max_thrust_accel_mps2 = book.seg.max_thrust_accel_mps2;
+      book_ad.seg.throttle_curve = book.seg.throttle_curve;
       steering_start_ad = SteeringStartT<AutoDiff>{t_ad, x_ad[kFlightPathAngle], nullptr, branch};
     }
     build_steering();

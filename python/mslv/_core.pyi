@@ -1271,6 +1271,14 @@ class PhaseConfig:
     def jettison(self, arg0: collections.abc.Sequence[str]) -> None:
         ...
     @property
+    def max_thrust_accel_g(self) -> float:
+        """
+        Throttle so that T/m <= this many g0 [g0]; 0 = no limit.
+        """
+    @max_thrust_accel_g.setter
+    def max_thrust_accel_g(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def name(self) -> str:
         """
         Label in events.
@@ -1317,6 +1325,14 @@ class PhaseConfig:
         """
     @terminate.setter
     def terminate(self, arg0: bool) -> None:
+        ...
+    @property
+    def throttle_curve(self) -> Table1D | None:
+        """
+        Throttle schedule against time since the phase began (Table1D of values 0-1), or None for full thrust.
+        """
+    @throttle_curve.setter
+    def throttle_curve(self, arg1: Table1D | None) -> None:
         ...
     @property
     def thrust(self) -> bool:

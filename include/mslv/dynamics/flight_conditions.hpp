@@ -28,6 +28,8 @@ struct FlightSegmentT {
   T burnout_mass_kg = 0.0;                 ///< mass when the stage's propellant is exhausted
   T phase_start_time_s = 0.0;
   const SteeringT<T>* steering = nullptr;
+  double max_thrust_accel_mps2 = 0.0;      ///< throttle so that T/m stays below (0 = no limit)
+  const Table1D* throttle_curve = nullptr; ///< throttle against time since the phase began
 };
 using FlightSegment = FlightSegmentT<double>;
 
@@ -51,6 +53,7 @@ struct FlightConditionsT {
   SteeringMode mode = SteeringMode::kAttitude;
   T alpha_rad = 0.0, beta_rad = 0.0;
   bool alpha_limited = false;        ///< the commanded flight-path rate needed |alpha| > alpha_max
+  bool thrust_limited = false;       ///< the phase's thrust-acceleration limit throttles the engine
   T cd = 0.0, cl_alpha_per_rad = 0.0;
   T drag_N = 0.0, lift_N = 0.0, side_force_N = 0.0;
   T force_along_N = 0.0, force_normal_N = 0.0, force_side_N = 0.0;  ///< F_V, F_N, F_S
@@ -159,6 +162,19 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
 
   fc.mode = cmd.mode;
   fc.throttle = seg.thrusting ? (cmd.throttle < 0.0 ? T(0.0) : cmd.throttle > 1.0 ? T(1.0) : cmd.throttle) : T(0.0);
+  if (seg.thrusting && seg.throttle_curve) {  // the phase's schedule, when it asks for less
+    const T scheduled = (*seg.throttle_curve)(T(k.t_s - seg.phase_start_time_s));
+    if (scheduled < fc.throttle) fc.throttle = scheduled < 0.0 ? T(0.0) : scheduled;
+  }
+  if (seg.thrusting && seg.max_thrust_accel_mps2 > 0.0 && t_vac_full > 0.0) {
+    // T/m = (throttle T_vac - eps A_e p) / m <= a_max: the largest throttle that meets it.
+    const T back = stage.engine.exit_area_factor * stage.engine.nozzle_exit_area_m2 * fc.air.pressure_Pa;
+    const T cap = (seg.max_thrust_accel_mps2 * k.mass_kg + back) / t_vac_full;
+    if (cap < fc.throttle) {
+      fc.throttle = cap < 0.0 ? T(0.0) : cap;
+      fc.thrust_limited = true;
+    }
+  }
   fc.thrust_vac_N = fc.throttle * t_vac_full;
   fc.mass_flow_kgps = fc.throttle * mdot_full;
   // At full throttle the thrust is the one the steering law was given (plain runs; with AutoDiff

@@ -173,6 +173,11 @@ struct PhaseConfig {
   bool separate = false;                  ///< drop the current stage when the phase ends
   std::vector<std::string> jettison;      ///< items dropped when the phase ends
   bool terminate = false;                 ///< the flight ends with this phase (later phases unused)
+  /// Thrust acceleration limit T/m <= max_thrust_accel_g g0, met by throttling [g0]; 0 = none.
+  double max_thrust_accel_g = 0.0;
+  /// Throttle schedule against time since the phase began [s] -> [0, 1] (empty: full thrust).
+  std::optional<Table1D> throttle_curve;
+  std::string throttle_source;            ///< where throttle_curve was read (messages, save_mission)
 };
 
 struct JettisonEventConfig {
