@@ -11,6 +11,7 @@
 #include "mslv/io/mission_archive.hpp"
 #include "lifetime.hpp"
 #include "mslv/core/errors.hpp"
+#include "mslv/environment/earth_orientation.hpp"
 
 namespace mslv_py {
 namespace {
@@ -96,7 +97,17 @@ void bind_mission(py::module_& m) {
       .def_readwrite("azimuth_rad", &LaunchSite::azimuth_rad, "Launch heading from north towards east [rad].")
       .def_readwrite("speed_mps", &LaunchSite::speed_mps, "Initial Earth-relative speed [m/s] (0: on the pad).")
       .def_readwrite("flight_path_angle_rad", &LaunchSite::flight_path_angle_rad,
-                     "Initial flight-path angle [rad] (pi/2 when the speed is 0).");
+                     "Initial flight-path angle [rad] (pi/2 when the speed is 0).")
+      .def_property(
+          "epoch_utc", [](const LaunchSite& l) { return l.epoch_utc; },
+          [](LaunchSite& l, const std::string& text) {
+            std::string why;
+            if (!text.empty() && !parse_utc_julian_date(text, why))
+              throw py::value_error("launch.epoch_utc: invalid launch epoch \"" + text + "\": " + why);
+            l.epoch_utc = text;
+          },
+          "Lift-off time, ISO 8601 with a time zone (\"2026-12-17T09:30:00Z\"); \"\" = none. Gives the summary the "
+          "node's right ascension of date and its local time.");
   def_degrees(launch, "latitude_deg", &LaunchSite::latitude_rad, "Geocentric latitude of the pad [deg].");
   def_degrees(launch, "longitude_deg", &LaunchSite::longitude_rad, "Longitude of the pad, positive east [deg].");
   def_degrees(launch, "azimuth_deg", &LaunchSite::azimuth_rad, "Launch heading from north towards east [deg].");

@@ -14,7 +14,7 @@ namespace {
 #define MSLV_VERSION "unknown"
 #endif
 /// The layout's revision and the mslv version: bytes of another build are refused.
-constexpr const char* kTag = "mslv-mission-archive-6 " MSLV_VERSION;
+constexpr const char* kTag = "mslv-mission-archive-7 " MSLV_VERSION;
 
 struct Writer {
   std::string out;
@@ -173,6 +173,7 @@ void visit(A& a, Mission& m) {
     a(s.aerodynamics.cd_scale);
     drop(a, s.drop);
   });
+  a(m.launch.epoch_utc);
   a(m.vehicle.payload_mass_kg);
   a(m.vehicle.nose_radius_m);
   vec(a, m.vehicle.jettison_items, [&](JettisonItemConfig& j) { a(j.name); a(j.mass_kg); drop(a, j.drop); });

@@ -15,6 +15,7 @@
 #include <toml++/toml.h>
 
 #include "mslv/core/errors.hpp"
+#include "mslv/environment/earth_orientation.hpp"
 #include "mslv/analysis/sensitivity.hpp"
 #include "mslv/campaign/dispersion.hpp"
 #include "input_file.hpp"
@@ -133,6 +134,25 @@ class Table {
     auto v = maybe_number(k, unit);
     if (!v) missing(k, "a number" + in_unit(unit));
     return *v;
+  }
+  /// A date and time as ISO 8601 text: a string as written, or a TOML offset date-time
+  /// (epoch_utc = 2026-12-17T09:30:00Z) formatted as one; "" when the key is absent.
+  std::string date_time(const std::string& k) {
+    const toml::node* n = node(k);
+    if (!n) return "";
+    if (n->is_string()) return n->value<std::string>().value_or("");
+    if (const auto* dt = n->as_date_time()) {
+      const toml::date_time& v = dt->get();
+      if (!v.offset) fail(k, "a local date-time has no time zone: add \"Z\" for UTC or an offset such as \"+01:00\"");
+      char buf[64];
+      const int off = v.offset->minutes;
+      std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%09u%c%02d:%02d", static_cast<int>(v.date.year),
+                    static_cast<int>(v.date.month), static_cast<int>(v.date.day), static_cast<int>(v.time.hour),
+                    static_cast<int>(v.time.minute), static_cast<int>(v.time.second), static_cast<unsigned>(v.time.nanosecond),
+                    off < 0 ? '-' : '+', std::abs(off) / 60, std::abs(off) % 60);
+      return buf;
+    }
+    fail(k, "expected a date and time (2026-12-17T09:30:00Z, quoted or not), got " + quote_node(*n));
   }
   std::optional<std::string> maybe_string(const std::string& k) {
     const toml::node* n = node(k);
@@ -277,7 +297,7 @@ const Keys kDispersionKeys = {"path", "distribution", "mode", "mean", "sigma", "
                               "values", "weights"};
 const Keys kEarthKeys = {"radius_m", "mu_m3_s2", "rotation_rad_s", "g0_m_s2"};
 const Keys kLaunchKeys = {"latitude_deg", "longitude_deg", "altitude_m", "azimuth_deg", "speed_m_s",
-                          "flight_path_angle_deg"};
+                          "flight_path_angle_deg", "epoch_utc"};
 const Keys kAtmosphereKeys = {"model", "layers", "file"};
 const Keys kLayerKeys = {"base_alt_m", "density_kg_m3", "scale_height_m"};
 const Keys kGravityKeys = {"model", "g0_m_s2", "radius_m", "j2"};
@@ -361,6 +381,11 @@ void read_launch(Table t, LaunchSite& l) {
   l.azimuth_rad = deg(t.number("azimuth_deg", 90.0, "deg"));
   l.speed_mps = t.number("speed_m_s", 0.0, "m/s");
   l.flight_path_angle_rad = deg(t.number("flight_path_angle_deg", 90.0, "deg"));
+  l.epoch_utc = t.date_time("epoch_utc");
+  if (!l.epoch_utc.empty()) {
+    std::string why;
+    if (!parse_utc_julian_date(l.epoch_utc, why)) t.fail("epoch_utc", "invalid launch epoch \"" + l.epoch_utc + "\": " + why);
+  }
   t.finish();
 }
 

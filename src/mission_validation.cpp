@@ -5,6 +5,7 @@
 #include <set>
 #include <string>
 
+#include "mslv/environment/earth_orientation.hpp"
 #include "mslv/simulation/mission.hpp"
 #include "mslv/simulation/model_factory.hpp"
 #include "mslv/simulation/trajectory.hpp"
@@ -102,6 +103,11 @@ void validate(const Mission& m) {
   in_range("launch.azimuth_deg", m.launch.azimuth_rad * kRadToDeg, -360.0, 360.0, " deg");
   // Initial speed and flight-path angle ([launch] speed_m_s, flight_path_angle_deg; default: at rest, pointing up).
   in_range("launch.speed_m_s", m.launch.speed_mps, 0.0, 1e5, " m/s");
+  if (!m.launch.epoch_utc.empty()) {
+    std::string why;
+    if (!parse_utc_julian_date(m.launch.epoch_utc, why))
+      throw ConfigError("invalid launch epoch \"" + m.launch.epoch_utc + "\": " + why, "", "launch.epoch_utc");
+  }
   in_range("launch.flight_path_angle_deg", m.launch.flight_path_angle_rad * kRadToDeg, -90.0, 90.0, " deg");
   const bool starts_vertical = std::abs(m.launch.flight_path_angle_rad - 0.5 * kPi) < 1e-12;
   if (m.launch.speed_mps == 0.0 && !starts_vertical)

@@ -247,7 +247,9 @@ void write_summary_json(std::ostream& o, const Summary& s, const Mission& m) {
     << ", \"raan_deg\": " << json_number(ob.raan_rad * kRadToDeg) << ", \"arg_perigee_deg\": "
     << json_number(ob.arg_perigee_rad * kRadToDeg) << ", \"true_anomaly_deg\": "
     << json_number(ob.true_anomaly_rad * kRadToDeg) << ", \"perigee_alt_m\": " << json_number(s.perigee_alt_m)
-    << ", \"apogee_alt_m\": " << json_number(s.apogee_alt_m) << "},\n";
+    << ", \"apogee_alt_m\": " << json_number(s.apogee_alt_m) << ", \"raan_of_date_deg\": "
+    << json_number(s.raan_of_date_rad * kRadToDeg) << ", \"ltan_h\": " << json_number(s.ltan_h) << "},\n";
+  o << "  \"epoch_utc\": " << (s.epoch_utc.empty() ? std::string("null") : json_string(s.epoch_utc)) << ",\n";
   const auto& l = s.losses;
   o << "  \"delta_v_budget\": {\"ideal_m_s\": " << json_number(l.ideal_mps) << ", \"gravity_loss_m_s\": "
     << json_number(l.gravity_mps) << ", \"drag_loss_m_s\": " << json_number(l.drag_mps)

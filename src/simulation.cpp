@@ -12,6 +12,7 @@
 #include "mslv/dynamics/flight_path_eom.hpp"
 #include "mslv/dynamics/inertial_eom.hpp"
 #include "mslv/environment/aeroheating.hpp"
+#include "mslv/environment/earth_orientation.hpp"
 #include "mslv/simulation/drop_body.hpp"
 #include "mslv/simulation/integrator.hpp"
 #include "mslv/simulation/mission_parameters.hpp"
@@ -1219,6 +1220,17 @@ struct Simulation::Impl final : OdeSystem {
     s.orbit = orbit_elements(is, orbit_mu);
     s.perigee_alt_m = s.orbit.periapsis_radius_m - env.earth.radius_m;
     s.apogee_alt_m = s.orbit.apoapsis_radius_m - env.earth.radius_m;
+    s.epoch_utc = mission.launch.epoch_utc;
+    std::string why;
+    if (const auto jd0 = parse_utc_julian_date(mission.launch.epoch_utc, why); jd0 && !mission.launch.epoch_utc.empty()) {
+      // The inertial x axis is Greenwich at lift-off: the node's right ascension of date adds
+      // the sidereal time then; the node's local time is taken at the end of the flight.
+      const bool inclined = s.orbit.inclination_rad > 0.0 && s.orbit.inclination_rad < kPi;
+      if (inclined) {
+        s.raan_of_date_rad = std::fmod(s.orbit.raan_rad + greenwich_mean_sidereal_time_rad(*jd0), 2.0 * kPi);
+        s.ltan_h = local_time_of_ascending_node_h(s.raan_of_date_rad, *jd0 + t / 86400.0);
+      }
+    }
     s.losses.ideal_mps = x[kIdealDeltaV];
     s.losses.gravity_mps = x[kLossGravity];
     s.losses.drag_mps = x[kLossDrag];

@@ -137,6 +137,14 @@ class LaunchSite:
     def azimuth_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def epoch_utc(self) -> str:
+        """
+        Lift-off time, ISO 8601 with a time zone ("2026-12-17T09:30:00Z"); "" = none. Gives the summary the node's right ascension of date and its local time.
+        """
+    @epoch_utc.setter
+    def epoch_utc(self, arg1: str) -> None:
+        ...
+    @property
     def flight_path_angle_deg(self) -> float:
         """
         Initial flight-path angle [deg].

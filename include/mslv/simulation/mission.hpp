@@ -242,6 +242,9 @@ struct LaunchSite {
   double azimuth_rad = 0.5 * kPi;        ///< initial heading chi, from north towards east
   double speed_mps = 0.0;                ///< initial Earth-relative speed V
   double flight_path_angle_rad = 0.5 * kPi;  ///< initial gamma (must be 90 deg when speed is 0)
+  /// Lift-off time, ISO 8601 with a time zone ("2026-12-17T09:30:00Z"); empty = none. Orients the
+  /// inertial frame (environment/earth_orientation.hpp): RAAN of date and the node's local time.
+  std::string epoch_utc;
 };
 
 // ---- design problems (targeting and optimisation, docs/targeting.md) ---------------------------

@@ -99,6 +99,11 @@ struct Summary {
   double gamma_rad = 0.0, chi_rad = 0.0, mass_kg = 0.0, downrange_m = 0.0;
   OrbitElements orbit;
   double perigee_alt_m = 0.0, apogee_alt_m = 0.0;
+  /// With a launch epoch (launch.epoch_utc, else "" and NaN): the node's right ascension from
+  /// the mean equinox of date [rad] and the local mean solar time of the ascending node [h].
+  std::string epoch_utc;
+  double raan_of_date_rad = std::numeric_limits<double>::quiet_NaN();
+  double ltan_h = std::numeric_limits<double>::quiet_NaN();
   LossBudget losses;
   Extremum max_q_Pa, max_axial_accel_g;
   /// Maximum free-molecular heat flux where the flow is rarefied (Knudsen >= 0.01), and maximum
