@@ -35,6 +35,7 @@ Mission drop_mission(const Mission& parent, const DroppedBody& body) {
   s.reference_area_m2 = body.area_m2;
   s.aerodynamics = body.aerodynamics;
   s.aerodynamics.lift_slope_per_rad = Table1D();  // no lift: a tumbling body
+  s.aerodynamics.lift_coefficient = Table2D();
   c.vehicle.stages.push_back(s);
 
   PhaseConfig fall;

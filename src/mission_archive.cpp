@@ -14,7 +14,7 @@ namespace {
 #define MSLV_VERSION "unknown"
 #endif
 /// The layout's revision and the mslv version: bytes of another build are refused.
-constexpr const char* kTag = "mslv-mission-archive-7 " MSLV_VERSION;
+constexpr const char* kTag = "mslv-mission-archive-8 " MSLV_VERSION;
 
 struct Writer {
   std::string out;
@@ -170,6 +170,8 @@ void visit(A& a, Mission& m) {
       }
     });
     table(a, s.aerodynamics.lift_slope_per_rad);
+    table(a, s.aerodynamics.lift_coefficient);
+    a(s.aerodynamics.lift_source);
     a(s.aerodynamics.cd_scale);
     drop(a, s.drop);
   });

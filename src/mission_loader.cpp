@@ -306,7 +306,7 @@ const Keys kStageKeys = {"name", "inert_mass_kg", "propellant_mass_kg", "isp_vac
                          "nozzle_exit_area_m2", "nozzle_exit_diameter_m", "nozzle_area_factor",
                          "reference_area_m2", "diameter_m", "aero", "drop", "thrust_scale",
                          "burn_time_scale"};
-const Keys kAeroKeys = {"drag", "cd", "file", "lift_slope_per_rad", "lift_slope_file", "cd_scale"};
+const Keys kAeroKeys = {"drag", "cd", "file", "lift_slope_per_rad", "lift_slope_file", "lift_file", "cd_scale"};
 const Keys kItemKeys = {"name", "mass_kg", "drop"};
 const Keys kDropKeys = {"cd", "area_m2"};
 const Keys kFlightKeys = {"max_time_s", "impact_altitude_m", "min_perigee_altitude_m", "phase", "jettison"};
@@ -346,6 +346,8 @@ bool is_throttle(double v) { return v >= 0.0 && v <= 1.0; }
 // that the message names the table's line.
 bool is_drag_coefficient(double v) { return v >= 0.0 && v <= limits::kMaxDragCoefficient; }
 bool is_lift_slope(double v) { return std::abs(v) <= limits::kMaxLiftSlope_per_rad; }
+bool is_lift_angle(double v) { return v >= 0.0 && v <= 90.0; }
+bool is_lift_coefficient(double v) { return std::abs(v) <= 100.0; }
 bool is_thrust(double v) { return v >= 0.0 && v <= limits::kMaxThrust_N; }
 bool is_table_altitude(double v) { return v >= limits::kMinTableAltitude_m && v <= limits::kMaxTableAltitude_m; }
 bool is_density(double v) { return v > 0.0 && v <= limits::kMaxDensity_kgpm3; }
@@ -449,6 +451,49 @@ GravityConfig read_gravity(Table t, const EarthConstants& earth) {
   return out;
 }
 
+/// A table of `value` against Mach (rows) and angle of attack (columns, alpha_deg in the file,
+/// radians in the table) from a CSV in long format: every (mach, alpha_deg) pair of a full
+/// grid, one per row, any order. `what` names the table in messages ("C_D(M, alpha)").
+Table2D read_mach_alpha_table(Table& t, const std::string& key, const CsvTable& csv, const std::string& value,
+                              const std::string& what) {
+  const auto& mach_col = csv.column("mach");
+  const auto& alpha_col = csv.column("alpha_deg");
+  std::vector<double> machs = mach_col, alphas = alpha_col;
+  std::sort(machs.begin(), machs.end());
+  machs.erase(std::unique(machs.begin(), machs.end()), machs.end());
+  std::sort(alphas.begin(), alphas.end());
+  alphas.erase(std::unique(alphas.begin(), alphas.end()), alphas.end());
+  const std::size_t na = alphas.size();
+  std::vector<double> z(machs.size() * na, NAN);
+  std::vector<int> first_line(z.size(), 0);
+  for (std::size_t r = 0; r < csv.rows(); ++r) {
+    const auto i = static_cast<std::size_t>(std::lower_bound(machs.begin(), machs.end(), mach_col[r]) - machs.begin());
+    const auto j = static_cast<std::size_t>(std::lower_bound(alphas.begin(), alphas.end(), alpha_col[r]) - alphas.begin());
+    if (first_line[i * na + j] > 0)
+      t.table_fail(key, csv.path,
+                   "duplicate point mach = " + fmt(mach_col[r]) + ", alpha_deg = " + fmt(alpha_col[r]) +
+                       " (first given at line " + std::to_string(first_line[i * na + j]) + ")",
+                   csv.lines[r]);
+    z[i * na + j] = csv.column(value)[r];
+    first_line[i * na + j] = csv.lines[r];
+  }
+  for (std::size_t i = 0; i < machs.size(); ++i)
+    for (std::size_t j = 0; j < na; ++j)
+      if (first_line[i * na + j] == 0)
+        t.table_fail(key, csv.path,
+                     what + " table lacks the point mach = " + fmt(machs[i]) + ", alpha_deg = " + fmt(alphas[j]) +
+                         ": the long format needs every pair of its " + std::to_string(machs.size()) +
+                         " Mach numbers and " + std::to_string(na) + " angles (" +
+                         std::to_string(machs.size() * na) + " rows), it has " + std::to_string(csv.rows()) + " rows",
+                     0);
+  for (double& al : alphas) al *= kDegToRad;
+  try {
+    return Table2D(machs, alphas, z, csv.path);
+  } catch (const ConfigError& e) {
+    t.table_fail(key, csv.path, e.detail(), 0);
+  }
+}
+
 AerodynamicsConfig read_aero(Table t) {
   AerodynamicsConfig a;
   a.cd_scale = t.number("cd_scale", a.cd_scale, "-");
@@ -464,49 +509,30 @@ AerodynamicsConfig read_aero(Table t) {
     const auto& names = csv.names;
     if (std::find(names.begin(), names.end(), "alpha_deg") == names.end()) {
       c.cd = table1d(t, "file", csv, "mach", "cd");
-    } else {  // long format: every (mach, alpha) pair of a full grid, any order
-      const auto& mach_col = csv.column("mach");
-      const auto& alpha_col = csv.column("alpha_deg");
-      std::vector<double> machs = mach_col, alphas = alpha_col;
-      std::sort(machs.begin(), machs.end());
-      machs.erase(std::unique(machs.begin(), machs.end()), machs.end());
-      std::sort(alphas.begin(), alphas.end());
-      alphas.erase(std::unique(alphas.begin(), alphas.end()), alphas.end());
-      const std::size_t na = alphas.size();
-      std::vector<double> z(machs.size() * na, NAN);
-      std::vector<int> first_line(z.size(), 0);
-      for (std::size_t r = 0; r < csv.rows(); ++r) {
-        const auto i = static_cast<std::size_t>(std::lower_bound(machs.begin(), machs.end(), mach_col[r]) - machs.begin());
-        const auto j = static_cast<std::size_t>(std::lower_bound(alphas.begin(), alphas.end(), alpha_col[r]) - alphas.begin());
-        if (first_line[i * na + j] > 0)
-          t.table_fail("file", csv.path,
-                       "duplicate point mach = " + fmt(mach_col[r]) + ", alpha_deg = " + fmt(alpha_col[r]) +
-                           " (first given at line " + std::to_string(first_line[i * na + j]) + ")",
-                       csv.lines[r]);
-        z[i * na + j] = csv.column("cd")[r];
-        first_line[i * na + j] = csv.lines[r];
-      }
-      for (std::size_t i = 0; i < machs.size(); ++i)
-        for (std::size_t j = 0; j < na; ++j)
-          if (first_line[i * na + j] == 0)
-            t.table_fail("file", csv.path,
-                         "C_D(M, alpha) table lacks the point mach = " + fmt(machs[i]) + ", alpha_deg = " +
-                             fmt(alphas[j]) + ": the long format needs every pair of its " +
-                             std::to_string(machs.size()) + " Mach numbers and " + std::to_string(na) +
-                             " angles (" + std::to_string(machs.size() * na) + " rows), it has " +
-                             std::to_string(csv.rows()) + " rows",
-                         0);
-      for (double& al : alphas) al *= kDegToRad;
-      try {
-        c.cd = Table2D(machs, alphas, z, csv.path);
-      } catch (const ConfigError& e) {
-        t.table_fail("file", csv.path, e.detail(), 0);
-      }
+    } else {
+      c.cd = read_mach_alpha_table(t, "file", csv, "cd", "C_D(M, alpha)");
     }
     a.drag = c;
   }
   const bool slope_file = t.has("lift_slope_file"), slope_value = t.has("lift_slope_per_rad");
   if (slope_file && slope_value) t.fail("lift_slope_per_rad", "give lift_slope_per_rad or lift_slope_file, not both");
+  if (t.has("lift_file")) {
+    if (slope_file || slope_value)
+      t.fail("lift_file", "give a lift table (lift_file) or a lift-curve slope (lift_slope_per_rad, lift_slope_file), not both");
+    const CsvTable csv = t.csv("lift_file", {"mach", "alpha_deg", "cl"});
+    each_row(t, "lift_file", csv, "mach", is_non_negative, ">= 0");
+    each_row(t, "lift_file", csv, "alpha_deg", is_lift_angle, "between 0 and 90 deg (C_L is odd in alpha: give alpha >= 0)");
+    each_row(t, "lift_file", csv, "cl", is_lift_coefficient, "between -100 and 100");
+    const auto& alpha_col = csv.column("alpha_deg");
+    for (std::size_t r = 0; r < csv.rows(); ++r)
+      if (alpha_col[r] == 0.0 && csv.column("cl")[r] != 0.0)
+        t.table_fail("lift_file", csv.path, "C_L at alpha_deg = 0 must be 0 (odd in alpha), got " + fmt(csv.column("cl")[r]),
+                     csv.lines[r]);
+    if (*std::min_element(alpha_col.begin(), alpha_col.end()) != 0.0)
+      t.table_fail("lift_file", csv.path, "the table must start at alpha_deg = 0 (C_L = 0 there)", 0);
+    a.lift_source = csv.path;
+    a.lift_coefficient = read_mach_alpha_table(t, "lift_file", csv, "cl", "C_L(M, alpha)");
+  }
   if (slope_file) {
     const CsvTable csv = t.csv("lift_slope_file", {"mach", "cl_alpha_per_rad"});
     each_row(t, "lift_slope_file", csv, "cl_alpha_per_rad", is_lift_slope, "between -100 and 100 1/rad");

@@ -226,6 +226,20 @@ void validate(const Mission& m) {
     }
     for (double slope : s.aerodynamics.lift_slope_per_rad.y())
       in_range(k + ".aero.lift_slope_per_rad", slope, -kMaxLiftSlope_per_rad, kMaxLiftSlope_per_rad, " 1/rad");
+    if (const Table2D& cl = s.aerodynamics.lift_coefficient; !cl.empty()) {
+      const std::string lk = k + ".aero.lift_file";
+      if (!s.aerodynamics.lift_slope_per_rad.empty())
+        throw ConfigError("give a lift table or a lift-curve slope, not both", "", lk);
+      if (cl.y().front() != 0.0)
+        throw ConfigError("the C_L(M, alpha) table must start at alpha = 0 (C_L is odd in alpha)", "", lk);
+      for (double a : cl.y()) in_range(lk + " (alpha)", a * kRadToDeg, 0.0, 90.0, " deg");
+      for (std::size_t i = 0; i < cl.x().size(); ++i) {
+        if (cl.z()[i * cl.y().size()] != 0.0)
+          throw ConfigError("C_L at alpha = 0 must be 0 (odd in alpha); Mach " + std::to_string(cl.x()[i]) + " has " +
+                                std::to_string(cl.z()[i * cl.y().size()]), "", lk);
+        for (std::size_t j = 0; j < cl.y().size(); ++j) in_range(lk + " (C_L)", cl.z()[i * cl.y().size() + j], -100.0, 100.0);
+      }
+    }
     build_under(k + ".aero", [&] { make_aerodynamics(s.aerodynamics); });
   }
   std::set<std::string> items;

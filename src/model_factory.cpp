@@ -66,7 +66,7 @@ double keplerian_mu(const Mission& mission) {
 }
 
 std::shared_ptr<const Aerodynamics> make_aerodynamics(const AerodynamicsConfig& config) {
-  LiftSlope lift(config.lift_slope_per_rad);
+  const Lift lift = config.lift_coefficient.empty() ? Lift(config.lift_slope_per_rad) : Lift(config.lift_coefficient);
   return std::visit(Overloaded{
       [&](const PaperDragConfig&) -> std::shared_ptr<const Aerodynamics> {
         return std::make_shared<PaperDragCorrelation>(lift);

@@ -513,6 +513,14 @@ class AerodynamicsConfig:
     def drag(self, arg1: PaperDragConfig | ConstantDragConfig | TableDragConfig) -> None:
         ...
     @property
+    def lift_coefficient(self) -> Table2D:
+        """
+        C_L over (Mach, alpha >= 0 [rad]), odd in alpha (Table2D, a copy; empty = use lift_slope_per_rad).
+        """
+    @lift_coefficient.setter
+    def lift_coefficient(self, arg1: Table2D) -> None:
+        ...
+    @property
     def lift_slope_per_rad(self) -> Table1D:
         """
         dC_L/dalpha against Mach [1/rad] (Table1D, a copy; empty = no lift).

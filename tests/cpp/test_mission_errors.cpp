@@ -535,6 +535,32 @@ TEST_CASE("mission errors: C_D(M, alpha) table with a missing grid point", "[err
   }
 }
 
+TEST_CASE("mission errors: C_L(M, alpha) lift table", "[errors][lift]") {
+  TempDir tmp;
+  const std::string text =
+      edit(kBase, "aero = { drag = \"constant\", cd = 0.3 }", "aero = { drag = \"constant\", cd = 0.3, lift_file = \"cl.csv\" }");
+  SECTION("loads as a table over Mach and alpha in radians") {
+    tmp.write("cl.csv", "mach,alpha_deg,cl\n0.5,0,0\n0.5,10,0.3\n2.0,0,0\n2.0,10,0.25\n");
+    const auto m = mslv::load_mission_string(text, tmp.dir(), kFile);
+    const mslv::Table2D& cl = m.vehicle.stages[1].aerodynamics.lift_coefficient;
+    CHECK(cl(2.0, 5.0 * mslv::kPi / 180.0) == Approx(0.125));
+    CHECK(cl(1.25, 10.0 * mslv::kPi / 180.0) == Approx(0.275));
+  }
+  SECTION("C_L at zero angle must be zero, with the file's line") {
+    const std::string csv = tmp.write("cl.csv", "mach,alpha_deg,cl\n0.5,0,0\n0.5,10,0.3\n2.0,0,0.01\n2.0,10,0.25\n");
+    check_error(error_of(text, tmp.dir()), "vehicle.stage[2].aero.lift_file", 4, {"must be 0 (odd in alpha)"}, csv);
+  }
+  SECTION("negative angles are refused") {
+    const std::string csv = tmp.write("cl.csv", "mach,alpha_deg,cl\n0.5,-10,-0.3\n0.5,0,0\n0.5,10,0.3\n");
+    check_error(error_of(text, tmp.dir()), "vehicle.stage[2].aero.lift_file", 2, {"give alpha >= 0"}, csv);
+  }
+  SECTION("a lift table and a slope together are refused") {
+    tmp.write("cl.csv", "mach,alpha_deg,cl\n0.5,0,0\n0.5,10,0.3\n");
+    const std::string both = edit(text, "lift_file = \"cl.csv\"", "lift_file = \"cl.csv\", lift_slope_per_rad = 2.0");
+    check_error(error_of(both, tmp.dir()), "vehicle.stage[2].aero.lift_file", line_of(both, "aero = {"), {"not both"});
+  }
+}
+
 TEST_CASE("mission errors: atmosphere table with a non-positive density", "[errors]") {
   TempDir tmp;
   const std::string csv = tmp.write("atm.csv",

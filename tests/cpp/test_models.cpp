@@ -65,7 +65,7 @@ TEST_CASE("table aerodynamics interpolate linearly and clamp", "[aero]") {
   CHECK_THAT(t1.drag_coefficient(0.9, 0.0), WithinRel(0.495, 1e-12));
   CHECK_THAT(t1.drag_coefficient(5.0, 0.0), WithinRel(0.69, 1e-15));
   CHECK_THAT(t1.drag_coefficient(0.1, 0.0), WithinRel(0.35, 1e-15));
-  const TableAerodynamics t2(Table2D({1.0, 2.0}, {0.0, 0.1}, {0.5, 0.7, 0.3, 0.6}), LiftSlope(Table1D({0.0}, {2.0})));
+  const TableAerodynamics t2(Table2D({1.0, 2.0}, {0.0, 0.1}, {0.5, 0.7, 0.3, 0.6}), Lift(Table1D({0.0}, {2.0})));
   CHECK_THAT(t2.drag_coefficient(1.5, 0.05), WithinRel(0.25 * (0.5 + 0.7 + 0.3 + 0.6), 1e-12));
   CHECK_THAT(t2.lift_slope_per_rad(3.0), WithinRel(2.0, 1e-15));
 }

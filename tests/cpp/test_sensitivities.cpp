@@ -97,6 +97,23 @@ TEST_CASE("default mission: sensitivities to steering, launch, mass, engine and 
   });
 }
 
+TEST_CASE("tabulated lift: sensitivities through the tabulated alpha solver", "[sensitivity][lift]") {
+  // C_L = 2 alpha to 4 deg, half that slope beyond (aero.lift_file form), on the lifting stages:
+  // the gamma programs' alpha comes from solve_alpha_tabulated and its implicit derivative.
+  Mission m = load("mslv_default.toml");
+  const double k = kPi / 180.0, a1 = 4.0 * k, a2 = 30.0 * k, c1 = 2.0 * a1, c2 = c1 + (a2 - a1);
+  for (auto& s : m.vehicle.stages) {
+    if (s.aerodynamics.lift_slope_per_rad.empty()) continue;
+    s.aerodynamics.lift_slope_per_rad = Table1D();
+    s.aerodynamics.lift_coefficient = Table2D({0.0, 5.0}, {0.0, a1, a2}, {0.0, c1, c2, 0.0, 0.8 * c1, 0.8 * c2});
+  }
+  check_against_differences(m, {
+      {"flight.phase[2].steering.gamma_end_deg", 0.03},
+      {"flight.phase[2].pitch_kick_deg", 0.004},
+      {"vehicle.payload_mass_kg", 0.2},
+  });
+}
+
 TEST_CASE("VEGA: sensitivities through a coast duration, an apogee cut-off and the AVUM restart", "[sensitivity]") {
   check_against_differences(load("vega.toml"), {
       {"flight.phase[4].end.duration_s", 0.05},

@@ -54,7 +54,10 @@ struct FlightConditionsT {
   T alpha_rad = 0.0, beta_rad = 0.0;
   bool alpha_limited = false;        ///< the commanded flight-path rate needed |alpha| > alpha_max
   bool thrust_limited = false;       ///< the phase's thrust-acceleration limit throttles the engine
-  T cd = 0.0, cl_alpha_per_rad = 0.0;
+  T cd = 0.0;
+  /// C_L / alpha [1/rad]: the lift-curve slope of a linear lift, the secant C_L(alpha_t) / alpha_t
+  /// of a tabulated one (its slope at 0 when alpha_t = 0).
+  T cl_alpha_per_rad = 0.0;
   T drag_N = 0.0, lift_N = 0.0, side_force_N = 0.0;
   T force_along_N = 0.0, force_normal_N = 0.0, force_side_N = 0.0;  ///< F_V, F_N, F_S
   RotatingFrameTermsT<T> frame;      ///< gravity/centrifugal/Coriolis accelerations
@@ -91,6 +94,52 @@ T solve_alpha(const T& thrust_N, const T& k_N, const T& f_N, const T& alpha_max_
     if (abs(value_of(step)) < 1e-15) break;
   }
   return a > cap ? cap : a < -cap ? T(-cap) : a;
+}
+
+/// Solves T sin(alpha) + q S C_L(M, |alpha|) sign(alpha) = f for alpha with a tabulated lift,
+/// |alpha| <= alpha_max (pi/2 when alpha_max <= 0): Newton kept inside a bracket (bisection when
+/// a step leaves it; C_L is piecewise linear), on values; then one Newton step in T, so that an
+/// AutoDiff alpha carries the implicit-function derivative. Sets `limited` when the limit binds
+/// (the force is taken as increasing with alpha up to alpha_max, i.e. no stall inside it).
+template <class T>
+T solve_alpha_tabulated(const T& thrust_N, const T& qs, const Lift& lift, const T& mach, const T& f_N,
+                        const T& alpha_max_rad, bool& limited) {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const double cap = value_of(alpha_max_rad) > 0.0 ? value_of(alpha_max_rad) : 0.5 * kPi;
+  const double th = value_of(thrust_N), q = value_of(qs), m = value_of(mach), f = value_of(f_N);
+  limited = false;
+  if (f == 0.0) return T(0.0);
+  const double sign = f > 0.0 ? 1.0 : -1.0, target = std::abs(f);
+  auto force = [&](double a) { return th * std::sin(a) + q * lift.coefficient(m, a); };  // a >= 0
+  if (!(force(cap) > target)) {
+    limited = true;
+    return T(sign * cap);
+  }
+  double lo = 0.0, hi = cap, a = target / std::max(th + q * lift.slope(m), 1e-300);
+  for (int i = 0; i < 60; ++i) {
+    if (!(a > lo && a < hi)) a = 0.5 * (lo + hi);
+    const double g = force(a) - target;
+    if (g == 0.0) break;
+    (g < 0.0 ? lo : hi) = a;
+    const double dg = th * std::cos(a) + q * lift.coefficient_slope(m, a);
+    const double next = dg > 0.0 ? a - g / dg : 0.5 * (lo + hi);
+    if (std::abs(next - a) <= 1e-15 * std::max(1.0, a) || hi - lo <= 1e-15) {
+      a = next;
+      break;
+    }
+    a = next;
+  }
+  a = std::min(std::max(a, 0.0), cap);
+  // One Newton step in T at the converged value: the value moves by rounding only, the
+  // derivative becomes -(dg/dp) / (dg/dalpha).
+  const T at = T(sign * a);
+  const T aa = T(a);
+  const T cl = lift.coefficient(mach, aa);
+  const T g = thrust_N * sin(at) + qs * (sign > 0.0 ? cl : T(-cl)) - f_N;
+  const T dg = thrust_N * cos(at) + qs * lift.coefficient_slope(mach, aa);
+  return value_of(dg) > 0.0 ? T(at - g / dg) : at;
 }
 
 /// Angle between the thrust axis (alpha, beta in the velocity frame) and the velocity [rad]:
@@ -189,7 +238,8 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
                                   env.earth.rotation_radps);
 
   const T qs = fc.q_Pa * stage.reference_area_m2;
-  fc.cl_alpha_per_rad = stage.aerodynamics->lift_slope_per_rad(fc.mach);
+  const Lift& lift = stage.aerodynamics->lift();
+  fc.cl_alpha_per_rad = lift.slope(fc.mach);
   switch (cmd.mode) {
     case SteeringMode::kHold:
       break;
@@ -199,8 +249,10 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
       break;
     case SteeringMode::kFlightPathRate: {
       const T f_required = k.mass_kg * (v * cmd.gamma_rate_radps - fc.frame.normal);
-      fc.alpha_rad = solve_alpha(fc.thrust_N, T(qs * fc.cl_alpha_per_rad), f_required,
-                                 cmd.alpha_max_rad, fc.alpha_limited);
+      fc.alpha_rad = lift.linear() ? solve_alpha(fc.thrust_N, T(qs * fc.cl_alpha_per_rad), f_required,
+                                                 cmd.alpha_max_rad, fc.alpha_limited)
+                                   : solve_alpha_tabulated(fc.thrust_N, qs, lift, fc.mach, f_required,
+                                                           cmd.alpha_max_rad, fc.alpha_limited);
       break;
     }
   }
@@ -222,6 +274,10 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
   const T total_alpha = total_angle_of_attack(fc.alpha_rad, fc.beta_rad, fc.sin_alpha, ca, fc.sin_beta, fc.cos_beta);
   fc.cd = stage.cd_scale * stage.aerodynamics->drag_coefficient(fc.mach, total_alpha);
   fc.drag_N = qs * fc.cd;
+  if (!lift.linear()) {  // the normal force C_L(M, alpha_t) q S in the plane of alpha_t
+    const T cl = lift.coefficient(fc.mach, total_alpha);
+    if (value_of(total_alpha) > 0.0) fc.cl_alpha_per_rad = cl / total_alpha;  // the secant C_L / alpha_t
+  }
   fc.lift_N = qs * fc.cl_alpha_per_rad * fc.alpha_rad;
   fc.side_force_N = qs * fc.cl_alpha_per_rad * fc.beta_rad;
   fc.force_along_N = fc.thrust_N * ca * fc.cos_beta - fc.drag_N;

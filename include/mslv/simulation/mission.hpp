@@ -45,6 +45,9 @@ struct TableDragConfig {
 struct AerodynamicsConfig {
   std::variant<PaperDragConfig, ConstantDragConfig, TableDragConfig> drag;
   Table1D lift_slope_per_rad;  ///< dC_L/dalpha against Mach; empty = no lift
+  /// C_L(M, alpha >= 0 [rad]), odd in alpha; when given it replaces lift_slope_per_rad.
+  Table2D lift_coefficient;
+  std::string lift_source;     ///< the CSV lift_coefficient was read from (messages)
   double cd_scale = 1.0;       ///< multiplies C_D, whatever the drag model (a drag dispersion)
 };
 

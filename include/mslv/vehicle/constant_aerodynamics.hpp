@@ -7,14 +7,14 @@ namespace mslv {
 
 class ConstantAerodynamics final : public Aerodynamics {
  public:
-  explicit ConstantAerodynamics(double cd, LiftSlope lift = {}) : cd_(cd), lift_(std::move(lift)) {}
+  explicit ConstantAerodynamics(double cd, Lift lift = {}) : cd_(cd), lift_(std::move(lift)) {}
   MSLV_AERODYNAMICS_OVERRIDES
 
  private:
   template <class T>
   T cd(const T&, const T&) const { return T(cd_); }
   double cd_;
-  LiftSlope lift_;
+  Lift lift_;
 };
 
 }  // namespace mslv

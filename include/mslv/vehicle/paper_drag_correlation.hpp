@@ -11,7 +11,7 @@ namespace mslv {
 /// peak 0.6725 just below M = 1.3). The printed 0.765/M^2 and "C_Dmax = 0.067" are garbles.
 class PaperDragCorrelation final : public Aerodynamics {
  public:
-  explicit PaperDragCorrelation(LiftSlope lift = {}) : lift_(std::move(lift)) {}
+  explicit PaperDragCorrelation(Lift lift = {}) : lift_(std::move(lift)) {}
   template <class T>
   static T cd(const T& mach) {
     using std::sqrt;
@@ -24,7 +24,7 @@ class PaperDragCorrelation final : public Aerodynamics {
  private:
   template <class T>
   static T cd(const T& mach, const T&) { return cd(mach); }
-  LiftSlope lift_;
+  Lift lift_;
 };
 
 }  // namespace mslv

@@ -10,10 +10,10 @@ namespace mslv {
 class TableAerodynamics final : public Aerodynamics {
  public:
   /// C_D against Mach only.
-  explicit TableAerodynamics(Table1D cd_vs_mach, LiftSlope lift = {})
+  explicit TableAerodynamics(Table1D cd_vs_mach, Lift lift = {})
       : cd_(std::move(cd_vs_mach)), lift_(std::move(lift)) {}
   /// C_D against Mach (rows) and angle of attack in radians (columns).
-  explicit TableAerodynamics(Table2D cd_vs_mach_alpha, LiftSlope lift = {})
+  explicit TableAerodynamics(Table2D cd_vs_mach_alpha, Lift lift = {})
       : cd_(std::move(cd_vs_mach_alpha)), lift_(std::move(lift)) {}
   MSLV_AERODYNAMICS_OVERRIDES
 
@@ -24,7 +24,7 @@ class TableAerodynamics final : public Aerodynamics {
     return std::get<Table2D>(cd_)(mach, alpha_rad);
   }
   std::variant<Table1D, Table2D> cd_;
-  LiftSlope lift_;
+  Lift lift_;
 };
 
 }  // namespace mslv
