@@ -166,8 +166,13 @@ void bind_mission(py::module_& m) {
               "PaperDragConfig, ConstantDragConfig or TableDragConfig (returned by reference: edits stick).");
   def_value(aero, "lift_slope_per_rad", &AerodynamicsConfig::lift_slope_per_rad,
             "dC_L/dalpha against Mach [1/rad] (Table1D, a copy; empty = no lift).");
-  def_value(aero, "lift_coefficient", &AerodynamicsConfig::lift_coefficient,
-            "C_L over (Mach, alpha >= 0 [rad]), odd in alpha (Table2D, a copy; empty = use lift_slope_per_rad).");
+  aero.def_property(
+      "lift_coefficient", [](const AerodynamicsConfig& a) { return a.lift_coefficient; },
+      [](AerodynamicsConfig& a, const Table2D& t) {
+        a.lift_coefficient = t;
+        a.lift_source.clear();
+      },
+      "C_L over (Mach, alpha >= 0 [rad]), odd in alpha (Table2D, a copy; empty = use lift_slope_per_rad).");
   aero.def_readwrite("cd_scale", &AerodynamicsConfig::cd_scale, "Multiplies C_D, whatever the drag model [-].");
 
   py::class_<StageConfig> stage(m, "StageConfig", "One stage ([[vehicle.stage]] in a mission file). SI units.");

@@ -186,7 +186,8 @@ void bind_simulation(py::module_& m) {
       .def_readonly("beta_rad", &FlightConditions::beta_rad, "Sideslip [rad].")
       .def_readonly("alpha_limited", &FlightConditions::alpha_limited)
       .def_readonly("cd", &FlightConditions::cd)
-      .def_readonly("cl_alpha_per_rad", &FlightConditions::cl_alpha_per_rad, "[1/rad]")
+      .def_readonly("cl_alpha_per_rad", &FlightConditions::cl_alpha_per_rad,
+                    "C_L / alpha [1/rad]: the lift-curve slope, or with a lift table the secant C_L(alpha_t) / alpha_t")
       .def_readonly("drag_N", &FlightConditions::drag_N)
       .def_readonly("lift_N", &FlightConditions::lift_N)
       .def_readonly("side_force_N", &FlightConditions::side_force_N)

@@ -232,12 +232,12 @@ void validate(const Mission& m) {
         throw ConfigError("give a lift table or a lift-curve slope, not both", "", lk);
       if (cl.y().front() != 0.0)
         throw ConfigError("the C_L(M, alpha) table must start at alpha = 0 (C_L is odd in alpha)", "", lk);
-      for (double a : cl.y()) in_range(lk + " (alpha)", a * kRadToDeg, 0.0, 90.0, " deg");
+      for (double a : cl.y()) in_range(lk, a * kRadToDeg, 0.0, 90.0, " deg (alpha)");
       for (std::size_t i = 0; i < cl.x().size(); ++i) {
         if (cl.z()[i * cl.y().size()] != 0.0)
           throw ConfigError("C_L at alpha = 0 must be 0 (odd in alpha); Mach " + std::to_string(cl.x()[i]) + " has " +
                                 std::to_string(cl.z()[i * cl.y().size()]), "", lk);
-        for (std::size_t j = 0; j < cl.y().size(); ++j) in_range(lk + " (C_L)", cl.z()[i * cl.y().size() + j], -100.0, 100.0);
+        for (std::size_t j = 0; j < cl.y().size(); ++j) in_range(lk, cl.z()[i * cl.y().size() + j], -100.0, 100.0, " (C_L)");
       }
     }
     build_under(k + ".aero", [&] { make_aerodynamics(s.aerodynamics); });
@@ -282,6 +282,10 @@ void validate(const Mission& m) {
       throw ConfigError("a coast phase needs an end condition (e.g. end = { duration_s = 10 })", "", k + ".end");
     in_range(k + ".pitch_kick_deg", p.pitch_kick_rad * kRadToDeg, 0.0, 89.0, " deg");
     in_range(k + ".max_thrust_accel_g", p.max_thrust_accel_g, 0.0, 1000.0, " g (0 = no limit)");
+    if (p.throttle_curve) {
+      for (double x : p.throttle_curve->x()) in_range(k + ".throttle_curve", x, 0.0, 1e10, " s (time since the phase began)");
+      for (double y : p.throttle_curve->y()) in_range(k + ".throttle_curve", y, 0.0, 1.0, " (throttle)");
+    }
     if (!p.thrust && (p.max_thrust_accel_g > 0.0 || p.throttle_curve))
       throw ConfigError("a throttle limit or schedule needs a burning phase (thrust = true)", "",
                         k + (p.throttle_curve ? ".throttle_curve" : ".max_thrust_accel_g"));

@@ -154,6 +154,9 @@ const Us76UpperProfile& us76_upper_profile() {
     // from 5 to 60 km; every switch altitude is a node); each sampling cell is two steps.
     constexpr int kFineSteps = static_cast<int>((Us76UpperProfile::kSplit_m - kZ7) / 125.0);
     constexpr int kSteps = kFineSteps + static_cast<int>((kZ12 - Us76UpperProfile::kSplit_m) / 500.0);
+    constexpr int kPerCell = 2;  // integration steps per sampling cell
+    static_assert(kFineSteps / kPerCell == static_cast<int>(Us76UpperProfile::kFineCells));
+    static_assert(125.0 * kPerCell == Us76UpperProfile::kFineCell_m && 500.0 * kPerCell == Us76UpperProfile::kCoarseCell_m);
     auto altitude = [](int s) {
       return s <= kFineSteps ? kZ7 + 125.0 * s : Us76UpperProfile::kSplit_m + 500.0 * (s - kFineSteps);
     };
@@ -213,7 +216,6 @@ const Us76UpperProfile& us76_upper_profile() {
       ln_p = std::log(sum_n * kBoltzmann * t);
       dln_p = sum_dn / sum_n + dt_dz / t;
     };
-    constexpr int kPerCell = 2;
     const int cells = kSteps / kPerCell;
     p.cells.resize(static_cast<std::size_t>(cells));
     std::array<double, kGases> n{};

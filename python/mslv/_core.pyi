@@ -2480,7 +2480,7 @@ class FlightConditions:
     @property
     def cl_alpha_per_rad(self) -> float:
         """
-        [1/rad]
+        C_L / alpha [1/rad]: the lift-curve slope, or with a lift table the secant C_L(alpha_t) / alpha_t
         """
     @property
     def drag_N(self) -> float:

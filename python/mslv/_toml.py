@@ -1,12 +1,13 @@
 """A small TOML writer for mission dictionaries (the mission-file schema as nested dicts).
 
-Only what mission files use: tables, arrays of tables, strings, booleans, numbers and arrays of
-them. The text goes through the same loader and validation as a file
+Only what mission files use: tables, arrays of tables, strings, booleans, numbers, offset
+date-times (written as ISO 8601 strings) and arrays of them. The text goes through the same loader and validation as a file
 (``load_mission_string``), so a dict mission gets exactly the file's checks and messages.
 """
 
 from __future__ import annotations
 
+import datetime
 import json
 import math
 import numbers
@@ -45,6 +46,10 @@ def _value(v: Any, path: str) -> str:
         return repr(f)
     if isinstance(v, str):
         return json.dumps(v, ensure_ascii=False)
+    if isinstance(v, datetime.datetime):  # e.g. launch.epoch_utc read back by tomllib
+        if v.tzinfo is None:
+            raise TypeError(f"{path}: a date-time needs a time zone (as the mission file does)")
+        return json.dumps(v.isoformat(), ensure_ascii=False)
     if isinstance(v, Mapping):  # a table inside an array: inline
         return "{ " + ", ".join(f"{_key(k)} = {_value(x, path + '.' + str(k))}" for k, x in v.items()) + " }"
     if hasattr(v, "tolist") and not isinstance(v, (str, bytes)):  # numpy arrays and scalars

@@ -258,7 +258,8 @@ def _set_path(doc: Dict[str, Any], path: str, value: float) -> None:
 def _rebase_files(node: Any, src_dir: str, dst_dir: str) -> None:
     if isinstance(node, dict):
         for k, v in node.items():
-            if isinstance(v, str) and (k == "file" or k.endswith("_file")) and not os.path.isabs(v):
+            names_file = k in ("file", "thrust_curve", "throttle_curve") or k.endswith("_file")
+            if isinstance(v, str) and names_file and not os.path.isabs(v):
                 node[k] = os.path.relpath(os.path.join(src_dir, v), dst_dir)
             else:
                 _rebase_files(v, src_dir, dst_dir)

@@ -102,3 +102,25 @@ TEST_CASE("throttle schedule: half thrust doubles the burn; a schedule on a coas
   worse.flight.phases[4].max_thrust_accel_g = -1.0;
   CHECK_THROWS_AS(validate(worse), ConfigError);
 }
+
+TEST_CASE("a throttled gamma(mu) program still flies its program: the law sees the throttled mass flow", "[throttle][steering]") {
+  // The S2 burn's program commands gamma(mu) through its feed-forward d(gamma)/d(mu) mu_dot, so
+  // it must be given the mass flow the engine really has. Burn-out is at the same mu whatever
+  // the throttle (the same propellant), so on the program the flight-path angle there is the
+  // same too (alpha_max raised so that the weaker thrust can still turn the vehicle; the fairing
+  // kept on, since its drop at a heat-flux threshold would move mu's scale with the throttle).
+  double reference = 0.0;
+  for (double eta : {1.0, 0.8, 0.6}) {
+    Mission m = default_mission();
+    auto& program = std::get<GammaProgramConfig>(m.flight.phases[2].steering);
+    program.alpha_max_rad = 40.0 * kPi / 180.0;
+    m.flight.jettison_events.clear();
+    m.flight.phases[2].throttle_curve = Table1D({0.0}, {eta});
+    Simulation sim(m);
+    sim.run();
+    const EventRecord& end = find_event(sim, "S2 burn end, S2 separation");
+    INFO("throttle " << eta << ": gamma at S2 burn-out " << end.gamma_rad * 180.0 / kPi << " deg");
+    if (eta == 1.0) reference = end.gamma_rad;
+    CHECK_THAT(end.gamma_rad * 180.0 / kPi, WithinAbs(reference * 180.0 / kPi, 1e-6));
+  }
+}

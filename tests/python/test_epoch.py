@@ -63,3 +63,22 @@ def test_a_bad_epoch_names_the_key():
     with pytest.raises(mslv.ConfigError, match="epoch_utc"):
         mslv.load_mission_string('[launch]\nepoch_utc = 2026-06-21T01:52:00\n' + open(VEGA).read().split("[launch]", 1)[1],
                                  base_dir=os.path.dirname(VEGA))
+
+
+def test_save_mission_keeps_an_unquoted_epoch(tmp_path):
+    """A TOML date-time in the file (epoch_utc = 2026-06-21T01:52:00Z) survives save_mission."""
+    text = open(VEGA).read().replace("[launch]\n", "[launch]\nepoch_utc = 2026-06-21T01:52:00Z\n", 1)
+    src = tmp_path / "vega_epoch.toml"
+    src.write_text(text)
+    # the tables the mission names stay where they are: point at them from the copy
+    src.write_text(text.replace('"../', '"' + os.path.join(ROOT, "data") + '/'))
+    m = mslv.load_mission(str(src))
+    out = tmp_path / "saved" / "mission.toml"
+    out.parent.mkdir()
+    mslv.save_mission(m, str(out), changed={"vehicle.payload_mass_kg": 1400.0})
+    again = mslv.load_mission(str(out))
+    assert again.vehicle.payload_mass_kg == 1400.0
+    assert again.launch.epoch_utc.startswith("2026-06-21T01:52:00")
+    a, b = mslv.simulate(again).summary["orbit"], mslv.simulate(m).summary["orbit"]
+    # the same epoch: the same sidereal time between the two RAANs (the flights differ by payload)
+    assert (a["raan_of_date_deg"] - a["raan_deg"]) % 360.0 == pytest.approx((b["raan_of_date_deg"] - b["raan_deg"]) % 360.0, abs=1e-9)

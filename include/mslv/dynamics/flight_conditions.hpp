@@ -53,7 +53,6 @@ struct FlightConditionsT {
   SteeringMode mode = SteeringMode::kAttitude;
   T alpha_rad = 0.0, beta_rad = 0.0;
   bool alpha_limited = false;        ///< the commanded flight-path rate needed |alpha| > alpha_max
-  bool thrust_limited = false;       ///< the phase's thrust-acceleration limit throttles the engine
   T cd = 0.0;
   /// C_L / alpha [1/rad]: the lift-curve slope of a linear lift, the secant C_L(alpha_t) / alpha_t
   /// of a tabulated one (its slope at 0 when alpha_t = 0).
@@ -110,15 +109,18 @@ T solve_alpha_tabulated(const T& thrust_N, const T& qs, const Lift& lift, const 
   const double cap = value_of(alpha_max_rad) > 0.0 ? value_of(alpha_max_rad) : 0.5 * kPi;
   const double th = value_of(thrust_N), q = value_of(qs), m = value_of(mach), f = value_of(f_N);
   limited = false;
-  if (f == 0.0) return T(0.0);
-  const double sign = f > 0.0 ? 1.0 : -1.0, target = std::abs(f);
+  if (th + q * std::abs(lift.slope(m)) <= 1e-9) {  // neither thrust nor lift to turn with
+    limited = f != 0.0;
+    return T(0.0);
+  }
+  const double sign = f >= 0.0 ? 1.0 : -1.0, target = std::abs(f);
   auto force = [&](double a) { return th * std::sin(a) + q * lift.coefficient(m, a); };  // a >= 0
   if (!(force(cap) > target)) {
     limited = true;
-    return T(sign * cap);
+    return value_of(alpha_max_rad) > 0.0 ? T(sign * alpha_max_rad) : T(sign * cap);  // d/d(alpha_max) kept
   }
   double lo = 0.0, hi = cap, a = target / std::max(th + q * lift.slope(m), 1e-300);
-  for (int i = 0; i < 60; ++i) {
+  for (int i = 0; i < 60 && target > 0.0; ++i) {
     if (!(a > lo && a < hi)) a = 0.5 * (lo + hi);
     const double g = force(a) - target;
     if (g == 0.0) break;
@@ -131,7 +133,8 @@ T solve_alpha_tabulated(const T& thrust_N, const T& qs, const Lift& lift, const 
     }
     a = next;
   }
-  a = std::min(std::max(a, 0.0), cap);
+  if (target == 0.0) a = 0.0;
+  else if (!(a >= lo && a <= hi)) a = 0.5 * (lo + hi);
   // One Newton step in T at the converged value: the value moves by rounding only, the
   // derivative becomes -(dg/dp) / (dg/dalpha).
   const T at = T(sign * a);
@@ -203,33 +206,35 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
   in.chi_rad = k.chi_rad;
   in.mass_kg = k.mass_kg;
   in.mass_fraction = fc.mass_fraction;
-  in.mass_fraction_rate_ps = mdot_full / seg.stage_ignition_mass_kg;
+  // The phase's own throttle, before the steering law (which sees the thrust and mass flow it
+  // will get): its schedule, then the thrust-acceleration limit T/m = (eta T_vac - eps A_e p) / m
+  // <= a_max. The law's own throttle can only lower it further.
+  T phase_throttle = seg.thrusting ? T(1.0) : T(0.0);
+  if (seg.thrusting && seg.throttle_curve) {
+    const T scheduled = (*seg.throttle_curve)(T(k.t_s - seg.phase_start_time_s));
+    if (scheduled < phase_throttle) phase_throttle = scheduled < 0.0 ? T(0.0) : scheduled;
+  }
+  if (seg.thrusting && seg.max_thrust_accel_mps2 > 0.0 && t_vac_full > 0.0) {
+    const T back = stage.engine.exit_area_factor * stage.engine.nozzle_exit_area_m2 * fc.air.pressure_Pa;
+    const T cap = (seg.max_thrust_accel_mps2 * k.mass_kg + back) / t_vac_full;
+    if (cap < phase_throttle) phase_throttle = cap < 0.0 ? T(0.0) : cap;
+  }
+  const bool full = value_of(phase_throttle) == 1.0;
+  in.mass_fraction_rate_ps = (full ? mdot_full : T(phase_throttle * mdot_full)) / seg.stage_ignition_mass_kg;
   in.mach = fc.mach;
   in.q_Pa = fc.q_Pa;
-  in.thrust_N = stage.engine.thrust(t_vac_full, fc.air.pressure_Pa);
+  in.thrust_N = stage.engine.thrust(full ? t_vac_full : T(phase_throttle * t_vac_full), fc.air.pressure_Pa);
   const SteeringCommandT<T> cmd = seg.steering->command(in);
 
   fc.mode = cmd.mode;
-  fc.throttle = seg.thrusting ? (cmd.throttle < 0.0 ? T(0.0) : cmd.throttle > 1.0 ? T(1.0) : cmd.throttle) : T(0.0);
-  if (seg.thrusting && seg.throttle_curve) {  // the phase's schedule, when it asks for less
-    const T scheduled = (*seg.throttle_curve)(T(k.t_s - seg.phase_start_time_s));
-    if (scheduled < fc.throttle) fc.throttle = scheduled < 0.0 ? T(0.0) : scheduled;
-  }
-  if (seg.thrusting && seg.max_thrust_accel_mps2 > 0.0 && t_vac_full > 0.0) {
-    // T/m = (throttle T_vac - eps A_e p) / m <= a_max: the largest throttle that meets it.
-    const T back = stage.engine.exit_area_factor * stage.engine.nozzle_exit_area_m2 * fc.air.pressure_Pa;
-    const T cap = (seg.max_thrust_accel_mps2 * k.mass_kg + back) / t_vac_full;
-    if (cap < fc.throttle) {
-      fc.throttle = cap < 0.0 ? T(0.0) : cap;
-      fc.thrust_limited = true;
-    }
-  }
+  fc.throttle = cmd.throttle < 0.0 ? T(0.0) : cmd.throttle > 1.0 ? T(1.0) : cmd.throttle;
+  if (phase_throttle < fc.throttle || !seg.thrusting) fc.throttle = phase_throttle;
   fc.thrust_vac_N = fc.throttle * t_vac_full;
   fc.mass_flow_kgps = fc.throttle * mdot_full;
-  // At full throttle the thrust is the one the steering law was given (plain runs; with AutoDiff
-  // the throttle may carry a derivative).
+  // At the phase's throttle the thrust is the one the steering law was given (plain runs; with
+  // AutoDiff the throttle may carry a derivative).
   if constexpr (std::is_same_v<T, double>) {
-    fc.thrust_N = fc.throttle == 1.0 ? in.thrust_N : stage.engine.thrust(fc.thrust_vac_N, fc.air.pressure_Pa);
+    fc.thrust_N = fc.throttle == phase_throttle ? in.thrust_N : stage.engine.thrust(fc.thrust_vac_N, fc.air.pressure_Pa);
   } else {
     fc.thrust_N = stage.engine.thrust(fc.thrust_vac_N, fc.air.pressure_Pa);
   }

@@ -1,5 +1,5 @@
 #pragma once
-/// Aerodynamic heating indicators (docs/theory.md 5.5): the flow regime by the Knudsen number,
+/// Aerodynamic heating indicators (docs/theory.md 5.4): the flow regime by the Knudsen number,
 /// the rarefied-flow (free-molecular) heat flux and the continuum stagnation-point heat flux of
 /// Sutton and Graves.
 

@@ -1,5 +1,5 @@
 #pragma once
-/// The launch epoch and what it orients (docs/theory.md 2.5): UTC calendar dates as Julian dates,
+/// The launch epoch and what it orients (docs/theory.md 1.5): UTC calendar dates as Julian dates,
 /// Greenwich mean sidereal time (IAU 1982, UT1 taken equal to UTC), and the local mean solar
 /// time of an orbit's ascending node.
 

@@ -85,16 +85,17 @@ class Us76Atmosphere final : public Atmosphere {
     s.temperature_K = upper_temperature(T(z / 1000.0));
     using P = Us76UpperProfile;
     const std::size_t last = upper_->cells.size() - 1;
-    const bool fine = value_of(z) < P::kSplit_m;
-    const double z0 = fine ? P::kBase_m : P::kSplit_m, h = fine ? P::kFineCell_m : P::kCoarseCell_m;
-    const double u = (value_of(z) - z0) / h;
-    const std::size_t i = std::min(last, (fine ? 0 : P::kFineCells) + static_cast<std::size_t>(u));
-    const Us76UpperProfile::Cell& c = upper_->cells[i];
-    if (value_of(z) >= Us76UpperProfile::kTop_m) {  // beyond the standard: the last slopes
+    if (!(value_of(z) < P::kTop_m)) {  // beyond the standard (or NaN): the last slopes
+      const Us76UpperProfile::Cell& c = upper_->cells[last];
       const T dz = z - Us76UpperProfile::kTop_m;
       s.density_kgpm3 = exp(c.ln_rho[1] + c.dln_rho[1] * dz);
       s.pressure_Pa = exp(c.ln_p[1] + c.dln_p[1] * dz);
     } else {
+      const bool fine = value_of(z) < P::kSplit_m;
+      const double z0 = fine ? P::kBase_m : P::kSplit_m, h = fine ? P::kFineCell_m : P::kCoarseCell_m;
+      const double u = (value_of(z) - z0) / h;  // in [0, cells of the part), finite
+      const std::size_t i = std::min(last, (fine ? 0 : P::kFineCells) + static_cast<std::size_t>(u));
+      const Us76UpperProfile::Cell& c = upper_->cells[i];
       const T w = (z - z0) / h - static_cast<double>(i - (fine ? 0 : P::kFineCells));
       const T w2 = w * w, w1 = 1.0 - w;
       const T h00 = (1.0 + 2.0 * w) * w1 * w1, h10 = w * w1 * w1, h01 = w2 * (3.0 - 2.0 * w), h11 = w2 * (w - 1.0);

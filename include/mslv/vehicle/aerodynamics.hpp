@@ -9,7 +9,7 @@
 
 namespace mslv {
 
-/// Lift of an axisymmetric stack, shared by the drag models (docs/theory.md 7.2): either a
+/// Lift of an axisymmetric stack, shared by the drag models (docs/theory.md 7.1): either a
 /// lift-curve slope against Mach, C_L = C_Lalpha(M) alpha, or a table C_L(M, alpha) for alpha
 /// >= 0 (linear in both, held beyond its ends), odd in alpha. Sideslip uses the same curve: the
 /// normal force C_L(M, alpha_t) q S lies in the plane of the total angle of attack alpha_t.
