@@ -122,16 +122,18 @@ class Result:
         return self.trajectory.to_pandas()
 
     def events_to_pandas(self) -> Any:
-        """The events as a ``pandas.DataFrame`` (needs pandas)."""
+        """The event table as a ``pandas.DataFrame`` with the rows, columns, units and values of
+        events.csv (docs/outputs.md section 2: degrees, ``speed_m_s``, ...; the flight's events,
+        then the dropped bodies' impacts), read from the same C++ writer (needs pandas)."""
         try:
             import pandas as pd
         except ImportError as e:  # pragma: no cover
             raise ImportError("events_to_pandas() needs pandas: pip install pandas") from e
-        fields = ["name", "trigger", "t_s", "phase_before", "phase_after", "stage_before", "stage_after", "alt_m",
-                  "speed_mps", "gamma_rad", "downrange_m", "mass_before_kg", "mass_after_kg", "alpha_before_rad",
-                  "alpha_after_rad", "gamma_rate_before_radps", "gamma_rate_after_radps", "thrust_before_N",
-                  "thrust_after_N"]
-        return pd.DataFrame([{f: getattr(e, f) for f in fields} for e in self.events], columns=fields)
+        import tempfile
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "events.csv")
+            _core.write_outputs(self.simulation, events=path, inputs=list(self.simulation.mission.input_files))
+            return pd.read_csv(path, keep_default_na=False, na_values=[""])
 
     def write(self, directory: "os.PathLike[str] | str", *, plots: bool = False, fmt: str = "png") -> Dict[str, str]:
         """Writes trajectory.csv, events.csv and summary.json (the C++ writers, byte-identical

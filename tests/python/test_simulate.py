@@ -61,7 +61,26 @@ def test_to_pandas(default_result):
     assert len(df) == default_result.trajectory.rows
     assert np.array_equal(df["alt_m"].to_numpy(), default_result.trajectory["alt_m"])
     ev = default_result.events_to_pandas()
-    assert len(ev) == 6 and ev["t_s"].is_monotonic_increasing
+    # the flight's 6 events in time order, then the 3 dropped bodies' impacts (as events.csv)
+    assert len(ev) == len(default_result.simulation.event_table) == 9
+    assert ev["t_s"][:6].is_monotonic_increasing
+    assert ev["name"][6:].str.startswith("impact ").all()
+
+
+def test_events_to_pandas_has_the_columns_and_values_of_events_csv(default_result, tmp_path):
+    import pandas as pd
+    ev = default_result.events_to_pandas()
+    paths = default_result.write(tmp_path)
+    with open(paths["events"]) as f:
+        header = f.readline().strip().split(",")
+    assert list(ev.columns) == header  # speed_m_s, gamma_deg, ... as the file says (docs/outputs.md 2)
+    from_file = pd.read_csv(paths["events"])
+    assert ev["name"].tolist() == from_file["name"].tolist()
+    for col in ("t_s", "speed_m_s", "gamma_deg", "alpha_before_deg", "lat_deg", "lon_deg"):
+        assert np.array_equal(ev[col].to_numpy(), from_file[col].to_numpy()), col
+    # and the physics: the events' own flight-path angle in degrees
+    flight = ev[:len(default_result.events)]
+    assert flight["gamma_deg"].to_numpy() == pytest.approx(np.degrees([e.gamma_rad for e in default_result.events]), rel=1e-12)
 
 
 def test_stepping_gives_the_same_flight_as_run(default_result):
