@@ -356,28 +356,16 @@ Integrator::Outcome Integrator::step(double t_stop, double& t, double* y_out, st
   return flag == CV_TSTOP_RETURN ? Outcome::kStop : Outcome::kStep;
 }
 
-void Integrator::interpolate(double t, double* y_out, Part part) const {
+void Integrator::dense_output(double t, int k, double* out, Part part) const {
   Impl& s = *impl_;
-  s.check(CVodeGetDky(s.mem.get(), t, 0, s.dky.get()), "CVodeGetDky", t);
+  s.check(CVodeGetDky(s.mem.get(), t, k, s.dky.get()), "CVodeGetDky", t);
   if (part == Part::kStateOnly) {
     const double* d = N_VGetArrayPointer(s.dky.get());
-    std::copy(d, d + s.n, y_out);
+    std::copy(d, d + s.n, out);
     return;
   }
-  if (s.ns > 0) s.check(CVodeGetSensDky(s.mem.get(), t, 0, s.dkyS.get()), "CVodeGetSensDky", t);
-  s.pack(s.dky.get(), s.dkyS, y_out);
-}
-
-void Integrator::interpolate_rate(double t, double* ydot_out, Part part) const {
-  Impl& s = *impl_;
-  s.check(CVodeGetDky(s.mem.get(), t, 1, s.dky.get()), "CVodeGetDky", t);
-  if (part == Part::kStateOnly) {
-    const double* d = N_VGetArrayPointer(s.dky.get());
-    std::copy(d, d + s.n, ydot_out);
-    return;
-  }
-  if (s.ns > 0) s.check(CVodeGetSensDky(s.mem.get(), t, 1, s.dkyS.get()), "CVodeGetSensDky", t);
-  s.pack(s.dky.get(), s.dkyS, ydot_out);
+  if (s.ns > 0) s.check(CVodeGetSensDky(s.mem.get(), t, k, s.dkyS.get()), "CVodeGetSensDky", t);
+  s.pack(s.dky.get(), s.dkyS, out);
 }
 
 IntegratorStats Integrator::stats() const {

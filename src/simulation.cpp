@@ -830,7 +830,7 @@ struct Simulation::Impl final : OdeSystem {
       restart_same_phase();
       return;
     }
-    track_extrema_at(before.fc);
+    track_extrema_at(before.fc, loads(before.fc));
     const std::size_t first_event = events.size();
     record_row(static_cast<int>(first_event) + 1, &before, -1);
     bool phase_ended = false;
@@ -919,7 +919,16 @@ struct Simulation::Impl final : OdeSystem {
     load_rates_t = -1.0;
   }
 
-  void track_extrema_at(const FlightConditions& fc) {
+  /// The loads tracked per step and their time derivatives at one time: dynamic pressure [Pa],
+  /// free-molecular and stagnation-point heat flux [W/m^2], with the altitude and the Knudsen
+  /// number that says which heat flux applies (environment/aeroheating.hpp).
+  struct AirLoads {
+    std::array<double, 3> value{}, rate{};  // q, free-molecular flux, stagnation flux
+    double alt = 0.0, knudsen = 0.0;
+  };
+  enum Load { kDynamicPressure = 0, kFreeMolecularFlux = 1, kStagnationFlux = 2 };
+  /// Row and event samples of the maxima; `l` = loads(fc).
+  void track_extrema_at(const FlightConditions& fc, const AirLoads& l) {
     double axial = 0.0, normal = 0.0;
     body_accelerations(fc, axial, normal);
     const double g = axial / mission.earth.g0_mps2;
@@ -930,40 +939,31 @@ struct Simulation::Impl final : OdeSystem {
     if (new_alpha) max_alpha = {alpha_total, fc.x.t_s, fc.alt_m};
     if (new_qa) max_q_alpha = {q_alpha, fc.x.t_s, fc.alt_m};
     if (np > 0 && (new_g || new_alpha || new_qa)) update_row_extrema_sensitivity(new_g, new_alpha, new_qa);
-    AirLoads l;
-    l.value = {fc.q_Pa, fc.heat_flux_Wpm2,
-               stagnation_heat_flux_Wpm2(fc.air.density_kgpm3, fc.x.speed_mps, mission.vehicle.nose_radius_m)};
-    l.alt = fc.alt_m;
-    l.knudsen = knudsen_number(fc.air, body_length_m());
     update_load_maxima(l, fc.x.t_s);
     if (fc.alpha_limited && first_alpha_limited_t < 0.0) first_alpha_limited_t = fc.x.t_s;
   }
 
-  /// The loads tracked per step and their time derivatives at one time: dynamic pressure [Pa],
-  /// free-molecular and stagnation-point heat flux [W/m^2], with the altitude and the Knudsen
-  /// number that says which heat flux applies (environment/aeroheating.hpp).
-  struct AirLoads {
-    std::array<double, 3> value{}, rate{};  // q, free-molecular flux, stagnation flux
-    double alt = 0.0, knudsen = 0.0;
-  };
-  enum Load { kDynamicPressure = 0, kFreeMolecularFlux = 1, kStagnationFlux = 2 };
   /// Characteristic length of the vehicle now (the lowest attached stage's reference diameter).
   double body_length_m() const { return reference_length_m(vehicle.stages[static_cast<std::size_t>(stage)].reference_area_m2); }
   /// Whether the free-molecular flux (rarefied flow) or the stagnation-point flux (continuum)
   /// is the heat-flux measure at Knudsen number `kn`.
   static bool rarefied(double kn) { return kn >= kRarefiedKnudsen; }
 
-  /// Loads (no rates) and altitude of a flight-path state.
-  AirLoads air_loads(const StateVector& xs) const {
+  /// Loads (no rates) of air `air` at altitude `alt` met at speed `v`.
+  AirLoads loads(const AtmosphereSample& air, double alt, double v) const {
     AirLoads l;
-    l.alt = xs[kRadius] - env.earth.radius_m;
-    const double v = xs[kSpeed];
-    const AtmosphereSample air = env.atmosphere->sample(l.alt);
+    l.alt = alt;
     l.value[kDynamicPressure] = 0.5 * air.density_kgpm3 * v * v;
     l.value[kFreeMolecularFlux] = free_molecular_heat_flux_Wpm2(air.density_kgpm3, v);
     l.value[kStagnationFlux] = stagnation_heat_flux_Wpm2(air.density_kgpm3, v, mission.vehicle.nose_radius_m);
     l.knudsen = knudsen_number(air, body_length_m());
     return l;
+  }
+  AirLoads loads(const FlightConditions& fc) const { return loads(fc.air, fc.alt_m, fc.x.speed_mps); }
+  /// Loads (no rates) of a flight-path state.
+  AirLoads air_loads(const StateVector& xs) const {
+    const double alt = xs[kRadius] - env.earth.radius_m;
+    return loads(env.atmosphere->sample(alt), alt, xs[kSpeed]);
   }
 
   /// Loads and their time derivatives [per second] from the dense output at `tt` (the
@@ -1080,7 +1080,7 @@ struct Simulation::Impl final : OdeSystem {
       FlightConditions local_fc;
       const FlightConditions& fc = given ? given->fc : (local_fc = conditions(t, x), local_fc);
       if (fc.alpha_limited) ++alpha_limited_rows;
-      track_extrema_at(fc);
+      track_extrema_at(fc, loads(fc));
       if (np > 0 && max_q.t_s != max_q_grad_t) update_max_q_sensitivity();
       return;
     }
@@ -1104,12 +1104,12 @@ struct Simulation::Impl final : OdeSystem {
     }
     if (records_pitch_rate) row.pitch_rate_radps = pitch_rate(sn, side);
     row.g0_mps2 = mission.earth.g0_mps2;
-    row.knudsen = knudsen_number(sn.fc.air, body_length_m());
-    row.stagnation_heat_flux_Wpm2 =
-        stagnation_heat_flux_Wpm2(sn.fc.air.density_kgpm3, sn.fc.x.speed_mps, mission.vehicle.nose_radius_m);
+    const AirLoads l = loads(sn.fc);
+    row.knudsen = l.knudsen;
+    row.stagnation_heat_flux_Wpm2 = l.value[kStagnationFlux];
     trajectory.append(row);
     if (sn.fc.alpha_limited) ++alpha_limited_rows;
-    track_extrema_at(sn.fc);
+    track_extrema_at(sn.fc, l);
     if (np > 0 && max_q.t_s != max_q_grad_t) update_max_q_sensitivity();
   }
 

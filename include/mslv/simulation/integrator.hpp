@@ -62,13 +62,15 @@ class Integrator {
   /// (cheaper on a sensitivity run: the columns are not interpolated).
   enum class Part { kAll, kStateOnly };
   /// Interpolated state at `t` within the last step (dense output).
-  void interpolate(double t, double* y, Part part = Part::kAll) const;
+  void interpolate(double t, double* y, Part part = Part::kAll) const { dense_output(t, 0, y, part); }
   /// Time derivative of the interpolant at `t` within the last step.
-  void interpolate_rate(double t, double* ydot, Part part = Part::kAll) const;
+  void interpolate_rate(double t, double* ydot, Part part = Part::kAll) const { dense_output(t, 1, ydot, part); }
   IntegratorStats stats() const;
 
  private:
   void init_sensitivities(const std::vector<double>& abs_tol, bool bdf);
+  /// k-th time derivative of the interpolant at t (k = 0, 1), packed as the class says.
+  void dense_output(double t, int k, double* out, Part part) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
