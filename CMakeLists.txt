@@ -65,6 +65,7 @@ endif()
 add_library(mslv
   src/cvode_integrator.cpp
   src/us76_atmosphere.cpp
+  src/dryden_turbulence.cpp
   src/nvector_kernels.cpp
   src/simulation.cpp
   src/model_factory.cpp

@@ -148,6 +148,41 @@ void bind_mission(py::module_& m) {
   def_kwargs_init(j2);
   j2.def_readwrite("j2", &J2GravityConfig::j2, "Second zonal harmonic [-].");
 
+  // ---- wind ----------------------------------------------------------------------------------
+  py::class_<DiscreteGust> gust(m, "DiscreteGust",
+                                "A 1-cosine gust over an altitude band ([[wind.gust]]): (w_max/2)(1 - cos(2 pi (h - h0)/H)).");
+  def_kwargs_init(gust);
+  gust.def_readwrite("base_alt_m", &DiscreteGust::base_alt_m, "h0, where the gust starts [m].")
+      .def_readwrite("thickness_m", &DiscreteGust::thickness_m, "H, the altitude band it spans [m].")
+      .def_readwrite("speed_mps", &DiscreteGust::speed_mps, "w_max, its peak speed at h0 + H/2 [m/s].")
+      .def_readwrite("from_azimuth_rad", &DiscreteGust::from_azimuth_rad,
+                     "Direction it blows from, from north towards east [rad].");
+  def_degrees(gust, "from_azimuth_deg", &DiscreteGust::from_azimuth_rad, "Direction it blows from [deg].");
+  py::class_<DrydenTurbulenceSpec> dry(m, "DrydenTurbulenceSpec",
+                                       "Frozen Dryden turbulence ([wind.turbulence]): horizontal, a function of altitude.");
+  def_kwargs_init(dry);
+  dry.def_readwrite("sigma_mps", &DrydenTurbulenceSpec::sigma_mps, "Intensity of each horizontal component [m/s].")
+      .def_readwrite("scale_length_m", &DrydenTurbulenceSpec::scale_length_m, "Scale length L [m].")
+      .def_readwrite("min_wavelength_m", &DrydenTurbulenceSpec::min_wavelength_m, "Shortest wavelength synthesised [m].")
+      .def_readwrite("top_alt_m", &DrydenTurbulenceSpec::top_alt_m, "Altitude above which there is none [m].")
+      .def_readwrite("seed", &DrydenTurbulenceSpec::seed, "Random seed of the realisation.")
+      .def_readwrite("modes", &DrydenTurbulenceSpec::modes, "Cosines summed per component.");
+  py::class_<WindConfig> wind(m, "WindConfig",
+                              "[wind]: steady profile, gusts and turbulence; all empty = calm air. Lists and the\n"
+                              "turbulence are copies: assign a whole list or object to change them.");
+  def_kwargs_init(wind);
+  wind.def_readwrite("source", &WindConfig::source, "The profile's file (for messages).")
+      .def_readwrite("alt_m", &WindConfig::alt_m, "Steady profile: altitudes [m] (one knot: a constant wind).")
+      .def_readwrite("speed_mps", &WindConfig::speed_mps, "Steady profile: speeds [m/s].")
+      .def_readwrite("from_azimuth_rad", &WindConfig::from_azimuth_rad,
+                     "Steady profile: directions the wind blows from, from north towards east [rad].")
+      .def_readwrite("speed_scale", &WindConfig::speed_scale, "Multiplies the steady speeds [-].")
+      .def_readwrite("direction_offset_rad", &WindConfig::direction_offset_rad, "Added to the steady directions [rad].")
+      .def_readwrite("gusts", &WindConfig::gusts, "DiscreteGust list (a copy).")
+      .def_readwrite("turbulence", &WindConfig::turbulence, "DrydenTurbulenceSpec or None (a copy).")
+      .def("calm", &WindConfig::calm, "True when no wind is configured.");
+  def_degrees(wind, "direction_offset_deg", &WindConfig::direction_offset_rad, "Added to the steady directions [deg].");
+
   // ---- vehicle -----------------------------------------------------------------------------
   py::class_<PaperDragConfig> pd(m, "PaperDragConfig", "The paper's C_D(M) correlation (drag = \"paper\").");
   def_kwargs_init(pd);
@@ -385,6 +420,7 @@ void bind_mission(py::module_& m) {
               "Us76AtmosphereConfig, ExponentialAtmosphereConfig or TableAtmosphereConfig (by reference).");
   def_variant(mis, "gravity", &Mission::gravity,
               "Igf1980GravityConfig, PointMassGravityConfig, InverseSquareGravityConfig or J2GravityConfig.");
+  def_member(mis, "wind", &Mission::wind, "WindConfig (by reference; its lists are copies).");
   def_member(mis, "vehicle", &Mission::vehicle, "VehicleConfig.");
   def_member(mis, "flight", &Mission::flight, "FlightPlan.");
   def_member(mis, "integrator", &Mission::integrator, "IntegratorSettings.");

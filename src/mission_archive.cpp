@@ -14,7 +14,7 @@ namespace {
 #define MSLV_VERSION "unknown"
 #endif
 /// The layout's revision and the mslv version: bytes of another build are refused.
-constexpr const char* kTag = "mslv-mission-archive-8 " MSLV_VERSION;
+constexpr const char* kTag = "mslv-mission-archive-9 " MSLV_VERSION;
 
 struct Writer {
   std::string out;
@@ -178,6 +178,20 @@ void visit(A& a, Mission& m) {
   a(m.launch.epoch_utc);
   a(m.vehicle.payload_mass_kg);
   a(m.vehicle.nose_radius_m);
+  WindConfig& w = m.wind;
+  a(w.source); doubles(a, w.alt_m); doubles(a, w.speed_mps); doubles(a, w.from_azimuth_rad);
+  a(w.speed_scale); a(w.direction_offset_rad);
+  vec(a, w.gusts, [&](DiscreteGust& g) { a(g.base_alt_m); a(g.thickness_m); a(g.speed_mps); a(g.from_azimuth_rad); });
+  bool has_turbulence = w.turbulence.has_value();
+  a(has_turbulence);
+  if (has_turbulence) {
+    if constexpr (A::reading) w.turbulence.emplace();
+    DrydenTurbulenceSpec& d = *w.turbulence;
+    a(d.sigma_mps); a(d.scale_length_m); a(d.min_wavelength_m); a(d.top_alt_m); a(d.modes);
+    long seed = static_cast<long>(d.seed);  // seeds are at most 2^53
+    a(seed);
+    d.seed = static_cast<std::uint64_t>(seed);
+  }
   vec(a, m.vehicle.jettison_items, [&](JettisonItemConfig& j) { a(j.name); a(j.mass_kg); drop(a, j.drop); });
   vec(a, m.flight.phases, [&](PhaseConfig& p) {
     a(p.name); a(p.thrust);

@@ -290,7 +290,7 @@ class Table {
 };
 
 // ---- schemas: every key a table can hold ---------------------------------------------------
-const Keys kRootKeys = {"name", "description", "earth", "launch", "atmosphere", "gravity",
+const Keys kRootKeys = {"name", "description", "earth", "launch", "atmosphere", "gravity", "wind",
                         "vehicle", "flight", "integrator", "output", "target", "optimise",
                         "dispersion", "correlation"};
 const Keys kDispersionKeys = {"path", "distribution", "mode", "mean", "sigma", "truncate_sigma", "min", "max",
@@ -301,6 +301,9 @@ const Keys kLaunchKeys = {"latitude_deg", "longitude_deg", "altitude_m", "azimut
 const Keys kAtmosphereKeys = {"model", "layers", "file"};
 const Keys kLayerKeys = {"base_alt_m", "density_kg_m3", "scale_height_m"};
 const Keys kGravityKeys = {"model", "g0_m_s2", "radius_m", "j2"};
+const Keys kWindKeys = {"speed_m_s", "from_azimuth_deg", "file", "speed_scale", "direction_offset_deg", "gust", "turbulence"};
+const Keys kGustKeys = {"base_alt_m", "thickness_m", "speed_m_s", "from_azimuth_deg"};
+const Keys kTurbulenceKeys = {"model", "sigma_m_s", "scale_length_m", "min_wavelength_m", "top_alt_m", "seed", "modes"};
 const Keys kVehicleKeys = {"payload_mass_kg", "nose_radius_m", "stage", "jettison"};
 const Keys kStageKeys = {"name", "inert_mass_kg", "propellant_mass_kg", "isp_vac_s", "thrust_vac_N", "thrust_curve",
                          "nozzle_exit_area_m2", "nozzle_exit_diameter_m", "nozzle_area_factor",
@@ -346,6 +349,8 @@ bool is_throttle(double v) { return v >= 0.0 && v <= 1.0; }
 // that the message names the table's line.
 bool is_drag_coefficient(double v) { return v >= 0.0 && v <= limits::kMaxDragCoefficient; }
 bool is_lift_slope(double v) { return std::abs(v) <= limits::kMaxLiftSlope_per_rad; }
+bool is_wind_speed(double v) { return v >= 0.0 && v <= 1000.0; }
+bool is_azimuth(double v) { return v >= -360.0 && v <= 360.0; }
 bool is_lift_angle(double v) { return v >= 0.0 && v <= 90.0; }
 bool is_lift_coefficient(double v) { return std::abs(v) <= 100.0; }
 bool is_thrust(double v) { return v >= 0.0 && v <= limits::kMaxThrust_N; }
@@ -449,6 +454,58 @@ GravityConfig read_gravity(Table t, const EarthConstants& earth) {
   }
   t.finish();
   return out;
+}
+
+WindConfig read_wind(Table t) {
+  WindConfig w;
+  if (t.has("file")) {
+    if (t.has("speed_m_s") || t.has("from_azimuth_deg"))
+      t.fail("file", "give a wind profile (file) or a constant wind (speed_m_s, from_azimuth_deg), not both");
+    const CsvTable csv = t.csv("file", {"alt_m", "speed_m_s", "from_azimuth_deg"});
+    increasing(t, "file", csv, "alt_m");
+    each_row(t, "file", csv, "alt_m", is_table_altitude, "between -1e6 and 1e9 m");
+    each_row(t, "file", csv, "speed_m_s", is_wind_speed, ">= 0 and <= 1000 m/s");
+    each_row(t, "file", csv, "from_azimuth_deg", is_azimuth, "between -360 and 360 deg");
+    w.source = csv.path;
+    w.alt_m = csv.column("alt_m");
+    w.speed_mps = csv.column("speed_m_s");
+    for (double a : csv.column("from_azimuth_deg")) w.from_azimuth_rad.push_back(deg(a));
+  } else if (t.has("speed_m_s") || t.has("from_azimuth_deg")) {
+    w.alt_m = {0.0};
+    w.speed_mps = {t.required_number("speed_m_s", "m/s")};
+    w.from_azimuth_rad = {deg(t.required_number("from_azimuth_deg", "deg"))};
+  }
+  w.speed_scale = t.number("speed_scale", w.speed_scale, "-");
+  w.direction_offset_rad = deg(t.number("direction_offset_deg", 0.0, "deg"));
+  for (auto& g : t.tables("gust", kGustKeys)) {
+    DiscreteGust gust;
+    gust.base_alt_m = g.required_number("base_alt_m", "m");
+    gust.thickness_m = g.required_number("thickness_m", "m");
+    gust.speed_mps = g.required_number("speed_m_s", "m/s");
+    gust.from_azimuth_rad = deg(g.required_number("from_azimuth_deg", "deg"));
+    g.finish();
+    w.gusts.push_back(gust);
+  }
+  if (auto u = t.table("turbulence", kTurbulenceKeys)) {
+    u->choice("model", "dryden", {"dryden"});
+    DrydenTurbulenceSpec d;
+    d.sigma_mps = u->required_number("sigma_m_s", "m/s");
+    d.scale_length_m = u->number("scale_length_m", d.scale_length_m, "m");
+    d.min_wavelength_m = u->number("min_wavelength_m", d.min_wavelength_m, "m");
+    d.top_alt_m = u->number("top_alt_m", d.top_alt_m, "m");
+    const double seed = u->number("seed", 1.0, "-");
+    if (!(seed >= 0.0 && seed <= 9007199254740992.0 && seed == std::floor(seed)))
+      u->fail("seed", "expected a whole number from 0 to 2^53, got " + fmt(seed));
+    d.seed = static_cast<std::uint64_t>(seed);
+    const double modes = u->number("modes", d.modes, "-");
+    if (!(modes >= 1.0 && modes <= 100000.0 && modes == std::floor(modes)))
+      u->fail("modes", "expected a whole number from 1 to 100000, got " + fmt(modes));
+    d.modes = static_cast<int>(modes);
+    u->finish();
+    w.turbulence = d;
+  }
+  t.finish();
+  return w;
 }
 
 /// A table of `value` against Mach (rows) and angle of attack (columns, alpha_deg in the file,
@@ -952,6 +1009,7 @@ Mission read_root(const toml::table& root, Context& ctx) {
   if (auto s = t.table("launch", kLaunchKeys)) read_launch(*s, m.launch);
   if (auto s = t.table("atmosphere", kAtmosphereKeys)) m.atmosphere = read_atmosphere(*s);
   if (auto s = t.table("gravity", kGravityKeys)) m.gravity = read_gravity(*s, m.earth);
+  if (auto s = t.table("wind", kWindKeys)) m.wind = read_wind(*s);
   if (auto s = t.table("vehicle", kVehicleKeys)) read_vehicle(*s, m.vehicle);
   else t.missing("vehicle", "the table [vehicle] with its [[vehicle.stage]] entries");
   if (auto s = t.table("flight", kFlightKeys)) read_flight(*s, m.flight);

@@ -52,6 +52,26 @@ void for_each_field(Mission& m, const FieldVisitor& f) {
     f("gravity.radius_m", "m", 1.0, false, g->radius_m);
   }
   if (auto* g = std::get_if<J2GravityConfig>(&m.gravity)) f("gravity.j2", "-", 1.0, false, g->j2);
+  if (m.wind.alt_m.size() == 1) {  // a constant wind
+    f("wind.speed_m_s", "m/s", 1.0, false, m.wind.speed_mps[0]);
+    f("wind.from_azimuth_deg", "deg", deg, false, m.wind.from_azimuth_rad[0]);
+  }
+  if (!m.wind.alt_m.empty()) {
+    f("wind.speed_scale", "-", 1.0, false, m.wind.speed_scale);
+    f("wind.direction_offset_deg", "deg", deg, false, m.wind.direction_offset_rad);
+  }
+  for (std::size_t i = 0; i < m.wind.gusts.size(); ++i) {
+    DiscreteGust& g = m.wind.gusts[i];
+    const std::string p = "wind.gust[" + std::to_string(i + 1) + "].";
+    f(p + "base_alt_m", "m", 1.0, false, g.base_alt_m);
+    f(p + "thickness_m", "m", 1.0, false, g.thickness_m);
+    f(p + "speed_m_s", "m/s", 1.0, false, g.speed_mps);
+    f(p + "from_azimuth_deg", "deg", deg, false, g.from_azimuth_rad);
+  }
+  if (m.wind.turbulence) {
+    f("wind.turbulence.sigma_m_s", "m/s", 1.0, false, m.wind.turbulence->sigma_mps);
+    f("wind.turbulence.scale_length_m", "m", 1.0, false, m.wind.turbulence->scale_length_m);
+  }
 
   f("vehicle.payload_mass_kg", "kg", 1.0, true, m.vehicle.payload_mass_kg);
   f("vehicle.nose_radius_m", "m", 1.0, false, m.vehicle.nose_radius_m);

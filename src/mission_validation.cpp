@@ -88,6 +88,41 @@ void build_under(const std::string& key, F&& f) {
   }
 }
 
+void check_wind(const WindConfig& w) {
+  const std::size_t n = w.alt_m.size();
+  if (w.speed_mps.size() != n || w.from_azimuth_rad.size() != n)
+    throw ConfigError("the wind profile needs as many speeds and directions as altitudes", "", "wind");
+  const bool constant = n == 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string at = constant ? "wind." : idx("wind.file", i) + ".";
+    in_range(at + "alt_m", w.alt_m[i], kMinTableAltitude_m, kMaxTableAltitude_m, " m");
+    if (i > 0 && !(w.alt_m[i] > w.alt_m[i - 1])) require(false, at + "alt_m", w.alt_m[i], "above the altitude before it");
+    in_range(at + "speed_m_s", w.speed_mps[i], 0.0, 1000.0, " m/s");
+    in_range(at + "from_azimuth_deg", w.from_azimuth_rad[i] * kRadToDeg, -360.0, 360.0, " deg");
+  }
+  in_range("wind.speed_scale", w.speed_scale, 0.0, 100.0);
+  in_range("wind.direction_offset_deg", w.direction_offset_rad * kRadToDeg, -360.0, 360.0, " deg");
+  for (std::size_t i = 0; i < w.gusts.size(); ++i) {
+    const std::string k = idx("wind.gust", i) + ".";
+    const DiscreteGust& g = w.gusts[i];
+    in_range(k + "base_alt_m", g.base_alt_m, kMinTableAltitude_m, kMaxTableAltitude_m, " m");
+    positive_up_to(k + "thickness_m", g.thickness_m, 1e7, " m");
+    in_range(k + "speed_m_s", g.speed_mps, -1000.0, 1000.0, " m/s");
+    in_range(k + "from_azimuth_deg", g.from_azimuth_rad * kRadToDeg, -360.0, 360.0, " deg");
+  }
+  if (const auto& d = w.turbulence) {
+    positive_up_to("wind.turbulence.sigma_m_s", d->sigma_mps, 100.0, " m/s");
+    positive_up_to("wind.turbulence.scale_length_m", d->scale_length_m, 1e6, " m");
+    positive_up_to("wind.turbulence.top_alt_m", d->top_alt_m, 1e6, " m");
+    in_range("wind.turbulence.min_wavelength_m", d->min_wavelength_m, 1.0, 1e7, " m");
+    // The grid has eight nodes per shortest wavelength: at most a million.
+    if (d->top_alt_m / d->min_wavelength_m > 125000.0)
+      require(false, "wind.turbulence.min_wavelength_m", d->min_wavelength_m,
+              ">= top_alt_m / 125000 = " + num(d->top_alt_m / 125000.0) + " m (at most a million grid nodes)");
+    in_range("wind.turbulence.modes", d->modes, 1.0, 100000.0);
+  }
+}
+
 }  // namespace
 
 void validate(const Mission& m) {
@@ -143,6 +178,7 @@ void validate(const Mission& m) {
     in_range("gravity.radius_m", g->radius_m, 1e3, 1e15, " m");
   }
   if (const auto* g = std::get_if<J2GravityConfig>(&m.gravity)) in_range("gravity.j2", g->j2, -0.1, 0.1);
+  check_wind(m.wind);
 
   const auto& v = m.vehicle;
   if (v.stages.empty()) throw ConfigError("a vehicle needs at least one [[vehicle.stage]]", "", "vehicle.stage");

@@ -55,8 +55,19 @@ std::shared_ptr<const Gravity> make_gravity(const GravityConfig& config, const E
       }}, config);
 }
 
+std::shared_ptr<const Wind> make_wind(const WindConfig& config) {
+  if (config.calm()) return nullptr;
+  std::vector<WindSample> steady;
+  for (std::size_t i = 0; i < config.alt_m.size(); ++i)
+    steady.push_back(wind_from(config.speed_scale * config.speed_mps[i], config.from_azimuth_rad[i] + config.direction_offset_rad));
+  std::shared_ptr<const DrydenTurbulence> turbulence;
+  if (config.turbulence) turbulence = std::make_shared<DrydenTurbulence>(*config.turbulence);
+  return std::make_shared<Wind>(config.alt_m, std::move(steady), config.gusts, std::move(turbulence));
+}
+
 Environment make_environment(const Mission& mission) {
-  return {mission.earth, make_atmosphere(mission.atmosphere), make_gravity(mission.gravity, mission.earth)};
+  return {mission.earth, make_atmosphere(mission.atmosphere), make_gravity(mission.gravity, mission.earth),
+          make_wind(mission.wind)};
 }
 
 double keplerian_mu(const Mission& mission) {

@@ -253,10 +253,16 @@ struct Simulation::Impl final : OdeSystem {
       case Trigger::Kind::kTime: return tt - val;
       case Trigger::Kind::kAltitude: return alt - val;
       case Trigger::Kind::kSpeed: return v - val;
-      case Trigger::Kind::kDynamicPressureBelow:
-        return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * v * v - val;
-      case Trigger::Kind::kHeatFluxBelow:
-        return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * abs(v) * v * v - val;
+      case Trigger::Kind::kDynamicPressureBelow: {
+        if (!env.wind) return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * v * v - val;
+        const T va = airspeed(y, alt);
+        return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * va * va - val;
+      }
+      case Trigger::Kind::kHeatFluxBelow: {
+        if (!env.wind) return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * abs(v) * v * v - val;
+        const T va = airspeed(y, alt);
+        return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * va * va * va - val;
+      }
       case Trigger::Kind::kApogee: return sin(y[kFlightPathAngle]);
       case Trigger::Kind::kApogeeAltitude: {
         const OrbitElementsT<T> o = orbit_elements(inertial(tt, y), orbit_mu);
@@ -271,9 +277,20 @@ struct Simulation::Impl final : OdeSystem {
       case Trigger::Kind::kStall: return v - val;
       case Trigger::Kind::kMassFraction: return 1.0 - y[kMass] / sg.stage_ignition_mass_kg - val;
       case Trigger::Kind::kAltitudeCrossing: return alt - val;
-      case Trigger::Kind::kMachCrossing: return abs(v) / env.atmosphere->sample(alt).speed_of_sound_mps - val;
+      case Trigger::Kind::kMachCrossing: return airspeed(y, alt) / env.atmosphere->sample(alt).speed_of_sound_mps - val;
     }
     return T(1.0);
+  }
+
+  /// Airspeed |v - w| of flight-path state `y` at altitude `alt` [m/s] (|V| in calm air).
+  template <class T>
+  T airspeed(const T* y, const T& alt) const {
+    using std::abs;
+    using std::cos;
+    using std::sin;
+    if (!env.wind) return abs(y[kSpeed]);
+    const T &g = y[kFlightPathAngle], &c = y[kHeading];
+    return air_velocity(y[kSpeed], T(sin(g)), T(cos(g)), T(sin(c)), T(cos(c)), env.wind->at(alt)).speed_mps;
   }
 
   template <class T>
@@ -449,7 +466,7 @@ struct Simulation::Impl final : OdeSystem {
     }
     const FlightConditionsT<AutoDiff> fc = compute_flight_conditions(kinematic_state(ta, xa.data()), book_ad.seg, env);
     if (g_new) max_g_grad = (axial_acceleration(fc) / mission.earth.g0_mps2).derivatives();
-    const AutoDiff alpha_total = total_angle_of_attack(fc.alpha_rad, fc.beta_rad);
+    const AutoDiff alpha_total = total_angle_of_attack(fc.aero_alpha_rad, fc.aero_beta_rad);
     if (alpha_new) max_alpha_grad = alpha_total.derivatives();
     if (q_alpha_new) max_q_alpha_grad = (fc.q_Pa * alpha_total).derivatives();
   }
@@ -932,7 +949,7 @@ struct Simulation::Impl final : OdeSystem {
     double axial = 0.0, normal = 0.0;
     body_accelerations(fc, axial, normal);
     const double g = axial / mission.earth.g0_mps2;
-    const double alpha_total = total_angle_of_attack(fc.alpha_rad, fc.beta_rad);
+    const double alpha_total = total_angle_of_attack(fc.aero_alpha_rad, fc.aero_beta_rad);
     const double q_alpha = fc.q_Pa * alpha_total;
     const bool new_g = g > max_g.value, new_alpha = alpha_total > max_alpha.value, new_qa = q_alpha > max_q_alpha.value;
     if (new_g) max_g = {g, fc.x.t_s, fc.alt_m};
@@ -959,18 +976,20 @@ struct Simulation::Impl final : OdeSystem {
     l.knudsen = knudsen_number(air, body_length_m());
     return l;
   }
-  AirLoads loads(const FlightConditions& fc) const { return loads(fc.air, fc.alt_m, fc.x.speed_mps); }
+  AirLoads loads(const FlightConditions& fc) const {
+    return loads(fc.air, fc.alt_m, env.wind ? fc.air_velocity.speed_mps : fc.x.speed_mps);
+  }
   /// Loads (no rates) of a flight-path state.
   AirLoads air_loads(const StateVector& xs) const {
     const double alt = xs[kRadius] - env.earth.radius_m;
-    return loads(env.atmosphere->sample(alt), alt, xs[kSpeed]);
+    return loads(env.atmosphere->sample(alt), alt, env.wind ? airspeed(xs.data(), alt) : xs[kSpeed]);
   }
 
   /// Loads and their time derivatives [per second] from the dense output at `tt` (the
-  /// interpolant's derivative: no model call; in the inertial form a central difference on the
-  /// interpolant).
+  /// interpolant's derivative: no model call; in the inertial form or with wind, whose airspeed
+  /// also depends on gamma, chi and the wind's gradient, a central difference on the interpolant).
   AirLoads air_load_rates(double tt) const {
-    if (inertial_form) {
+    if (inertial_form || env.wind) {
       const double dt = 1e-6 * (t_int - t_step_start);
       const double tp = std::min(tt + dt, t_int), tm = std::max(tt - dt, t_step_start);
       AirLoads l = air_loads(interpolate_flight_path(tt));

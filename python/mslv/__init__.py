@@ -22,13 +22,13 @@ from typing import Any, Callable, Mapping, Optional, Union
 from . import _core
 from ._core import (  # noqa: F401  (re-exported configuration and result types)
     AerodynamicsConfig, AlphaProgramConfig, AtmosphereSample, AttitudeTableConfig, ConstantDragConfig,
-    EarthConstants, EventRecord, ExponentialAtmosphereConfig, ExponentialLayer, ExternalSteeringConfig,
+    DiscreteGust, DrydenTurbulenceSpec, EarthConstants, EventRecord, ExponentialAtmosphereConfig, ExponentialLayer, ExternalSteeringConfig,
     FlightConditions, FlightPlan, GammaProgramConfig, GravitySample, GravityTurnConfig, Igf1980GravityConfig,
     IntegratorSettings, InverseSquareGravityConfig, J2GravityConfig, JettisonEventConfig, JettisonItemConfig,
     KinematicState, LaunchSite, Mission, OutputSettings, PaperDragConfig, PhaseConfig, PointMassGravityConfig,
     Simulation, StageConfig, State, Status, SteeringCommand, SteeringInput, Table1D, Table2D,
     TableAtmosphereConfig, TableDragConfig, Trigger, Us76AtmosphereConfig, VehicleConfig, VerticalRiseConfig,
-    validate, write_events_csv, write_summary_json, write_trajectory_csv,
+    WindConfig, validate, write_events_csv, write_summary_json, write_trajectory_csv,
 )
 from . import _toml, plotting  # plotting imports matplotlib only when a plot is made
 from .errors import ConfigError, Error, SimulationError
@@ -210,7 +210,7 @@ for _cls in (AerodynamicsConfig, AlphaProgramConfig, AttitudeTableConfig, Consta
              JettisonEventConfig, JettisonItemConfig, LaunchSite, OutputSettings, PaperDragConfig, PhaseConfig,
              PointMassGravityConfig, StageConfig, SteeringCommand, TableDragConfig, TableAtmosphereConfig,
              Us76AtmosphereConfig, VehicleConfig, VerticalRiseConfig, SteeringInput, FlightConditions,
-             KinematicState, AtmosphereSample, GravitySample):
+             KinematicState, AtmosphereSample, GravitySample, DiscreteGust, DrydenTurbulenceSpec, WindConfig):
     _cls.__repr__ = _config_repr  # type: ignore[method-assign]
 
 

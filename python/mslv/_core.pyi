@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AerodynamicsConfig', 'AlphaProgramConfig', 'AtmosphereSample', 'AttitudeTableConfig', 'ConstantDragConfig', 'EarthConstants', 'EventRecord', 'ExponentialAtmosphereConfig', 'ExponentialLayer', 'ExponentialLayerList', 'ExternalSteeringConfig', 'FlightConditions', 'FlightPlan', 'GammaProgramConfig', 'GravitySample', 'GravityTurnConfig', 'Igf1980GravityConfig', 'IntegratorSettings', 'InverseSquareGravityConfig', 'J2GravityConfig', 'JettisonEventConfig', 'JettisonEventList', 'JettisonItemConfig', 'JettisonItemList', 'KinematicState', 'LaunchSite', 'LinearTangentConfig', 'Mission', 'OutputSettings', 'PaperDragConfig', 'PhaseConfig', 'PhaseList', 'PointMassGravityConfig', 'Simulation', 'StageConfig', 'StageList', 'State', 'Status', 'SteeringCommand', 'SteeringInput', 'Table1D', 'Table2D', 'TableAtmosphereConfig', 'TableDragConfig', 'Trigger', 'TriggerList', 'Us76AtmosphereConfig', 'VehicleConfig', 'VerticalRiseConfig', 'campaign_uniform', 'compute_sensitivities', 'default_target_tolerance', 'design_problems', 'dispersion_paths', 'dispersions', 'draw_dispersions', 'events_csv', 'flight_output_names', 'flight_outputs', 'get_parameter', 'load_mission', 'load_mission_string', 'mission_parameters', 'run_batch', 'run_campaign', 'set_dispersions', 'set_parameter', 'solve_targets', 'trajectory_csv', 'validate', 'write_events_csv', 'write_outputs', 'write_summary_json', 'write_trajectory_csv']
+__all__: list[str] = ['AerodynamicsConfig', 'AlphaProgramConfig', 'AtmosphereSample', 'AttitudeTableConfig', 'ConstantDragConfig', 'DiscreteGust', 'DrydenTurbulenceSpec', 'EarthConstants', 'EventRecord', 'ExponentialAtmosphereConfig', 'ExponentialLayer', 'ExponentialLayerList', 'ExternalSteeringConfig', 'FlightConditions', 'FlightPlan', 'GammaProgramConfig', 'GravitySample', 'GravityTurnConfig', 'Igf1980GravityConfig', 'IntegratorSettings', 'InverseSquareGravityConfig', 'J2GravityConfig', 'JettisonEventConfig', 'JettisonEventList', 'JettisonItemConfig', 'JettisonItemList', 'KinematicState', 'LaunchSite', 'LinearTangentConfig', 'Mission', 'OutputSettings', 'PaperDragConfig', 'PhaseConfig', 'PhaseList', 'PointMassGravityConfig', 'Simulation', 'StageConfig', 'StageList', 'State', 'Status', 'SteeringCommand', 'SteeringInput', 'Table1D', 'Table2D', 'TableAtmosphereConfig', 'TableDragConfig', 'Trigger', 'TriggerList', 'Us76AtmosphereConfig', 'VehicleConfig', 'VerticalRiseConfig', 'WindConfig', 'campaign_uniform', 'compute_sensitivities', 'default_target_tolerance', 'design_problems', 'dispersion_paths', 'dispersions', 'draw_dispersions', 'events_csv', 'flight_output_names', 'flight_outputs', 'get_parameter', 'load_mission', 'load_mission_string', 'mission_parameters', 'run_batch', 'run_campaign', 'set_dispersions', 'set_parameter', 'solve_targets', 'trajectory_csv', 'validate', 'write_events_csv', 'write_outputs', 'write_summary_json', 'write_trajectory_csv']
 class Table1D:
     """
     y(x) by linear interpolation, held constant beyond the end knots.
@@ -431,6 +431,201 @@ class J2GravityConfig:
         """
     @j2.setter
     def j2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class DiscreteGust:
+    """
+    A 1-cosine gust over an altitude band ([[wind.gust]]): (w_max/2)(1 - cos(2 pi (h - h0)/H)).
+    """
+    def __init__(self, **kwargs) -> None:
+        """
+        Creates the object with its defaults, then sets each keyword argument as an attribute.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def base_alt_m(self) -> float:
+        """
+        h0, where the gust starts [m].
+        """
+    @base_alt_m.setter
+    def base_alt_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def from_azimuth_deg(self) -> float:
+        """
+        Direction it blows from [deg].
+        """
+    @from_azimuth_deg.setter
+    def from_azimuth_deg(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def from_azimuth_rad(self) -> float:
+        """
+        Direction it blows from, from north towards east [rad].
+        """
+    @from_azimuth_rad.setter
+    def from_azimuth_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed_mps(self) -> float:
+        """
+        w_max, its peak speed at h0 + H/2 [m/s].
+        """
+    @speed_mps.setter
+    def speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def thickness_m(self) -> float:
+        """
+        H, the altitude band it spans [m].
+        """
+    @thickness_m.setter
+    def thickness_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class DrydenTurbulenceSpec:
+    """
+    Frozen Dryden turbulence ([wind.turbulence]): horizontal, a function of altitude.
+    """
+    def __init__(self, **kwargs) -> None:
+        """
+        Creates the object with its defaults, then sets each keyword argument as an attribute.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def min_wavelength_m(self) -> float:
+        """
+        Shortest wavelength synthesised [m].
+        """
+    @min_wavelength_m.setter
+    def min_wavelength_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def modes(self) -> int:
+        """
+        Cosines summed per component.
+        """
+    @modes.setter
+    def modes(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def scale_length_m(self) -> float:
+        """
+        Scale length L [m].
+        """
+    @scale_length_m.setter
+    def scale_length_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        """
+        Random seed of the realisation.
+        """
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sigma_mps(self) -> float:
+        """
+        Intensity of each horizontal component [m/s].
+        """
+    @sigma_mps.setter
+    def sigma_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def top_alt_m(self) -> float:
+        """
+        Altitude above which there is none [m].
+        """
+    @top_alt_m.setter
+    def top_alt_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class WindConfig:
+    """
+    [wind]: steady profile, gusts and turbulence; all empty = calm air. Lists and the
+    turbulence are copies: assign a whole list or object to change them.
+    """
+    def __init__(self, **kwargs) -> None:
+        """
+        Creates the object with its defaults, then sets each keyword argument as an attribute.
+        """
+    def __repr__(self) -> str:
+        ...
+    def calm(self) -> bool:
+        """
+        True when no wind is configured.
+        """
+    @property
+    def alt_m(self) -> list[float]:
+        """
+        Steady profile: altitudes [m] (one knot: a constant wind).
+        """
+    @alt_m.setter
+    def alt_m(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def direction_offset_deg(self) -> float:
+        """
+        Added to the steady directions [deg].
+        """
+    @direction_offset_deg.setter
+    def direction_offset_deg(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def direction_offset_rad(self) -> float:
+        """
+        Added to the steady directions [rad].
+        """
+    @direction_offset_rad.setter
+    def direction_offset_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def from_azimuth_rad(self) -> list[float]:
+        """
+        Steady profile: directions the wind blows from, from north towards east [rad].
+        """
+    @from_azimuth_rad.setter
+    def from_azimuth_rad(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def gusts(self) -> list[DiscreteGust]:
+        """
+        DiscreteGust list (a copy).
+        """
+    @gusts.setter
+    def gusts(self, arg0: collections.abc.Sequence[DiscreteGust]) -> None:
+        ...
+    @property
+    def source(self) -> str:
+        """
+        The profile's file (for messages).
+        """
+    @source.setter
+    def source(self, arg0: str) -> None:
+        ...
+    @property
+    def speed_mps(self) -> list[float]:
+        """
+        Steady profile: speeds [m/s].
+        """
+    @speed_mps.setter
+    def speed_mps(self, arg0: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> None:
+        ...
+    @property
+    def speed_scale(self) -> float:
+        """
+        Multiplies the steady speeds [-].
+        """
+    @speed_scale.setter
+    def speed_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def turbulence(self) -> DrydenTurbulenceSpec | None:
+        """
+        DrydenTurbulenceSpec or None (a copy).
+        """
+    @turbulence.setter
+    def turbulence(self, arg0: DrydenTurbulenceSpec | None) -> None:
         ...
 class PaperDragConfig:
     """
@@ -1918,6 +2113,14 @@ class Mission:
         """
     @vehicle.setter
     def vehicle(self, arg1: VehicleConfig) -> None:
+        ...
+    @property
+    def wind(self) -> WindConfig:
+        """
+        WindConfig (by reference; its lists are copies).
+        """
+    @wind.setter
+    def wind(self, arg1: WindConfig) -> None:
         ...
 class SteeringInput:
     """

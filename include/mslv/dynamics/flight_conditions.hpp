@@ -13,6 +13,7 @@
 #include "mslv/core/constants.hpp"
 #include "mslv/dynamics/rotating_frame_terms.hpp"
 #include "mslv/environment/environment.hpp"
+#include "mslv/environment/wind.hpp"
 #include "mslv/guidance/steering.hpp"
 #include "mslv/vehicle/vehicle.hpp"
 
@@ -46,7 +47,9 @@ struct FlightConditionsT {
   KinematicStateT<T> x;
   T alt_m = 0.0;
   AtmosphereSampleT<T> air;
-  T mach = 0.0, q_Pa = 0.0, heat_flux_Wpm2 = 0.0;  ///< heat flux: free-molecular rho V^3 / 2
+  WindSampleT<T> wind;               ///< wind at the vehicle (zero in calm air)
+  AirVelocityT<T> air_velocity;      ///< v - w in the velocity frame; its speed_mps is the airspeed
+  T mach = 0.0, q_Pa = 0.0, heat_flux_Wpm2 = 0.0;  ///< on the airspeed; heat flux: free-molecular rho V_a^3 / 2
   GravitySampleT<T> gravity;
   T thrust_vac_N = 0.0, thrust_N = 0.0, mass_flow_kgps = 0.0, throttle = 0.0;
   T mass_fraction = 0.0;
@@ -57,7 +60,13 @@ struct FlightConditionsT {
   /// C_L / alpha [1/rad]: the lift-curve slope of a linear lift, the secant C_L(alpha_t) / alpha_t
   /// of a tabulated one (its slope at 0 when alpha_t = 0).
   T cl_alpha_per_rad = 0.0;
+  /// Angles of the thrust axis to the air-relative velocity (alpha, beta measured in the frame
+  /// of v - w as alpha_rad and beta_rad are in the frame of v): equal to them in calm air.
+  T aero_alpha_rad = 0.0, aero_beta_rad = 0.0;
+  /// Drag (along -(v - w)), lift and side force (in the frame of v - w) [N].
   T drag_N = 0.0, lift_N = 0.0, side_force_N = 0.0;
+  /// The aerodynamic force in the frame of the Earth-relative velocity [N]: (-D, L, Y) in calm air.
+  T aero_along_N = 0.0, aero_normal_N = 0.0, aero_side_N = 0.0;
   T force_along_N = 0.0, force_normal_N = 0.0, force_side_N = 0.0;  ///< F_V, F_N, F_S
   RotatingFrameTermsT<T> frame;      ///< gravity/centrifugal/Coriolis accelerations
   /// Sines and cosines of the state's angles and of the attitude, evaluated once here and used
@@ -165,6 +174,138 @@ T total_angle_of_attack(const T& alpha_rad, const T& beta_rad) {
                                T(cos(beta_rad)));
 }
 
+/// Sines and cosines of alpha and beta (exact at zero, derivative included: cos' = -sin = 0,
+/// sin' = cos = 1), the aerodynamic angles, coefficients and forces, and F_V, F_N, F_S, for the
+/// thrust angles fc.alpha_rad, fc.beta_rad. In calm air the aerodynamic angles are the thrust
+/// angles and the forces act along -V, in the plane of alpha and across it. With wind the thrust
+/// axis u = (cos a cos b, sin a, cos a sin b) is resolved in the frame of the air-relative velocity
+/// (e_Va; e_Sa = unit(up x e_Va); e_Na = e_Sa-to-e_Va completing it, up in its vertical plane),
+/// giving aero_alpha = asin(u . e_Na), aero_beta = atan2(u . e_Sa, u . e_Va); drag acts along -e_Va,
+/// lift along e_Na, side force along e_Sa, and the sum is resolved back in the frame of V.
+template <class T>
+void apply_aerodynamics(FlightConditionsT<T>& fc, const StageT<T>& stage, const T& qs, const Lift& lift) {
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  if (value_of(fc.alpha_rad) != 0.0) {
+    fc.sin_alpha = sin(fc.alpha_rad);
+    fc.cos_alpha = cos(fc.alpha_rad);
+  } else {
+    fc.sin_alpha = fc.alpha_rad;
+    fc.cos_alpha = T(1.0);
+  }
+  if (value_of(fc.beta_rad) != 0.0) {
+    fc.sin_beta = sin(fc.beta_rad);
+    fc.cos_beta = cos(fc.beta_rad);
+  } else {
+    fc.sin_beta = fc.beta_rad;
+    fc.cos_beta = T(1.0);
+  }
+  const T ca = fc.cos_alpha;
+  const AirVelocityT<T>& air = fc.air_velocity;
+  const bool wind = value_of(fc.wind.north_mps) != 0.0 || value_of(fc.wind.east_mps) != 0.0;
+  // Components (along V, normal, side) of the air frame's unit vectors (set with wind only).
+  T ev[3], en[3], es[3];
+  T sa = fc.sin_alpha, caa = ca, sb = fc.sin_beta, cb = fc.cos_beta;
+  fc.aero_alpha_rad = fc.alpha_rad;
+  fc.aero_beta_rad = fc.beta_rad;
+  if (wind) {
+    ev[0] = T(1.0), ev[1] = T(0.0), ev[2] = T(0.0);
+    en[0] = T(0.0), en[1] = T(1.0), en[2] = T(0.0);
+    es[0] = T(0.0), es[1] = T(0.0), es[2] = T(1.0);
+  }
+  if (wind && value_of(air.speed_mps) > 0.0) {
+    for (int i = 0; i < 3; ++i) ev[i] = (i == 0 ? air.along : i == 1 ? air.normal : air.side) / air.speed_mps;
+    // (V, N, S) is a left-handed triple of the local frame, so each cross product changes sign.
+    const T& sg = fc.sin_gamma;
+    const T& cg = fc.cos_gamma;
+    T sv[3] = {T(-cg * ev[2]), T(sg * ev[2]), T(cg * ev[0] - sg * ev[1])};  // up x e_Va
+    const T norm = sqrt(sv[0] * sv[0] + sv[1] * sv[1] + sv[2] * sv[2]);
+    if (value_of(norm) > 1e-12) {
+      for (T& c : sv) c = c / norm;
+      for (int i = 0; i < 3; ++i) es[i] = sv[i];
+      en[0] = -(ev[1] * es[2] - ev[2] * es[1]);
+      en[1] = -(ev[2] * es[0] - ev[0] * es[2]);
+      en[2] = -(ev[0] * es[1] - ev[1] * es[0]);
+    }  // else: the air moves along the local vertical; the frame of V names the directions
+    const T u[3] = {T(ca * fc.cos_beta), fc.sin_alpha, T(ca * fc.sin_beta)};
+    const T uv = u[0] * ev[0] + u[1] * ev[1] + u[2] * ev[2];
+    const T un = u[0] * en[0] + u[1] * en[1] + u[2] * en[2];
+    const T us = u[0] * es[0] + u[1] * es[1] + u[2] * es[2];
+    const T across = sqrt(uv * uv + us * us);
+    fc.aero_alpha_rad = atan2(un, across);
+    fc.aero_beta_rad = value_of(across) > 0.0 ? T(atan2(us, uv)) : T(0.0);
+    sa = un;
+    caa = across;
+    sb = value_of(across) > 0.0 ? T(us / across) : T(0.0);
+    cb = value_of(across) > 0.0 ? T(uv / across) : T(1.0);
+  }
+  const T total_alpha = total_angle_of_attack(fc.aero_alpha_rad, fc.aero_beta_rad, sa, caa, sb, cb);
+  fc.cd = stage.cd_scale * stage.aerodynamics->drag_coefficient(fc.mach, total_alpha);
+  fc.drag_N = qs * fc.cd;
+  if (!lift.linear()) {  // the normal force C_L(M, alpha_t) q S in the plane of alpha_t
+    const T cl = lift.coefficient(fc.mach, total_alpha);
+    if (value_of(total_alpha) > 0.0) fc.cl_alpha_per_rad = cl / total_alpha;  // the secant C_L / alpha_t
+  }
+  fc.lift_N = qs * fc.cl_alpha_per_rad * fc.aero_alpha_rad;
+  fc.side_force_N = qs * fc.cl_alpha_per_rad * fc.aero_beta_rad;
+  if (wind) {
+    fc.aero_along_N = -fc.drag_N * ev[0] + fc.lift_N * en[0] + fc.side_force_N * es[0];
+    fc.aero_normal_N = -fc.drag_N * ev[1] + fc.lift_N * en[1] + fc.side_force_N * es[1];
+    fc.aero_side_N = -fc.drag_N * ev[2] + fc.lift_N * en[2] + fc.side_force_N * es[2];
+  } else {
+    fc.aero_along_N = -fc.drag_N;
+    fc.aero_normal_N = fc.lift_N;
+    fc.aero_side_N = fc.side_force_N;
+  }
+  fc.force_along_N = fc.thrust_N * ca * fc.cos_beta + fc.aero_along_N;
+  fc.force_normal_N = fc.thrust_N * fc.sin_alpha + fc.aero_normal_N;
+  fc.force_side_N = fc.thrust_N * ca * fc.sin_beta + fc.aero_side_N;
+}
+
+/// Solves g(alpha) = 0 for alpha in [-alpha_max, alpha_max] (pi/2 when alpha_max <= 0), g
+/// increasing: a secant iteration kept inside the bracket (Illinois), on values; then one Newton
+/// step in T with the slope of the values, so that an AutoDiff alpha carries the
+/// implicit-function derivative. Sets `limited` when no root lies inside the limit.
+template <class T, class G>
+T solve_alpha_general(G&& g, const T& alpha_max_rad, bool& limited) {
+  const double cap = value_of(alpha_max_rad) > 0.0 ? value_of(alpha_max_rad) : 0.5 * kPi;
+  auto gv = [&](double a) { return value_of(g(T(a))); };
+  limited = false;
+  double lo = -cap, hi = cap, g_lo = gv(lo), g_hi = gv(hi);
+  if (!(g_hi > 0.0) || !(g_lo < 0.0)) {
+    limited = true;
+    const bool up = g_hi <= 0.0;
+    if (value_of(alpha_max_rad) > 0.0) return up ? alpha_max_rad : T(-alpha_max_rad);
+    return T(up ? cap : -cap);
+  }
+  double a = 0.0;
+  int side = 0;
+  for (int i = 0; i < 100; ++i) {
+    a = lo - g_lo * (hi - lo) / (g_hi - g_lo);
+    if (!(a > lo && a < hi)) a = 0.5 * (lo + hi);
+    const double ga = gv(a);
+    if (ga == 0.0 || hi - lo <= 1e-15 * std::max(1.0, std::abs(a))) break;
+    if (ga < 0.0) {
+      lo = a;
+      g_lo = ga;
+      if (side == -1) g_hi *= 0.5;
+      side = -1;
+    } else {
+      hi = a;
+      g_hi = ga;
+      if (side == 1) g_lo *= 0.5;
+      side = 1;
+    }
+    if (std::abs(ga) <= 1e-13 * (std::abs(g_lo) + std::abs(g_hi))) break;
+  }
+  const double h = 1e-7 * std::max(1.0, std::abs(a));
+  const double slope = (gv(a + h) - gv(a - h)) / (2.0 * h);
+  const T at = T(a);
+  return slope > 0.0 ? T(at - g(at) / slope) : at;
+}
+
 /// Evaluates the flight conditions of kinematic state `k` in segment `seg`. Pure and
 /// allocation-free; the steering law is called once.
 template <class T>
@@ -185,9 +326,17 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
   fc.air = env.atmosphere->sample(fc.alt_m);
   fc.gravity = env.gravity->at(k.r_m, k.lat_rad);
   const T& v = k.speed_mps;
-  fc.mach = abs(v) / fc.air.speed_of_sound_mps;
-  fc.q_Pa = 0.5 * fc.air.density_kgpm3 * v * v;
-  fc.heat_flux_Wpm2 = 0.5 * fc.air.density_kgpm3 * abs(v) * v * v;
+  if (env.wind) {
+    fc.wind = env.wind->at(fc.alt_m);
+    fc.air_velocity = air_velocity(v, fc.sin_gamma, fc.cos_gamma, fc.sin_chi, fc.cos_chi, fc.wind);
+  } else {
+    fc.air_velocity.along = v;
+    fc.air_velocity.speed_mps = abs(v);
+  }
+  const T& va = fc.air_velocity.speed_mps;
+  fc.mach = va / fc.air.speed_of_sound_mps;
+  fc.q_Pa = env.wind ? T(0.5 * fc.air.density_kgpm3 * va * va) : T(0.5 * fc.air.density_kgpm3 * v * v);
+  fc.heat_flux_Wpm2 = env.wind ? T(fc.q_Pa * va) : T(0.5 * fc.air.density_kgpm3 * abs(v) * v * v);
   fc.mass_fraction = 1.0 - k.mass_kg / seg.stage_ignition_mass_kg;
 
   const StageT<T>& stage = *seg.stage;
@@ -254,40 +403,28 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
       break;
     case SteeringMode::kFlightPathRate: {
       const T f_required = k.mass_kg * (v * cmd.gamma_rate_radps - fc.frame.normal);
-      fc.alpha_rad = lift.linear() ? solve_alpha(fc.thrust_N, T(qs * fc.cl_alpha_per_rad), f_required,
-                                                 cmd.alpha_max_rad, fc.alpha_limited)
-                                   : solve_alpha_tabulated(fc.thrust_N, qs, lift, fc.mach, f_required,
-                                                           cmd.alpha_max_rad, fc.alpha_limited);
+      if (env.wind) {  // the aerodynamic normal force depends on alpha through the air-relative angles
+        FlightConditionsT<T> trial = fc;
+        const T lift_slope = fc.cl_alpha_per_rad;
+        fc.alpha_rad = solve_alpha_general<T>(
+            [&](const T& a) {
+              trial.alpha_rad = a;
+              trial.beta_rad = T(0.0);
+              trial.cl_alpha_per_rad = lift_slope;
+              apply_aerodynamics(trial, stage, qs, lift);
+              return T(trial.force_normal_N - f_required);
+            },
+            cmd.alpha_max_rad, fc.alpha_limited);
+      } else {
+        fc.alpha_rad = lift.linear() ? solve_alpha(fc.thrust_N, T(qs * fc.cl_alpha_per_rad), f_required,
+                                                   cmd.alpha_max_rad, fc.alpha_limited)
+                                     : solve_alpha_tabulated(fc.thrust_N, qs, lift, fc.mach, f_required,
+                                                             cmd.alpha_max_rad, fc.alpha_limited);
+      }
       break;
     }
   }
-  if (value_of(fc.alpha_rad) != 0.0) {
-    fc.sin_alpha = sin(fc.alpha_rad);
-    fc.cos_alpha = cos(fc.alpha_rad);
-  } else {  // exact values, derivative included (cos' = -sin = 0, sin' = cos = 1)
-    fc.sin_alpha = fc.alpha_rad;
-    fc.cos_alpha = T(1.0);
-  }
-  if (value_of(fc.beta_rad) != 0.0) {
-    fc.sin_beta = sin(fc.beta_rad);
-    fc.cos_beta = cos(fc.beta_rad);
-  } else {
-    fc.sin_beta = fc.beta_rad;
-    fc.cos_beta = T(1.0);
-  }
-  const T ca = fc.cos_alpha;
-  const T total_alpha = total_angle_of_attack(fc.alpha_rad, fc.beta_rad, fc.sin_alpha, ca, fc.sin_beta, fc.cos_beta);
-  fc.cd = stage.cd_scale * stage.aerodynamics->drag_coefficient(fc.mach, total_alpha);
-  fc.drag_N = qs * fc.cd;
-  if (!lift.linear()) {  // the normal force C_L(M, alpha_t) q S in the plane of alpha_t
-    const T cl = lift.coefficient(fc.mach, total_alpha);
-    if (value_of(total_alpha) > 0.0) fc.cl_alpha_per_rad = cl / total_alpha;  // the secant C_L / alpha_t
-  }
-  fc.lift_N = qs * fc.cl_alpha_per_rad * fc.alpha_rad;
-  fc.side_force_N = qs * fc.cl_alpha_per_rad * fc.beta_rad;
-  fc.force_along_N = fc.thrust_N * ca * fc.cos_beta - fc.drag_N;
-  fc.force_normal_N = fc.thrust_N * fc.sin_alpha + fc.lift_N;
-  fc.force_side_N = fc.thrust_N * ca * fc.sin_beta + fc.side_force_N;
+  apply_aerodynamics(fc, stage, qs, lift);
   return fc;
 }
 

@@ -26,7 +26,7 @@ void mass_and_auxiliary_derivatives(const FlightConditionsT<T>& fc, const Enviro
   xdot[kMass] = -fc.mass_flow_kgps;
   xdot[kDownrange] = env.earth.radius_m / k.r_m * k.speed_mps * fc.cos_gamma;
   xdot[kLossGravity] = fc.gravity.radial_mps2 * sg;
-  xdot[kLossDrag] = fc.drag_N / m;
+  xdot[kLossDrag] = -fc.aero_along_N / m;  // D / m in calm air; with wind the aerodynamic force against V
   xdot[kLossSteering] = fc.thrust_N * (1.0 - fc.cos_alpha * fc.cos_beta) / m;
   xdot[kLossBackPressure] = (fc.thrust_vac_N - fc.thrust_N) / m;
   xdot[kIdealDeltaV] = fc.thrust_vac_N / m;

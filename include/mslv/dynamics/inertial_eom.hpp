@@ -47,10 +47,10 @@ inline StateVector inertial_state_from_flight_path(double t_s, const StateVector
 }
 
 /// dy/dt = [v_I, g + (T u_T + F_aero) / m, -mdot, aux]. The thrust axis u_T is built from alpha
-/// and beta in the frame of the Earth-relative velocity (gamma, chi of `fc`); aerodynamic forces
-/// act in the same frame. In the vertical rise (hold) the motion is constrained as in the
-/// flight-path form: the relative velocity V u_up stays on the local vertical (fixed in the
-/// rotating Earth), so a_I = dV/dt u_up + V (omega x u_up) + omega x v_I, with dV/dt from the
+/// and beta in the frame of the Earth-relative velocity (gamma, chi of `fc`); the aerodynamic
+/// force (computed on the air-relative velocity) is resolved in the same frame. In the vertical
+/// rise (hold) the motion is constrained as in the flight-path form: the relative velocity V u_up
+/// stays on the local vertical (fixed in the rotating Earth), so a_I = dV/dt u_up + V (omega x u_up) + omega x v_I, with dV/dt from the
 /// same along-track balance.
 inline void inertial_derivatives(const FlightConditions& fc, const Environment& env, const StateVector& y,
                                  double* ydot) {
@@ -76,7 +76,7 @@ inline void inertial_derivatives(const FlightConditions& fc, const Environment& 
   const double ca = fc.cos_alpha;
   const Eigen::Vector3d thrust =
       fc.thrust_N * (ca * fc.cos_beta * av + fc.sin_alpha * an + ca * fc.sin_beta * as);
-  const Eigen::Vector3d aero = -fc.drag_N * av + fc.lift_N * an + fc.side_force_N * as;
+  const Eigen::Vector3d aero = fc.aero_along_N * av + fc.aero_normal_N * an + fc.aero_side_N * as;
   const Eigen::Vector3d gravity = -fc.gravity.radial_mps2 * b.up + fc.gravity.north_mps2 * b.north;
   const Eigen::Vector3d a = gravity + (thrust + aero) / k.mass_kg;
   for (std::size_t i = 0; i < 3; ++i) {

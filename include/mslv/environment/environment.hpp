@@ -1,11 +1,12 @@
 #pragma once
-/// The Earth the vehicle flies over: shape constants, atmosphere and gravity together.
+/// The Earth the vehicle flies over: shape constants, atmosphere, gravity and wind together.
 
 #include <memory>
 
 #include "mslv/core/constants.hpp"
 #include "mslv/environment/atmosphere.hpp"
 #include "mslv/environment/gravity.hpp"
+#include "mslv/environment/wind.hpp"
 
 namespace mslv {
 
@@ -22,6 +23,7 @@ struct Environment {
   EarthConstants earth;
   std::shared_ptr<const Atmosphere> atmosphere;
   std::shared_ptr<const Gravity> gravity;
+  std::shared_ptr<const Wind> wind;  ///< nullptr: calm air (the air co-rotates with the Earth)
 };
 
 }  // namespace mslv

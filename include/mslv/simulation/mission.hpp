@@ -35,6 +35,19 @@ struct InverseSquareGravityConfig {       ///< g0 (R/r)^2 with a chosen g0 and R
 struct J2GravityConfig { double j2 = kEarthJ2; };
 using GravityConfig = std::variant<Igf1980GravityConfig, PointMassGravityConfig, InverseSquareGravityConfig, J2GravityConfig>;
 
+/// [wind]: how the air moves relative to the Earth (environment/wind.hpp); all empty = calm air.
+struct WindConfig {
+  std::string source;  ///< the profile's file, if any (for messages)
+  /// The steady wind: knots in altitude, speed and the azimuth it blows from; one knot = a
+  /// constant wind at every altitude.
+  std::vector<double> alt_m, speed_mps, from_azimuth_rad;
+  double speed_scale = 1.0;           ///< multiplies the steady speeds (a dispersion)
+  double direction_offset_rad = 0.0;  ///< added to the steady directions (a dispersion)
+  std::vector<DiscreteGust> gusts;
+  std::optional<DrydenTurbulenceSpec> turbulence;
+  bool calm() const { return alt_m.empty() && gusts.empty() && !turbulence; }
+};
+
 // ---- vehicle -----------------------------------------------------------------------------
 struct PaperDragConfig {};
 struct ConstantDragConfig { double cd = 0.5; };
@@ -320,6 +333,7 @@ struct Mission {
   LaunchSite launch;
   AtmosphereConfig atmosphere = Us76AtmosphereConfig{};
   GravityConfig gravity = J2GravityConfig{};  // IGF-1980 is normal gravity: it double-counts the centrifugal term on a rotating Earth
+  WindConfig wind;
   VehicleConfig vehicle;
   FlightPlan flight;
   IntegratorSettings integrator;

@@ -13,6 +13,8 @@ namespace mslv {
 
 std::shared_ptr<const Atmosphere> make_atmosphere(const AtmosphereConfig& config);
 std::shared_ptr<const Gravity> make_gravity(const GravityConfig& config, const EarthConstants& earth);
+/// The wind of `config`, or nullptr for calm air. Throws ConfigError for bad turbulence settings.
+std::shared_ptr<const Wind> make_wind(const WindConfig& config);
 Environment make_environment(const Mission& mission);
 /// Gravitational parameter for Keplerian elements and apogee/perigee triggers [m^3/s^2]:
 /// g0 R^2 for inverse_square gravity (e.g. Curtis), the Earth's mu otherwise.

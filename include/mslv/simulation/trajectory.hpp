@@ -89,6 +89,7 @@ void for_each_column(const TrajectoryRow& row, F&& f) {
   f("downrange_m", x[kDownrange]);
   f("speed_m_s", x[kSpeed]);
   f("inertial_speed_m_s", row.inertial_speed_mps);
+  f("airspeed_m_s", fc.air_velocity.speed_mps);
   f("gamma_deg", x[kFlightPathAngle] * kRadToDeg);
   f("chi_deg", wrap_heading_deg(x[kHeading]));
   f("gamma_rate_deg_s", xd[kFlightPathAngle] * kRadToDeg);
@@ -104,6 +105,8 @@ void for_each_column(const TrajectoryRow& row, F&& f) {
   f("alpha_deg", fc.alpha_rad * kRadToDeg);
   f("beta_deg", fc.beta_rad * kRadToDeg);
   f("alpha_limited", fc.alpha_limited ? 1.0 : 0.0);
+  f("aero_alpha_deg", fc.aero_alpha_rad * kRadToDeg);
+  f("aero_beta_deg", fc.aero_beta_rad * kRadToDeg);
   f("pitch_deg", pitch_angle(fc) * kRadToDeg);
   f("pitch_rate_deg_s", row.pitch_rate_radps * kRadToDeg);
   f("mach", fc.mach);
@@ -115,6 +118,8 @@ void for_each_column(const TrajectoryRow& row, F&& f) {
   f("pressure_Pa", fc.air.pressure_Pa);
   f("temperature_K", fc.air.temperature_K);
   f("speed_of_sound_m_s", fc.air.speed_of_sound_mps);
+  f("wind_north_m_s", fc.wind.north_mps);
+  f("wind_east_m_s", fc.wind.east_mps);
   f("gravity_m_s2", fc.gravity.radial_mps2);
   f("gravity_north_m_s2", fc.gravity.north_mps2);
   f("axial_accel_g", axial / row.g0_mps2);
