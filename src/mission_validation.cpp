@@ -291,12 +291,16 @@ void validate(const Mission& m) {
   finite("flight.impact_altitude_m", f.impact_altitude_m);  // only compared: any finite value is safe
   finite("flight.min_perigee_altitude_m", f.min_perigee_altitude_m);
   if (f.phases.empty()) throw ConfigError("the flight plan needs at least one [[flight.phase]]", "", "flight.phase");
-  if (starts_vertical && !std::holds_alternative<VerticalRiseConfig>(f.phases.front().steering))
+  // An attitude-steered lift-off is regular in the inertial Cartesian form only (docs/theory.md 4).
+  const bool attitude_liftoff = std::holds_alternative<AttitudeTableConfig>(f.phases.front().steering) &&
+                                m.integrator.formulation == IntegratorSettings::Formulation::kInertial;
+  if (starts_vertical && !std::holds_alternative<VerticalRiseConfig>(f.phases.front().steering) && !attitude_liftoff)
     throw ConfigError("law \"" + std::string(law_name(f.phases.front().steering)) +
                           "\" is not allowed in the first phase: it must be 'vertical' (the flight starts " +
                           (m.launch.speed_mps == 0.0 ? std::string("at rest, V = 0, ") : std::string()) +
                           "pointing up, gamma = 90 deg, where the flight-path equations are singular; pitch over "
-                          "in a later phase)",
+                          "in a later phase), or 'attitude_table' with integrator.formulation = \"inertial\", "
+                          "which has no singularity there",
                       "", "flight.phase[1].steering.law");
   std::map<std::string, std::string> dropped;  // item -> key that drops it
   auto drop = [&](const std::string& item, const std::string& key) {

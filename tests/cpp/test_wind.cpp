@@ -2,7 +2,11 @@
 // vector definition, a uniform wind against the same flight in still air seen from the moving air
 // mass (Galilean invariance on a flat Earth), the two formulations with wind, gusts and
 // turbulence on, and the turbulence's statistics against the Dryden spectrum's own correlation.
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "catch_compat.hpp"
@@ -10,6 +14,7 @@
 #include "mslv/environment/dryden_turbulence.hpp"
 #include "mslv/environment/wind.hpp"
 #include "mslv/io/mission_loader.hpp"
+#include "mslv/simulation/model_factory.hpp"
 #include "mslv/simulation/simulation.hpp"
 #include "test_support.hpp"
 
@@ -260,4 +265,35 @@ TEST_CASE("wind in a mission file: keys, a profile table and errors that name ke
   CHECK(thick.find("wind.gust[1].thickness_m") != std::string::npos);
   const std::string unknown = error_of("\n[wind]\nspeed = 3\n");
   CHECK(unknown.find("unknown key 'speed'") != std::string::npos);
+}
+
+TEST_CASE("a wind profile file: rows become components, bad rows name their line", "[wind][loader]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("mslv_wind_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string mission = mslv_test::read_text(mslv_test::source_path("fuzz/corpus/mission_loader/wind.toml"));
+  auto with_profile = [&](const std::string& csv) {
+    std::ofstream(dir / "profile.csv") << csv;
+    std::string text = mission;
+    const std::string constant = "[wind]\nspeed_m_s = 30\nfrom_azimuth_deg = 270\n";
+    REQUIRE(text.find(constant) != std::string::npos);
+    text.replace(text.find(constant), constant.size(), "[wind]\nfile = \"profile.csv\"\n");
+    return load_mission_string(text, dir.string(), "profile_test.toml", LoadOptions{});
+  };
+  const Mission m = with_profile("alt_m,speed_m_s,from_azimuth_deg\n0,5,270\n10000,40,180\n");
+  REQUIRE(m.wind.alt_m.size() == 2);
+  const Wind w = *make_wind(m.wind);
+  // Half-way between the knots (the file's gust and turbulence end below 5 km): (5 + 0) / 2 m/s
+  // eastwards from the west wind, (0 + 40) / 2 northwards from the south wind.
+  CHECK_THAT(w.at(5000.0).east_mps, WithinAbs(2.5, 1e-12));
+  CHECK_THAT(w.at(5000.0).north_mps, WithinAbs(20.0, 1e-12));
+  try {
+    with_profile("alt_m,speed_m_s,from_azimuth_deg\n0,5,270\n10000,-4,180\n");
+    FAIL("accepted");
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    CHECK(what.find("speed_m_s") != std::string::npos);
+    CHECK(e.line() == 3);
+  }
+  fs::remove_all(dir);
 }

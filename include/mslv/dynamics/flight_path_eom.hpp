@@ -34,7 +34,8 @@ void mass_and_auxiliary_derivatives(const FlightConditionsT<T>& fc, const Enviro
 }
 
 /// Time derivative of the flight-path state from its flight conditions. In the vertical rise
-/// (hold mode) gamma and chi are frozen. Loss integrals per DESIGN 4.9.
+/// (hold mode) gamma and chi are frozen; at rest (V = 0) their rates are reported as 0. Loss
+/// integrals per DESIGN 4.9.
 template <class T>
 void flight_path_derivatives(const FlightConditionsT<T>& fc, const Environment& env, T* xdot) {
   using std::cos;
@@ -46,7 +47,7 @@ void flight_path_derivatives(const FlightConditionsT<T>& fc, const Environment& 
   xdot[kLongitude] = v * cg * fc.sin_chi / (k.r_m * fc.cos_lat);
   xdot[kLatitude] = v * cg * fc.cos_chi / k.r_m;
   xdot[kSpeed] = fc.force_along_N / m + fc.frame.along;
-  if (fc.hold()) {
+  if (fc.hold() || value_of(v) == 0.0) {  // at rest (an attitude-steered lift-off's first row) they are undefined
     xdot[kFlightPathAngle] = T(0.0);
     xdot[kHeading] = T(0.0);
   } else {

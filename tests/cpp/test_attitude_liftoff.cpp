@@ -1,0 +1,67 @@
+// An attitude-steered lift-off from the pad (zero relative speed, the thrust axis held at a
+// pitch below the vertical from t = 0), flown in the inertial form, against the closed-form
+// solution of a constant-thrust burn along a fixed direction in uniform gravity and vacuum.
+#include <cmath>
+
+#include "catch_compat.hpp"
+#include "mslv/simulation/simulation.hpp"
+#include "test_support.hpp"
+
+using namespace mslv;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+TEST_CASE("attitude-steered lift-off from rest matches the constant-direction burn in closed form", "[liftoff]") {
+  // Flat, non-rotating Earth (R = 1e12 m), no drag, no back pressure: a(t) = (T / m(t)) u - g z.
+  // With k = mdot / m0, w = 1 - k t and c = Isp g0:
+  //   v(t) = c ln(1 / w) u - g t z,   x(t) = (c / k)(w ln w - w + 1) u - g t^2 / 2 z.
+  const double inert = 400.0, prop = 1600.0, isp = 280.0, thrust = 60000.0, g = 9.80665, R = 1e12;
+  const double pitch = 60.0 * kPi / 180.0;
+  Mission m = mslv_test::vertical_burn(inert, prop, isp, thrust, g, R, 0.0);
+  m.vehicle.stages[0].aerodynamics.drag = ConstantDragConfig{0.0};
+  m.flight.phases[0].steering = AttitudeTableConfig{Table1D({0.0}, {pitch}), Table1D()};
+  m.integrator.formulation = IntegratorSettings::Formulation::kInertial;
+  m.output.drop_impacts = false;
+  Simulation sim(m);
+  sim.run();
+  REQUIRE(sim.status() != Status::kNoLiftoff);
+  const double m0 = inert + prop, mdot = thrust / (isp * kG0_mps2), k = mdot / m0, c = isp * kG0_mps2;
+  const auto& tr = sim.trajectory();
+  int checked = 0;
+  for (std::size_t i = 0; i < tr.rows(); ++i) {
+    const double t = tr.column("t_s")[i];
+    if (!(t > 0.0) || !(tr.column("thrust_N")[i] > 0.0)) continue;
+    INFO("t = " << t);
+    const double w = 1.0 - k * t;
+    const double along = c / k * (w * std::log(w) - w + 1.0);  // distance along u
+    const double up = along * std::sin(pitch) - 0.5 * g * t * t;
+    const double east = along * std::cos(pitch);
+    const double vu = c * std::log(1.0 / w) * std::sin(pitch) - g * t, ve = c * std::log(1.0 / w) * std::cos(pitch);
+    CHECK_THAT(tr.column("alt_m")[i], WithinAbs(up, 1e-5 * std::max(1.0, up)));
+    CHECK_THAT(tr.column("downrange_m")[i], WithinAbs(east, 1e-5 * std::max(1.0, east)));
+    CHECK_THAT(tr.column("speed_m_s")[i], WithinRel(std::hypot(vu, ve), 1e-7));
+    // gamma is measured from the local horizontal, which turns by downrange / R (< 1e-7 rad here).
+    CHECK_THAT(tr.column("gamma_deg")[i], WithinAbs(std::atan2(vu, ve) * 180.0 / kPi, 1e-5));
+    CHECK_THAT(tr.column("pitch_deg")[i], WithinAbs(60.0, 1e-9));
+    ++checked;
+  }
+  CHECK(checked > 50);
+  // The first row (at rest) reports finite values.
+  for (const char* col : {"gamma_deg", "chi_deg", "alpha_deg", "pitch_deg", "gamma_rate_deg_s"}) {
+    INFO(col);
+    CHECK(std::isfinite(tr.column(col).front()));
+  }
+}
+
+TEST_CASE("an attitude-steered first phase from rest needs the inertial form", "[liftoff]") {
+  Mission m = mslv_test::vertical_burn(400.0, 1600.0, 280.0, 60000.0, 9.80665, 1e12, 0.0);
+  m.flight.phases[0].steering = AttitudeTableConfig{Table1D({0.0}, {1.0}), Table1D()};
+  try {
+    validate(m);
+    FAIL("accepted");
+  } catch (const ConfigError& e) {
+    CHECK(std::string(e.what()).find("integrator.formulation = \"inertial\"") != std::string::npos);
+  }
+  m.integrator.formulation = IntegratorSettings::Formulation::kInertial;
+  CHECK_NOTHROW(validate(m));
+}
