@@ -82,9 +82,11 @@ void bind_mission(py::module_& m) {
       .def("__call__", [](const Table2D& t, double x, double y) { return t(x, y); }, py::arg("x"), py::arg("y"));
 
   // ---- Earth and launch site -----------------------------------------------------------------
-  py::class_<EarthConstants> earth(m, "EarthConstants", "Spherical rotating Earth (file table [earth]).");
+  py::class_<EarthConstants> earth(m, "EarthConstants", "Rotating Earth, a sphere or an ellipsoid (file table [earth]).");
   def_kwargs_init(earth);
-  earth.def_readwrite("radius_m", &EarthConstants::radius_m, "Radius of the spherical Earth [m].")
+  earth.def_readwrite("radius_m", &EarthConstants::radius_m, "Radius of the sphere, or equatorial radius of the ellipsoid [m].")
+      .def_readwrite("flattening", &EarthConstants::flattening,
+                     "Flattening f of the ellipsoid [-]: 0 = sphere, 1/298.257223563 = WGS-84 (shape = \"wgs84\").")
       .def_readwrite("mu_m3ps2", &EarthConstants::mu_m3ps2, "Gravitational parameter [m^3/s^2].")
       .def_readwrite("rotation_radps", &EarthConstants::rotation_radps, "Rotation rate [rad/s]; 0 = non-rotating.")
       .def_readwrite("g0_mps2", &EarthConstants::g0_mps2, "Standard gravity converting Isp to exhaust speed [m/s^2].");
@@ -146,7 +148,9 @@ void bind_mission(py::module_& m) {
       .def_readwrite("radius_m", &InverseSquareGravityConfig::radius_m, "Reference radius [m].");
   py::class_<J2GravityConfig> j2(m, "J2GravityConfig", "Point mass plus J2 (radial and northward components).");
   def_kwargs_init(j2);
-  j2.def_readwrite("j2", &J2GravityConfig::j2, "Second zonal harmonic [-].");
+  j2.def_readwrite("j2", &J2GravityConfig::j2, "Second zonal harmonic [-].")
+      .def_readwrite("j3", &J2GravityConfig::j3, "Third zonal harmonic [-] (0 for model \"j2\").")
+      .def_readwrite("j4", &J2GravityConfig::j4, "Fourth zonal harmonic [-] (0 for model \"j2\").");
 
   // ---- wind ----------------------------------------------------------------------------------
   py::class_<DiscreteGust> gust(m, "DiscreteGust",

@@ -188,6 +188,15 @@ void bind_simulation(py::module_& m) {
       .def_readonly("cd", &FlightConditions::cd)
       .def_readonly("cl_alpha_per_rad", &FlightConditions::cl_alpha_per_rad,
                     "C_L / alpha [1/rad]: the lift-curve slope, or with a lift table the secant C_L(alpha_t) / alpha_t")
+      .def_readonly("aero_alpha_rad", &FlightConditions::aero_alpha_rad,
+                    "Angle of attack against the air-relative velocity [rad] (alpha_rad in calm air).")
+      .def_readonly("aero_beta_rad", &FlightConditions::aero_beta_rad, "Sideslip against the air [rad].")
+      .def_property_readonly("airspeed_mps", [](const FlightConditions& f) { return f.air_velocity.speed_mps; },
+                             "|v - w| [m/s].")
+      .def_property_readonly("wind_north_mps", [](const FlightConditions& f) { return f.wind.north_mps; },
+                             "Wind towards the north [m/s].")
+      .def_property_readonly("wind_east_mps", [](const FlightConditions& f) { return f.wind.east_mps; },
+                             "Wind towards the east [m/s].")
       .def_readonly("drag_N", &FlightConditions::drag_N)
       .def_readonly("lift_N", &FlightConditions::lift_N)
       .def_readonly("side_force_N", &FlightConditions::side_force_N)

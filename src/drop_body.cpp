@@ -21,9 +21,13 @@ Mission drop_mission(const Mission& parent, const DroppedBody& body) {
   c.earth = parent.earth;
   c.atmosphere = parent.atmosphere;
   c.gravity = parent.gravity;
-  c.launch.latitude_rad = body.x[kLatitude];
+  c.wind = parent.wind;  // a body falls through the same air
+  // The launch site is geodetic on an ellipsoid: the body's geocentric position converted.
+  const GeodeticPointT<double> at = geodetic_from_geocentric(body.x[kRadius], body.x[kLatitude], parent.earth.radius_m,
+                                                            parent.earth.flattening);
+  c.launch.latitude_rad = at.lat_rad;
   c.launch.longitude_rad = wrap_pi(body.x[kLongitude]);
-  c.launch.altitude_m = body.x[kRadius] - parent.earth.radius_m;
+  c.launch.altitude_m = at.alt_m;
   c.launch.azimuth_rad = wrap_pi(body.x[kHeading]);
   c.launch.speed_mps = body.x[kSpeed];
   c.launch.flight_path_angle_rad = body.x[kFlightPathAngle];
@@ -63,8 +67,9 @@ DropImpact fly_drop_body(const Mission& parent, const DroppedBody& body) {
   d.name = body.name;
   d.kind = body.kind;
   d.separation_t_s = body.t_s;
-  d.separation_alt_m = body.x[kRadius] - parent.earth.radius_m;
-  d.separation_lat_rad = body.x[kLatitude];
+  d.separation_alt_m = parent.earth.altitude_m(body.x[kRadius], body.x[kLatitude]);
+  d.separation_lat_rad =
+      geodetic_from_geocentric(body.x[kRadius], body.x[kLatitude], parent.earth.radius_m, parent.earth.flattening).lat_rad;
   d.separation_lon_rad = body.x[kLongitude];
   d.separation_speed_mps = body.x[kSpeed];
   d.separation_gamma_rad = body.x[kFlightPathAngle];

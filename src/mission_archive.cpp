@@ -14,7 +14,7 @@ namespace {
 #define MSLV_VERSION "unknown"
 #endif
 /// The layout's revision and the mslv version: bytes of another build are refused.
-constexpr const char* kTag = "mslv-mission-archive-9 " MSLV_VERSION;
+constexpr const char* kTag = "mslv-mission-archive-10 " MSLV_VERSION;
 
 struct Writer {
   std::string out;
@@ -141,7 +141,7 @@ void visit(A& a, Mission& m) {
   a(m.name);
   a(m.source_file);
   strings(a, m.input_files);
-  a(m.earth.radius_m); a(m.earth.mu_m3ps2); a(m.earth.rotation_radps); a(m.earth.g0_mps2);
+  a(m.earth.radius_m); a(m.earth.flattening); a(m.earth.mu_m3ps2); a(m.earth.rotation_radps); a(m.earth.g0_mps2);
   LaunchSite& l = m.launch;
   a(l.latitude_rad); a(l.longitude_rad); a(l.altitude_m); a(l.azimuth_rad); a(l.speed_mps); a(l.flight_path_angle_rad);
   variant(a, m.atmosphere, [&](auto& c) {
@@ -155,7 +155,7 @@ void visit(A& a, Mission& m) {
   variant(a, m.gravity, [&](auto& c) {
     using T = std::decay_t<decltype(c)>;
     if constexpr (std::is_same_v<T, InverseSquareGravityConfig>) { a(c.g0_mps2); a(c.radius_m); }
-    if constexpr (std::is_same_v<T, J2GravityConfig>) a(c.j2);
+    if constexpr (std::is_same_v<T, J2GravityConfig>) { a(c.j2); a(c.j3); a(c.j4); }
   });
   vec(a, m.vehicle.stages, [&](StageConfig& s) {
     a(s.name); a(s.inert_mass_kg); a(s.propellant_mass_kg); a(s.isp_vac_s);
@@ -188,7 +188,7 @@ void visit(A& a, Mission& m) {
     if constexpr (A::reading) w.turbulence.emplace();
     DrydenTurbulenceSpec& d = *w.turbulence;
     a(d.sigma_mps); a(d.scale_length_m); a(d.min_wavelength_m); a(d.top_alt_m); a(d.modes);
-    long seed = static_cast<long>(d.seed);  // seeds are at most 2^53
+    double seed = static_cast<double>(d.seed);  // seeds are at most 2^53: exact in a double
     a(seed);
     d.seed = static_cast<std::uint64_t>(seed);
   }

@@ -295,12 +295,12 @@ const Keys kRootKeys = {"name", "description", "earth", "launch", "atmosphere", 
                         "dispersion", "correlation"};
 const Keys kDispersionKeys = {"path", "distribution", "mode", "mean", "sigma", "truncate_sigma", "min", "max",
                               "values", "weights"};
-const Keys kEarthKeys = {"radius_m", "mu_m3_s2", "rotation_rad_s", "g0_m_s2"};
+const Keys kEarthKeys = {"shape", "radius_m", "mu_m3_s2", "rotation_rad_s", "g0_m_s2"};
 const Keys kLaunchKeys = {"latitude_deg", "longitude_deg", "altitude_m", "azimuth_deg", "speed_m_s",
                           "flight_path_angle_deg", "epoch_utc"};
 const Keys kAtmosphereKeys = {"model", "layers", "file"};
 const Keys kLayerKeys = {"base_alt_m", "density_kg_m3", "scale_height_m"};
-const Keys kGravityKeys = {"model", "g0_m_s2", "radius_m", "j2"};
+const Keys kGravityKeys = {"model", "g0_m_s2", "radius_m", "j2", "j3", "j4"};
 const Keys kWindKeys = {"speed_m_s", "from_azimuth_deg", "file", "speed_scale", "direction_offset_deg", "gust", "turbulence"};
 const Keys kGustKeys = {"base_alt_m", "thickness_m", "speed_m_s", "from_azimuth_deg"};
 const Keys kTurbulenceKeys = {"model", "sigma_m_s", "scale_length_m", "min_wavelength_m", "top_alt_m", "seed", "modes"};
@@ -374,6 +374,8 @@ double deg(double v) { return v * kDegToRad; }
 // ---- sections -------------------------------------------------------------------------------
 
 void read_earth(Table t, EarthConstants& e) {
+  const std::string shape = t.choice("shape", "sphere", {"sphere", "wgs84"});
+  e.flattening = shape == "wgs84" ? kWgs84Flattening : 0.0;
   e.radius_m = t.number("radius_m", e.radius_m, "m");
   e.mu_m3ps2 = t.number("mu_m3_s2", e.mu_m3ps2, "m^3/s^2");
   e.rotation_radps = t.number("rotation_rad_s", e.rotation_radps, "rad/s");
@@ -437,7 +439,7 @@ AtmosphereConfig read_atmosphere(Table t) {
 }
 
 GravityConfig read_gravity(Table t, const EarthConstants& earth) {
-  const std::string model = t.choice("model", "j2", {"igf1980", "point_mass", "inverse_square", "j2"});
+  const std::string model = t.choice("model", "j2", {"igf1980", "point_mass", "inverse_square", "j2", "zonal"});
   GravityConfig out;
   if (model == "igf1980") out = Igf1980GravityConfig{};
   if (model == "point_mass") out = PointMassGravityConfig{};
@@ -450,6 +452,13 @@ GravityConfig read_gravity(Table t, const EarthConstants& earth) {
   if (model == "j2") {
     J2GravityConfig c;
     c.j2 = t.number("j2", c.j2, "-");
+    out = c;
+  }
+  if (model == "zonal") {  // J2 to J4, WGS-84's EGM96 values by default
+    J2GravityConfig c;
+    c.j2 = t.number("j2", kWgs84J2, "-");
+    c.j3 = t.number("j3", kWgs84J3, "-");
+    c.j4 = t.number("j4", kWgs84J4, "-");
     out = c;
   }
   t.finish();

@@ -51,7 +51,11 @@ void for_each_field(Mission& m, const FieldVisitor& f) {
     f("gravity.g0_m_s2", "m/s^2", 1.0, false, g->g0_mps2);
     f("gravity.radius_m", "m", 1.0, false, g->radius_m);
   }
-  if (auto* g = std::get_if<J2GravityConfig>(&m.gravity)) f("gravity.j2", "-", 1.0, false, g->j2);
+  if (auto* g = std::get_if<J2GravityConfig>(&m.gravity)) {
+    f("gravity.j2", "-", 1.0, false, g->j2);
+    f("gravity.j3", "-", 1.0, false, g->j3);
+    f("gravity.j4", "-", 1.0, false, g->j4);
+  }
   if (m.wind.alt_m.size() == 1) {  // a constant wind
     f("wind.speed_m_s", "m/s", 1.0, false, m.wind.speed_mps[0]);
     f("wind.from_azimuth_deg", "deg", deg, false, m.wind.from_azimuth_rad[0]);

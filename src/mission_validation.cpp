@@ -100,6 +100,9 @@ void check_wind(const WindConfig& w) {
     in_range(at + "speed_m_s", w.speed_mps[i], 0.0, 1000.0, " m/s");
     in_range(at + "from_azimuth_deg", w.from_azimuth_rad[i] * kRadToDeg, -360.0, 360.0, " deg");
   }
+  if (n == 0 && (w.speed_scale != 1.0 || w.direction_offset_rad != 0.0))
+    throw ConfigError("speed_scale and direction_offset_deg act on a steady wind: give speed_m_s and "
+                      "from_azimuth_deg, or a profile file", "", w.speed_scale != 1.0 ? "wind.speed_scale" : "wind.direction_offset_deg");
   in_range("wind.speed_scale", w.speed_scale, 0.0, 100.0);
   in_range("wind.direction_offset_deg", w.direction_offset_rad * kRadToDeg, -360.0, 360.0, " deg");
   for (std::size_t i = 0; i < w.gusts.size(); ++i) {
@@ -177,7 +180,12 @@ void validate(const Mission& m) {
     in_range("gravity.g0_m_s2", g->g0_mps2, 0.1, 100.0, " m/s^2");
     in_range("gravity.radius_m", g->radius_m, 1e3, 1e15, " m");
   }
-  if (const auto* g = std::get_if<J2GravityConfig>(&m.gravity)) in_range("gravity.j2", g->j2, -0.1, 0.1);
+  if (const auto* g = std::get_if<J2GravityConfig>(&m.gravity)) {
+    in_range("gravity.j2", g->j2, -0.1, 0.1);
+    in_range("gravity.j3", g->j3, -0.1, 0.1);
+    in_range("gravity.j4", g->j4, -0.1, 0.1);
+  }
+  in_range("earth.flattening", m.earth.flattening, 0.0, 0.1);
   check_wind(m.wind);
 
   const auto& v = m.vehicle;

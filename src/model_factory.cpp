@@ -51,7 +51,7 @@ std::shared_ptr<const Gravity> make_gravity(const GravityConfig& config, const E
         return std::make_shared<PointMassGravity>(PointMassGravity::from_surface(c.g0_mps2, c.radius_m));
       },
       [&](const J2GravityConfig& c) -> std::shared_ptr<const Gravity> {
-        return std::make_shared<J2Gravity>(earth.mu_m3ps2, earth.radius_m, c.j2);
+        return std::make_shared<J2Gravity>(earth.mu_m3ps2, earth.radius_m, c.j2, c.j3, c.j4);
       }}, config);
 }
 

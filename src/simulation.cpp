@@ -245,7 +245,7 @@ struct Simulation::Impl final : OdeSystem {
   T root_value_t(const RootSpec& rs, const T& tt, const T* y, const FlightSegmentT<T>& sg, const T& val) const {
     using std::abs;
     using std::sin;
-    const T alt = y[kRadius] - env.earth.radius_m;
+    const T alt = env.earth.altitude_m(y[kRadius], y[kLatitude]);
     const T& v = y[kSpeed];
     switch (rs.trigger.kind) {
       case Trigger::Kind::kDepletion: return y[kMass] - sg.burnout_mass_kg;
@@ -326,9 +326,9 @@ struct Simulation::Impl final : OdeSystem {
     book_ad.ignition_mass_kg.assign(vehicle_ad.stages.size(), AutoDiff(0.0, derivative_zeros(np)));
     const LaunchSite& ls = mission.launch;
     for (auto& v : x_ad) v = AutoDiff(0.0, derivative_zeros(np));
-    x_ad[kRadius] = env.earth.radius_m + seeds(ls.altitude_m);
+    geocentric_from_geodetic(seeds(ls.latitude_rad), seeds(ls.altitude_m), env.earth.radius_m, env.earth.flattening,
+                             x_ad[kRadius], x_ad[kLatitude]);
     x_ad[kLongitude] = seeds(ls.longitude_rad);
-    x_ad[kLatitude] = seeds(ls.latitude_rad);
     x_ad[kSpeed] = seeds(ls.speed_mps);
     x_ad[kFlightPathAngle] = seeds(ls.flight_path_angle_rad);
     x_ad[kHeading] = seeds(ls.azimuth_rad);
@@ -471,10 +471,11 @@ struct Simulation::Impl final : OdeSystem {
     if (q_alpha_new) max_q_alpha_grad = (fc.q_Pa * alpha_total).derivatives();
   }
 
-  /// q = rho V^2 / 2 of a flight-path state.
+  /// q = rho V_a^2 / 2 of a flight-path state (V_a = V in calm air).
   AutoDiff dynamic_pressure(const std::array<AutoDiff, kStateSize>& xa) const {
-    const AutoDiff alt = xa[kRadius] - env.earth.radius_m;
-    return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * xa[kSpeed] * xa[kSpeed];
+    const AutoDiff alt = env.earth.altitude_m(xa[kRadius], xa[kLatitude]);
+    const AutoDiff v = env.wind ? airspeed(xa.data(), alt) : xa[kSpeed];
+    return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * v * v;
   }
 
   FlightSensitivities sensitivities() const {
@@ -534,9 +535,10 @@ struct Simulation::Impl final : OdeSystem {
 
     const LaunchSite& ls = mission.launch;
     x.fill(0.0);
-    x[kRadius] = env.earth.radius_m + ls.altitude_m;
+    // The launch site's latitude and altitude are geodetic on an ellipsoid; the state is geocentric.
+    geocentric_from_geodetic(ls.latitude_rad, ls.altitude_m, env.earth.radius_m, env.earth.flattening, x[kRadius],
+                             x[kLatitude]);
     x[kLongitude] = ls.longitude_rad;
-    x[kLatitude] = ls.latitude_rad;
     x[kSpeed] = ls.speed_mps;
     x[kFlightPathAngle] = ls.flight_path_angle_rad;
     x[kHeading] = ls.azimuth_rad;
@@ -737,10 +739,10 @@ struct Simulation::Impl final : OdeSystem {
     if (!item_attached[item]) return;
     item_attached[item] = 0;
     // Jettisons happen at events, where x_ad holds the state moving with the event.
-    const double alt = x[kRadius] - env.earth.radius_m;
+    const double alt = env.earth.altitude_m(x[kRadius], x[kLatitude]);
     if (alt < min_jettison_alt) {
       min_jettison_alt = alt;
-      if (np > 0) min_jettison_alt_grad = x_ad[kRadius].derivatives();
+      if (np > 0) min_jettison_alt_grad = env.earth.altitude_m(x_ad[kRadius], x_ad[kLatitude]).derivatives();
     }
     const auto s = static_cast<std::size_t>(stage);
     const JettisonItemConfig& ic = mission.vehicle.jettison_items[item];
@@ -981,15 +983,16 @@ struct Simulation::Impl final : OdeSystem {
   }
   /// Loads (no rates) of a flight-path state.
   AirLoads air_loads(const StateVector& xs) const {
-    const double alt = xs[kRadius] - env.earth.radius_m;
+    const double alt = env.earth.altitude_m(xs[kRadius], xs[kLatitude]);
     return loads(env.atmosphere->sample(alt), alt, env.wind ? airspeed(xs.data(), alt) : xs[kSpeed]);
   }
 
   /// Loads and their time derivatives [per second] from the dense output at `tt` (the
-  /// interpolant's derivative: no model call; in the inertial form or with wind, whose airspeed
-  /// also depends on gamma, chi and the wind's gradient, a central difference on the interpolant).
+  /// interpolant's derivative: no model call; in the inertial form, with wind (whose airspeed also
+  /// depends on gamma, chi and the wind's gradient) or on an ellipsoid (geodetic height), a central
+  /// difference on the interpolant).
   AirLoads air_load_rates(double tt) const {
-    if (inertial_form || env.wind) {
+    if (inertial_form || env.wind || env.earth.flattening != 0.0) {
       const double dt = 1e-6 * (t_int - t_step_start);
       const double tp = std::min(tt + dt, t_int), tm = std::max(tt - dt, t_step_start);
       AirLoads l = air_loads(interpolate_flight_path(tt));
@@ -1226,8 +1229,8 @@ struct Simulation::Impl final : OdeSystem {
     s.message = message;
     s.t_final_s = t;
     s.final_phase = phase_cfg().name;
-    s.alt_m = x[kRadius] - env.earth.radius_m;
-    s.lat_rad = x[kLatitude];
+    s.alt_m = env.earth.altitude_m(x[kRadius], x[kLatitude]);
+    s.lat_rad = geodetic_from_geocentric(x[kRadius], x[kLatitude], env.earth.radius_m, env.earth.flattening).lat_rad;
     s.lon_rad = x[kLongitude];
     s.speed_mps = x[kSpeed];
     const InertialState is = inertial(t, x.data());

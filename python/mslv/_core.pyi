@@ -62,13 +62,21 @@ class Table2D:
         """
 class EarthConstants:
     """
-    Spherical rotating Earth (file table [earth]).
+    Rotating Earth, a sphere or an ellipsoid (file table [earth]).
     """
     def __init__(self, **kwargs) -> None:
         """
         Creates the object with its defaults, then sets each keyword argument as an attribute.
         """
     def __repr__(self) -> str:
+        ...
+    @property
+    def flattening(self) -> float:
+        """
+        Flattening f of the ellipsoid [-]: 0 = sphere, 1/298.257223563 = WGS-84 (shape = "wgs84").
+        """
+    @flattening.setter
+    def flattening(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def g0_mps2(self) -> float:
@@ -89,7 +97,7 @@ class EarthConstants:
     @property
     def radius_m(self) -> float:
         """
-        Radius of the spherical Earth [m].
+        Radius of the sphere, or equatorial radius of the ellipsoid [m].
         """
     @radius_m.setter
     def radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -431,6 +439,22 @@ class J2GravityConfig:
         """
     @j2.setter
     def j2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def j3(self) -> float:
+        """
+        Third zonal harmonic [-] (0 for model "j2").
+        """
+    @j3.setter
+    def j3(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def j4(self) -> float:
+        """
+        Fourth zonal harmonic [-] (0 for model "j2").
+        """
+    @j4.setter
+    def j4(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class DiscreteGust:
     """
@@ -2647,9 +2671,24 @@ class FlightConditions:
     def __repr__(self) -> str:
         ...
     @property
+    def aero_alpha_rad(self) -> float:
+        """
+        Angle of attack against the air-relative velocity [rad] (alpha_rad in calm air).
+        """
+    @property
+    def aero_beta_rad(self) -> float:
+        """
+        Sideslip against the air [rad].
+        """
+    @property
     def air(self) -> AtmosphereSample:
         """
         AtmosphereSample.
+        """
+    @property
+    def airspeed_mps(self) -> float:
+        """
+        |v - w| [m/s].
         """
     @property
     def alpha_deg(self) -> float:
@@ -2763,6 +2802,16 @@ class FlightConditions:
     def thrust_vac_N(self) -> float:
         """
         Vacuum thrust times throttle [N].
+        """
+    @property
+    def wind_east_mps(self) -> float:
+        """
+        Wind towards the east [m/s].
+        """
+    @property
+    def wind_north_mps(self) -> float:
+        """
+        Wind towards the north [m/s].
         """
     @property
     def x(self) -> KinematicState:

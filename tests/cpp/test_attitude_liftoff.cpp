@@ -65,3 +65,33 @@ TEST_CASE("an attitude-steered first phase from rest needs the inertial form", "
   m.integrator.formulation = IntegratorSettings::Formulation::kInertial;
   CHECK_NOTHROW(validate(m));
 }
+
+TEST_CASE("on WGS-84 an attitude table's pitch is measured from the ellipsoid's horizontal", "[liftoff][wgs84]") {
+  // Heading north at 45 deg N: the geodetic vertical is the geocentric one tilted north by
+  // delta = lat - lat_c, so a thrust axis at 60 deg above the geodetic horizontal is at
+  // 60 deg - delta above the geocentric one, which gamma + alpha measure (beta = 0).
+  Mission m = mslv_test::vertical_burn(400.0, 1600.0, 280.0, 60000.0, 9.80665, kEarthRadius_m, 0.0);
+  m.earth.flattening = kWgs84Flattening;
+  m.launch.latitude_rad = 45.0 * kPi / 180.0;
+  m.launch.azimuth_rad = 0.0;
+  m.flight.phases[0].steering = AttitudeTableConfig{Table1D({0.0}, {60.0 * kPi / 180.0}), Table1D()};
+  m.integrator.formulation = IntegratorSettings::Formulation::kInertial;
+  m.output.drop_impacts = false;
+  Simulation sim(m);
+  sim.run();
+  const auto& tr = sim.trajectory();
+  const double a = kEarthRadius_m, f = kWgs84Flattening, e2 = f * (2.0 - f);
+  int checked = 0;
+  for (std::size_t i = 1; i + 1 < tr.rows(); ++i) {
+    if (!(tr.column("thrust_N")[i] > 0.0)) continue;
+    const double lat = tr.column("lat_deg")[i] * kPi / 180.0, h = tr.column("alt_m")[i];
+    const double n = a / std::sqrt(1.0 - e2 * std::sin(lat) * std::sin(lat));
+    const double lat_c = std::atan2((n * (1.0 - e2) + h) * std::sin(lat), (n + h) * std::cos(lat));
+    const double delta_deg = (lat - lat_c) * 180.0 / kPi;
+    CHECK(delta_deg > 0.19);
+    CHECK_THAT(tr.column("pitch_deg")[i], WithinAbs(60.0, 1e-9));
+    CHECK_THAT(tr.column("gamma_deg")[i] + tr.column("alpha_deg")[i], WithinAbs(60.0 - delta_deg, 1e-7));
+    ++checked;
+  }
+  CHECK(checked > 20);
+}

@@ -114,6 +114,22 @@ TEST_CASE("tabulated lift: sensitivities through the tabulated alpha solver", "[
   });
 }
 
+TEST_CASE("wind: sensitivities through the air-relative aerodynamics and the wind-aware alpha solver", "[sensitivity][wind]") {
+  // A wind profile and a gust on the default mission: the gamma programs' alpha comes from
+  // solve_alpha_general, q and Mach from the airspeed, max q's derivative from the airspeed too.
+  Mission m = load("mslv_default.toml");
+  m.wind.alt_m = {0.0, 9000.0, 20000.0};
+  m.wind.speed_mps = {4.0, 30.0, 15.0};
+  m.wind.from_azimuth_rad = {280.0 * kPi / 180.0, 250.0 * kPi / 180.0, 200.0 * kPi / 180.0};
+  m.wind.gusts.push_back(DiscreteGust{10500.0, 1500.0, 12.0, 0.3});
+  check_against_differences(m, {
+      {"flight.phase[2].steering.gamma_end_deg", 0.03},
+      {"flight.phase[2].pitch_kick_deg", 0.004},
+      {"vehicle.payload_mass_kg", 0.2},
+      {"vehicle.stage[1].isp_vac_s", 0.3},
+  });
+}
+
 TEST_CASE("VEGA: sensitivities through a coast duration, an apogee cut-off and the AVUM restart", "[sensitivity]") {
   check_against_differences(load("vega.toml"), {
       {"flight.phase[4].end.duration_s", 0.05},

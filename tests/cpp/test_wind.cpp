@@ -11,6 +11,7 @@
 
 #include "catch_compat.hpp"
 #include "mslv/core/frames.hpp"
+#include "mslv/dynamics/flight_conditions.hpp"
 #include "mslv/environment/dryden_turbulence.hpp"
 #include "mslv/environment/wind.hpp"
 #include "mslv/io/mission_loader.hpp"
@@ -296,4 +297,24 @@ TEST_CASE("a wind profile file: rows become components, bad rows name their line
     CHECK(e.line() == 3);
   }
   fs::remove_all(dir);
+}
+
+TEST_CASE("the wind-aware alpha solver finds the root of an increasing force, and flags the limit", "[wind][solver]") {
+  // g(a) = T sin a + k a - f: the same balance solve_alpha solves by Newton, as an independent root.
+  const double thrust = 2e5, k = 4e4;
+  for (double f : {-1.5e5, -2e3, 0.0, 7e3, 1.2e5}) {
+    INFO("f = " << f);
+    bool limited = true;
+    const double a = solve_alpha_general<double>([&](double x) { return thrust * std::sin(x) + k * x - f; }, 0.0, limited);
+    bool limited_ref = true;
+    const double ref = solve_alpha(thrust, k, f, 0.0, limited_ref);
+    CHECK_FALSE(limited);
+    CHECK_THAT(a, WithinAbs(ref, 1e-13));
+    CHECK_THAT(thrust * std::sin(a) + k * a, WithinAbs(f, 1e-7));
+  }
+  bool limited = false;
+  const double capped = solve_alpha_general<double>([&](double x) { return thrust * std::sin(x) + k * x - 1e5; },
+                                                    0.2, limited);
+  CHECK(limited);
+  CHECK(capped == 0.2);
 }

@@ -11,6 +11,12 @@ inline constexpr double kEarthRotation_radps = 7.292115e-5;
 inline constexpr double kEarthMu_m3ps2 = 3.986004418e14;
 /// Second zonal harmonic J2 [-].
 inline constexpr double kEarthJ2 = 1.08263e-3;
+/// Zonal harmonics of WGS-84's gravity model EGM96, J_n = -sqrt(2n + 1) C_n0 from its normalised
+/// coefficients C20 = -0.484166774985e-3 (the WGS-84 defining value), C30 = 0.957254173792e-6,
+/// C40 = 0.539873863789e-6 [-].
+inline constexpr double kWgs84J2 = 1.0826298890e-3;
+inline constexpr double kWgs84J3 = -2.5326564853e-6;
+inline constexpr double kWgs84J4 = -1.6196215914e-6;
 /// Standard gravity, used to convert specific impulse [m/s^2].
 inline constexpr double kG0_mps2 = 9.80665;
 /// Ratio of specific heats of air [-].

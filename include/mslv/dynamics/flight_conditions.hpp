@@ -45,7 +45,8 @@ using KinematicState = KinematicStateT<double>;
 template <class T>
 struct FlightConditionsT {
   KinematicStateT<T> x;
-  T alt_m = 0.0;
+  T alt_m = 0.0;                     ///< above the sphere, or the ellipsoid (geodetic height)
+  T geodetic_lat_rad = 0.0;          ///< the geocentric x.lat_rad on a sphere
   AtmosphereSampleT<T> air;
   WindSampleT<T> wind;               ///< wind at the vehicle (zero in calm air)
   AirVelocityT<T> air_velocity;      ///< v - w in the velocity frame; its speed_mps is the airspeed
@@ -174,12 +175,15 @@ T total_angle_of_attack(const T& alpha_rad, const T& beta_rad) {
                                T(cos(beta_rad)));
 }
 
+/// Total angle of attack from which a lift-curve slope's lift fades out (30 deg) [rad].
+inline constexpr double kLinearLiftFadeStart_rad = kPi / 6.0;
+
 /// Sines and cosines of alpha and beta (exact at zero, derivative included: cos' = -sin = 0,
 /// sin' = cos = 1), the aerodynamic angles, coefficients and forces, and F_V, F_N, F_S, for the
 /// thrust angles fc.alpha_rad, fc.beta_rad. In calm air the aerodynamic angles are the thrust
 /// angles and the forces act along -V, in the plane of alpha and across it. With wind the thrust
 /// axis u = (cos a cos b, sin a, cos a sin b) is resolved in the frame of the air-relative velocity
-/// (e_Va; e_Sa = unit(up x e_Va); e_Na = e_Sa-to-e_Va completing it, up in its vertical plane),
+/// (e_Va; e_Sa = unit(e_Va x up); e_Na = e_Sa x e_Va, up in its vertical plane),
 /// giving aero_alpha = asin(u . e_Na), aero_beta = atan2(u . e_Sa, u . e_Va); drag acts along -e_Va,
 /// lift along e_Na, side force along e_Sa, and the sum is resolved back in the frame of V.
 template <class T>
@@ -217,10 +221,10 @@ void apply_aerodynamics(FlightConditionsT<T>& fc, const StageT<T>& stage, const 
   }
   if (wind && value_of(air.speed_mps) > 0.0) {
     for (int i = 0; i < 3; ++i) ev[i] = (i == 0 ? air.along : i == 1 ? air.normal : air.side) / air.speed_mps;
-    // (V, N, S) is a left-handed triple of the local frame, so each cross product changes sign.
+    // In (V, N, S) components: e_Sa = unit(e_Va x up), e_Na = e_Sa x e_Va, with up = (sin g, cos g, 0).
     const T& sg = fc.sin_gamma;
     const T& cg = fc.cos_gamma;
-    T sv[3] = {T(-cg * ev[2]), T(sg * ev[2]), T(cg * ev[0] - sg * ev[1])};  // up x e_Va
+    T sv[3] = {T(-cg * ev[2]), T(sg * ev[2]), T(cg * ev[0] - sg * ev[1])};  // e_Va x up
     const T norm = sqrt(sv[0] * sv[0] + sv[1] * sv[1] + sv[2] * sv[2]);
     if (value_of(norm) > 1e-12) {
       for (T& c : sv) c = c / norm;
@@ -234,12 +238,13 @@ void apply_aerodynamics(FlightConditionsT<T>& fc, const StageT<T>& stage, const 
     const T un = u[0] * en[0] + u[1] * en[1] + u[2] * en[2];
     const T us = u[0] * es[0] + u[1] * es[1] + u[2] * es[2];
     const T across = sqrt(uv * uv + us * us);
+    const bool off_axis = value_of(across) > 1e-12;  // else the axis is across the flow: beta_a is undefined, taken as 0
     fc.aero_alpha_rad = atan2(un, across);
-    fc.aero_beta_rad = value_of(across) > 0.0 ? T(atan2(us, uv)) : T(0.0);
+    fc.aero_beta_rad = off_axis ? T(atan2(us, uv)) : T(0.0);
     sa = un;
     caa = across;
-    sb = value_of(across) > 0.0 ? T(us / across) : T(0.0);
-    cb = value_of(across) > 0.0 ? T(uv / across) : T(1.0);
+    sb = off_axis ? T(us / across) : T(0.0);
+    cb = off_axis ? T(uv / across) : T(1.0);
   }
   const T total_alpha = total_angle_of_attack(fc.aero_alpha_rad, fc.aero_beta_rad, sa, caa, sb, cb);
   fc.cd = stage.cd_scale * stage.aerodynamics->drag_coefficient(fc.mach, total_alpha);
@@ -247,6 +252,13 @@ void apply_aerodynamics(FlightConditionsT<T>& fc, const StageT<T>& stage, const 
   if (!lift.linear()) {  // the normal force C_L(M, alpha_t) q S in the plane of alpha_t
     const T cl = lift.coefficient(fc.mach, total_alpha);
     if (value_of(total_alpha) > 0.0) fc.cl_alpha_per_rad = cl / total_alpha;  // the secant C_L / alpha_t
+  } else if (value_of(total_alpha) > kLinearLiftFadeStart_rad) {
+    // A lift-curve slope holds at small angles; from 30 deg the linear lift fades to nothing at
+    // 90 deg (a body broadside to the flow), C1 at both ends: cos^2 over 30..90 deg.
+    using std::cos;
+    const T x = (total_alpha - kLinearLiftFadeStart_rad) / (0.5 * kPi - kLinearLiftFadeStart_rad);
+    const T c = value_of(x) < 1.0 ? T(cos(0.5 * kPi * x)) : T(0.0);
+    fc.cl_alpha_per_rad = fc.cl_alpha_per_rad * c * c;
   }
   fc.lift_N = qs * fc.cl_alpha_per_rad * fc.aero_alpha_rad;
   fc.side_force_N = qs * fc.cl_alpha_per_rad * fc.aero_beta_rad;
@@ -322,7 +334,14 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
   fc.cos_chi = cos(k.chi_rad);
   fc.sin_lat = sin(k.lat_rad);
   fc.cos_lat = cos(k.lat_rad);
-  fc.alt_m = k.r_m - env.earth.radius_m;
+  if (env.earth.flattening == 0.0) {
+    fc.alt_m = k.r_m - env.earth.radius_m;
+    fc.geodetic_lat_rad = k.lat_rad;
+  } else {
+    const GeodeticPointT<T> g = geodetic_from_geocentric(k.r_m, k.lat_rad, env.earth.radius_m, env.earth.flattening);
+    fc.alt_m = g.alt_m;
+    fc.geodetic_lat_rad = g.lat_rad;
+  }
   fc.air = env.atmosphere->sample(fc.alt_m);
   fc.gravity = env.gravity->at(k.r_m, k.lat_rad);
   const T& v = k.speed_mps;
@@ -349,6 +368,7 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
   in.r_m = k.r_m;
   in.lon_rad = k.lon_rad;
   in.lat_rad = k.lat_rad;
+  in.vertical_tilt_rad = fc.geodetic_lat_rad - k.lat_rad;
   in.alt_m = fc.alt_m;
   in.speed_mps = v;
   in.gamma_rad = k.gamma_rad;
@@ -403,7 +423,10 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
       break;
     case SteeringMode::kFlightPathRate: {
       const T f_required = k.mass_kg * (v * cmd.gamma_rate_radps - fc.frame.normal);
-      if (env.wind) {  // the aerodynamic normal force depends on alpha through the air-relative angles
+      if (env.wind && value_of(fc.thrust_N + qs * abs(fc.cl_alpha_per_rad)) <= 1e-9) {  // nothing to turn with
+        fc.alpha_limited = value_of(f_required) != 0.0;
+        fc.alpha_rad = T(0.0);
+      } else if (env.wind) {  // the aerodynamic normal force depends on alpha through the air-relative angles
         FlightConditionsT<T> trial = fc;
         const T lift_slope = fc.cl_alpha_per_rad;
         fc.alpha_rad = solve_alpha_general<T>(

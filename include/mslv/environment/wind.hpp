@@ -106,13 +106,15 @@ struct AirVelocityT {
 };
 template <class T>
 AirVelocityT<T> air_velocity(const T& v, const T& sg, const T& cg, const T& sc, const T& cc, const WindSampleT<T>& w) {
+  using std::abs;
   using std::sqrt;
   const T horizontal = cc * w.north_mps + sc * w.east_mps;  // wind along the velocity's azimuth
   AirVelocityT<T> a;
   a.along = v - cg * horizontal;
   a.normal = sg * horizontal;
   a.side = sc * w.north_mps - cc * w.east_mps;
-  a.speed_mps = sqrt(a.along * a.along + a.normal * a.normal + a.side * a.side);
+  const T square = a.along * a.along + a.normal * a.normal + a.side * a.side;
+  a.speed_mps = value_of(square) > 0.0 ? T(sqrt(square)) : T(abs(a.along));  // at rest: no 0 * inf derivative
   return a;
 }
 

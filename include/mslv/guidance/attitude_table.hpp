@@ -9,8 +9,8 @@
 
 namespace mslv {
 
-/// Pitch theta(t) above the local horizontal and yaw psi(t) (azimuth from north) of the thrust
-/// axis, linear in time, held at the ends. alpha and beta follow from projecting the axis
+/// Pitch theta(t) above the local horizontal (the ellipsoid's, on a WGS-84 Earth) and yaw psi(t)
+/// (azimuth from north) of the thrust axis, linear in time, held at the ends. alpha and beta follow from projecting the axis
 /// u = (cos th cos psi, cos th sin psi, sin th) [north, east, up] on the velocity frame:
 /// sin(alpha) = u . e_N, tan(beta) = (u . e_S) / (u . e_V).
 template <class T>
@@ -26,7 +26,13 @@ class AttitudeTableT final : public SteeringT<T> {
     using std::sin;
     const T th = pitch_(in.t_s);
     const T psi = yaw_.empty() ? in.chi_rad : yaw_(in.t_s);
-    const T un = cos(th) * cos(psi), ue = cos(th) * sin(psi), uu = sin(th);
+    T un = cos(th) * cos(psi), ue = cos(th) * sin(psi), uu = sin(th);
+    if (value_of(in.vertical_tilt_rad) != 0.0) {  // pitch and yaw in the ellipsoid's local frame
+      const T st = sin(in.vertical_tilt_rad), ct = cos(in.vertical_tilt_rad);
+      const T n_d = un;
+      un = n_d * ct + uu * st;
+      uu = uu * ct - n_d * st;
+    }
     const T sg = sin(in.gamma_rad), cg = cos(in.gamma_rad);
     const T sc = sin(in.chi_rad), cc = cos(in.chi_rad);
     const T along_v = un * cg * cc + ue * cg * sc + uu * sg;

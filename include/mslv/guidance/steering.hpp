@@ -12,6 +12,9 @@ struct SteeringInputT {
   T t_s = 0.0;                   ///< mission elapsed time
   T phase_time_s = 0.0;          ///< time since the current phase began
   T r_m = 0.0, lon_rad = 0.0, lat_rad = 0.0;
+  /// Geodetic minus geocentric latitude [rad] (0 on a sphere): the local vertical of the
+  /// ellipsoid is the geocentric one tilted north by this angle.
+  T vertical_tilt_rad = 0.0;
   T alt_m = 0.0;
   T speed_mps = 0.0;             ///< Earth-relative speed V
   T gamma_rad = 0.0;             ///< flight-path angle

@@ -32,7 +32,13 @@ struct InverseSquareGravityConfig {       ///< g0 (R/r)^2 with a chosen g0 and R
   double g0_mps2 = kG0_mps2;
   double radius_m = kEarthRadius_m;
 };
-struct J2GravityConfig { double j2 = kEarthJ2; };
+/// Point mass plus zonal harmonics: `j2` (model "j2"), or J2 to J4 (model "zonal", defaults
+/// those of WGS-84's EGM96).
+struct J2GravityConfig {
+  double j2 = kEarthJ2;
+  double j3 = 0.0;
+  double j4 = 0.0;
+};
 using GravityConfig = std::variant<Igf1980GravityConfig, PointMassGravityConfig, InverseSquareGravityConfig, J2GravityConfig>;
 
 /// [wind]: how the air moves relative to the Earth (environment/wind.hpp); all empty = calm air.

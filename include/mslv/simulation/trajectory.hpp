@@ -59,14 +59,21 @@ inline double wrap_heading_deg(double chi_rad) {
   return d < 0.0 ? d + 360.0 : d;
 }
 
-/// Elevation of the thrust axis above the local horizontal [rad]: gamma + alpha when beta = 0.
+/// Elevation of the thrust axis above the local horizontal [rad] (the ellipsoid's on a WGS-84
+/// Earth): gamma + alpha when beta = 0 on a sphere.
 inline double pitch_angle(const FlightConditions& fc) {
   const double ca = fc.cos_alpha, sa = fc.sin_alpha;
   const double sg = fc.sin_gamma, cg = fc.cos_gamma;
   const double ux = ca * fc.cos_beta, uz = ca * fc.sin_beta;  // along V, side
   const double up = ux * sg + sa * cg;
   const double horiz_v = ux * cg - sa * sg;  // horizontal part in the velocity's vertical plane
-  return std::atan2(up, std::sqrt(horiz_v * horiz_v + uz * uz));
+  const double tilt = fc.geodetic_lat_rad - fc.x.lat_rad;
+  if (tilt == 0.0) return std::atan2(up, std::sqrt(horiz_v * horiz_v + uz * uz));
+  // Components north and east (geocentric), then the up of the ellipsoid's normal.
+  const double north = horiz_v * fc.cos_chi - uz * fc.sin_chi, east = horiz_v * fc.sin_chi + uz * fc.cos_chi;
+  const double up_d = up * std::cos(tilt) + north * std::sin(tilt);
+  const double north_d = north * std::cos(tilt) - up * std::sin(tilt);
+  return std::atan2(up_d, std::hypot(north_d, east));
 }
 
 /// The single definition of the output columns: calls f(name, value) for each, in order.
@@ -84,7 +91,7 @@ void for_each_column(const TrajectoryRow& row, F&& f) {
   f("event", row.event);
   f("alt_m", fc.alt_m);
   f("r_m", x[kRadius]);
-  f("lat_deg", x[kLatitude] * kRadToDeg);
+  f("lat_deg", fc.geodetic_lat_rad * kRadToDeg);
   f("lon_deg", wrap_longitude_deg(x[kLongitude]));
   f("downrange_m", x[kDownrange]);
   f("speed_m_s", x[kSpeed]);
