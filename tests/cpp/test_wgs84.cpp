@@ -9,6 +9,7 @@
 #include "mslv/environment/j2_gravity.hpp"
 #include "mslv/io/mission_loader.hpp"
 #include "mslv/simulation/simulation.hpp"
+#include "formulation_check.hpp"
 #include "test_support.hpp"
 
 using namespace mslv;
@@ -90,17 +91,10 @@ TEST_CASE("a flight on WGS-84: geodetic launch site, outputs, and both formulati
   m.launch.latitude_rad = lat0;  // geodetic
   m.launch.altitude_m = 120.0;
   m.output.drop_impacts = false;
-  auto fly = [&](IntegratorSettings::Formulation f) {
-    Mission c = m;
-    c.integrator.formulation = f;
-    Simulation s(std::move(c));
-    s.run();
-    return s;
-  };
-  const Simulation fp = fly(IntegratorSettings::Formulation::kFlightPath);
-  const Simulation in = fly(IntegratorSettings::Formulation::kInertial);
+  const Simulation fp = mslv_test::fly_in(m, IntegratorSettings::Formulation::kFlightPath);
+  const Simulation in = mslv_test::fly_in(m, IntegratorSettings::Formulation::kInertial);
   REQUIRE(fp.status() == Status::kOrbit);
-  REQUIRE(in.status() == fp.status());
+  mslv_test::check_formulations_agree(fp, in);
   const auto& tr = fp.trajectory();
   CHECK_THAT(tr.column("alt_m").front(), WithinAbs(120.0, 1e-6));
   CHECK_THAT(tr.column("lat_deg").front(), WithinAbs(15.0, 1e-9));
@@ -109,15 +103,6 @@ TEST_CASE("a flight on WGS-84: geodetic launch site, outputs, and both formulati
   const double p0 = (n + 120.0) * std::cos(lat0), z0 = (n * (1.0 - e2) + 120.0) * std::sin(lat0);
   CHECK_THAT(tr.column("r_m").front(), WithinRel(std::hypot(p0, z0), 1e-14));
   CHECK(std::atan2(z0, p0) / kDeg < 14.92);  // geocentric latitude 14.9170 deg
-  REQUIRE(in.events().size() == fp.events().size());
-  for (std::size_t k = 0; k < fp.events().size(); ++k) CHECK_THAT(in.events()[k].t_s, WithinAbs(fp.events()[k].t_s, 1e-4));
-  const double w = m.earth.rotation_radps;
-  auto inertial = [&](const Simulation& s) {
-    const StateVector& x = s.state();
-    return inertial_from_flight_path(s.time_s(), x[kRadius], x[kLongitude], x[kLatitude], x[kSpeed],
-                                     x[kFlightPathAngle], x[kHeading], w);
-  };
-  CHECK((inertial(fp).r_I - inertial(in).r_I).norm() < 1.0);
   // Every row's altitude is the height above the ellipsoid of its (r, geocentric latitude).
   const auto& r = tr.column("r_m");
   const auto& alt = tr.column("alt_m");

@@ -17,6 +17,7 @@
 #include "mslv/io/mission_loader.hpp"
 #include "mslv/simulation/model_factory.hpp"
 #include "mslv/simulation/simulation.hpp"
+#include "formulation_check.hpp"
 #include "test_support.hpp"
 
 using namespace mslv;
@@ -145,27 +146,10 @@ TEST_CASE("flight-path and inertial forms agree with a wind profile, a gust and 
   d.seed = 11;
   m.wind.turbulence = d;
   m.output.drop_impacts = false;
-  auto fly = [&](IntegratorSettings::Formulation f) {
-    Mission c = m;
-    c.integrator.formulation = f;
-    Simulation s(std::move(c));
-    s.run();
-    return s;
-  };
-  const Simulation fp = fly(IntegratorSettings::Formulation::kFlightPath);
-  const Simulation in = fly(IntegratorSettings::Formulation::kInertial);
+  const Simulation fp = mslv_test::fly_in(m, IntegratorSettings::Formulation::kFlightPath);
+  const Simulation in = mslv_test::fly_in(m, IntegratorSettings::Formulation::kInertial);
   REQUIRE(fp.status() == Status::kOrbit);
-  REQUIRE(in.status() == fp.status());
-  REQUIRE(in.events().size() == fp.events().size());
-  for (std::size_t k = 0; k < fp.events().size(); ++k) CHECK_THAT(in.events()[k].t_s, WithinAbs(fp.events()[k].t_s, 1e-4));
-  const double w = m.earth.rotation_radps;
-  auto inertial = [&](const Simulation& s) {
-    const StateVector& x = s.state();
-    return inertial_from_flight_path(s.time_s(), x[kRadius], x[kLongitude], x[kLatitude], x[kSpeed],
-                                     x[kFlightPathAngle], x[kHeading], w);
-  };
-  CHECK((inertial(fp).r_I - inertial(in).r_I).norm() < 1.0);
-  CHECK(std::abs(fp.state()[kSpeed] - in.state()[kSpeed]) < 1e-3);
+  mslv_test::check_formulations_agree(fp, in);
   CHECK_THAT(in.summary().max_q_Pa.value, WithinRel(fp.summary().max_q_Pa.value, 1e-6));
   // The wind moved the flight: the same mission in calm air ends elsewhere.
   Mission calm = m;
