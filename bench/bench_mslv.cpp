@@ -754,9 +754,90 @@ int cmd_atmosphere(const Args& a) {
   return 0;
 }
 
+/// Held commands at --hz rates (default 10,100,1000) against the mission's own continuous laws:
+/// every non-vertical phase flies "sampled", commanded at each tick with the thrust axis (pitch,
+/// azimuth) that the continuous flight has at that tick, held to the next; and, for comparison,
+/// today's alternative, an "external" callback that returns the same held axis (a jump inside the
+/// integrator's steps). Steps, right-hand sides and CPU per flight; final-state gaps.
+int cmd_sampled(const Args& a) {
+  double load_cpu = 0.0;
+  const mslv::Mission base = load(a, load_cpu);
+  std::vector<double> rates = a.get_list("--hz");
+  if (rates.empty()) rates = {10.0, 100.0, 1000.0};
+  const RunResult ref = run_once(base);
+  Json j;
+  j.begin_object().field("command", std::string("sampled")).field("mission", base.name);
+  j.key("continuous").begin_object();
+  write_run_detail(j, ref);
+  j.field("cpu_s", ref.cpu_s).end_object();
+  j.key("rates").begin_array();
+  for (double hz : rates) {
+    const double dt = 1.0 / hz;
+    // The host's guidance: the continuous flight's thrust axis at each tick.
+    std::vector<double> pitch, yaw;
+    {
+      mslv::Simulation sim(base);
+      for (long k = 0; sim.status() == mslv::Status::kRunning; ++k) {
+        const mslv::FlightConditions fc = sim.flight_conditions();
+        pitch.push_back(mslv::pitch_angle(fc));
+        yaw.push_back(sim.state()[mslv::kHeading]);
+        sim.advance_to(static_cast<double>(k + 1) * dt);
+      }
+    }
+    auto axis_at = [&](double t, double& p, double& y) {
+      const std::size_t k = std::min(pitch.size() - 1, static_cast<std::size_t>(std::floor(t / dt + 1e-9)));
+      p = pitch[k];
+      y = yaw[k];
+    };
+    mslv::Mission sampled = base, callback = base;
+    for (std::size_t i = 0; i < base.flight.phases.size(); ++i) {
+      if (std::holds_alternative<mslv::VerticalRiseConfig>(base.flight.phases[i].steering)) continue;
+      sampled.flight.phases[i].steering = mslv::SampledSteeringConfig{};
+      callback.flight.phases[i].steering = mslv::ExternalSteeringConfig{};
+    }
+    const double c0 = thread_cpu_s();
+    mslv::Simulation s(sampled);
+    long ticks = 0;
+    for (long k = 0; s.status() == mslv::Status::kRunning; ++k, ++ticks) {
+      mslv::SampledCommand c;
+      c.kind = mslv::SampledCommand::Kind::kAttitude;
+      axis_at(static_cast<double>(k) * dt, c.pitch_rad, c.yaw_rad);
+      s.set_command(c);
+      s.advance_to(static_cast<double>(k + 1) * dt);
+    }
+    const double sampled_cpu = thread_cpu_s() - c0;
+    const mslv::Summary ss = s.summary();
+    const double c1 = thread_cpu_s();
+    mslv::Simulation cb(callback, [&](const mslv::SteeringInput& in) {
+      double p = 0.0, y = 0.0;
+      axis_at(in.t_s, p, y);
+      return mslv::attitude_command(p, y, in);
+    });
+    cb.run();
+    const double callback_cpu = thread_cpu_s() - c1;
+    const mslv::Summary cs = cb.summary();
+    j.begin_object().field("hz", hz).field("ticks", ticks);
+    j.field("steps", ss.integrator.steps).field("rhs_evaluations", ss.integrator.rhs_evaluations);
+    j.field("command_changes", s.command_changes());
+    j.field("steps_per_tick", static_cast<double>(ss.integrator.steps) / static_cast<double>(ticks));
+    j.field("cpu_s", sampled_cpu).field("cpu_per_tick_s", sampled_cpu / static_cast<double>(ticks));
+    j.field("status", mslv::status_name(ss.status));
+    j.field("perigee_alt_m", ss.perigee_alt_m).field("perigee_gap_m", ss.perigee_alt_m - ref.summary.perigee_alt_m);
+    j.field("final_speed_gap_m_s", s.state()[mslv::kSpeed] - ref.x[mslv::kSpeed]);
+    j.key("callback").begin_object();
+    j.field("steps", cs.integrator.steps).field("rhs_evaluations", cs.integrator.rhs_evaluations);
+    j.field("cpu_s", callback_cpu).field("status", mslv::status_name(cs.status));
+    j.field("perigee_gap_m", cs.perigee_alt_m - ref.summary.perigee_alt_m);
+    j.end_object().end_object();
+  }
+  j.end_array().end_object();
+  std::cout << j.str() << '\n';
+  return 0;
+}
+
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::cerr << "usage: bench_mslv {single|ladder|duration|coast|grid|throughput|rss|loop} MISSION [options]\n"
+    std::cerr << "usage: bench_mslv {single|ladder|duration|coast|grid|throughput|rss|loop|sampled|...} MISSION [options]\n"
                  "(see the comment at the top of bench/bench_mslv.cpp)\n";
     return 2;
   }
@@ -778,6 +859,7 @@ int main(int argc, char** argv) {
     if (a.command == "sensitivity") return cmd_sensitivity(a);
     if (a.command == "target") return cmd_target(a);
     if (a.command == "atmosphere") return cmd_atmosphere(a);
+    if (a.command == "sampled") return cmd_sampled(a);
     std::cerr << "bench_mslv: unknown command '" << a.command << "'\n";
     return 2;
   } catch (const std::exception& e) {

@@ -59,6 +59,9 @@ void bind_guidance(py::module_& m) {
       .def_readonly("r_m", &SteeringInput::r_m, "Distance from the Earth's centre [m].")
       .def_readonly("lon_rad", &SteeringInput::lon_rad, "Longitude [rad].")
       .def_readonly("lat_rad", &SteeringInput::lat_rad, "Geocentric latitude [rad].")
+      .def_readonly("vertical_tilt_rad", &SteeringInput::vertical_tilt_rad,
+                    "Geodetic minus geocentric latitude [rad] (0 on a sphere): the ellipsoid's vertical is the\n"
+                    "geocentric one tilted north by this angle.")
       .def_readonly("alt_m", &SteeringInput::alt_m, "Altitude [m].")
       .def_readonly("speed_mps", &SteeringInput::speed_mps, "Earth-relative speed V [m/s].")
       .def_readonly("gamma_rad", &SteeringInput::gamma_rad, "Flight-path angle [rad].")

@@ -93,9 +93,9 @@ void bind_mission(py::module_& m) {
 
   py::class_<LaunchSite> launch(m, "LaunchSite", "Where and how the flight starts (file table [launch]).");
   def_kwargs_init(launch);
-  launch.def_readwrite("latitude_rad", &LaunchSite::latitude_rad, "Geocentric latitude of the pad [rad].")
+  launch.def_readwrite("latitude_rad", &LaunchSite::latitude_rad, "Latitude of the pad [rad]: geocentric on a sphere, geodetic on WGS-84.")
       .def_readwrite("longitude_rad", &LaunchSite::longitude_rad, "Longitude of the pad, positive east [rad].")
-      .def_readwrite("altitude_m", &LaunchSite::altitude_m, "Pad altitude above the sphere [m].")
+      .def_readwrite("altitude_m", &LaunchSite::altitude_m, "Pad altitude above the sphere, or the ellipsoid [m].")
       .def_readwrite("azimuth_rad", &LaunchSite::azimuth_rad, "Launch heading from north towards east [rad].")
       .def_readwrite("speed_mps", &LaunchSite::speed_mps, "Initial Earth-relative speed [m/s] (0: on the pad).")
       .def_readwrite("flight_path_angle_rad", &LaunchSite::flight_path_angle_rad,
@@ -110,7 +110,7 @@ void bind_mission(py::module_& m) {
           },
           "Lift-off time, ISO 8601 with a time zone (\"2026-12-17T09:30:00Z\"); \"\" = none. Gives the summary the "
           "node's right ascension of date and its local time.");
-  def_degrees(launch, "latitude_deg", &LaunchSite::latitude_rad, "Geocentric latitude of the pad [deg].");
+  def_degrees(launch, "latitude_deg", &LaunchSite::latitude_rad, "Latitude of the pad [deg]: geocentric on a sphere, geodetic on WGS-84.");
   def_degrees(launch, "longitude_deg", &LaunchSite::longitude_rad, "Longitude of the pad, positive east [deg].");
   def_degrees(launch, "azimuth_deg", &LaunchSite::azimuth_rad, "Launch heading from north towards east [deg].");
   def_degrees(launch, "flight_path_angle_deg", &LaunchSite::flight_path_angle_rad, "Initial flight-path angle [deg].");
@@ -334,13 +334,18 @@ void bind_mission(py::module_& m) {
                                         "law = \"external\": the steering function given to Simulation/simulate.");
   def_kwargs_init(ex);
 
+  py::class_<SampledSteeringConfig> sampled(m, "SampledSteeringConfig",
+                                            "law = \"sampled\": the command the host holds with Simulation.set_command.");
+  def_kwargs_init(sampled);
+
   py::class_<PhaseConfig> phase(m, "PhaseConfig", "One phase of the flight plan ([[flight.phase]]).");
   def_kwargs_init(phase);
   phase.def_readwrite("name", &PhaseConfig::name, "Label in events.")
       .def_readwrite("thrust", &PhaseConfig::thrust, "The current stage's engine burns (else coast).");
   def_variant(phase, "steering", &PhaseConfig::steering,
               "Steering law config (VerticalRiseConfig, GravityTurnConfig, GammaProgramConfig, AlphaProgramConfig, "
-              "AttitudeTableConfig, ExternalSteeringConfig, LinearTangentConfig); returned by reference.");
+              "AttitudeTableConfig, ExternalSteeringConfig, LinearTangentConfig, SampledSteeringConfig); returned by\n"
+              "reference.");
   phase.def_readwrite("pitch_kick_rad", &PhaseConfig::pitch_kick_rad, "Gamma decrement as the phase begins [rad].")
       .def_readwrite("separate", &PhaseConfig::separate, "Drop the current stage when the phase ends.")
       .def_readwrite("jettison", &PhaseConfig::jettison, "Items dropped when the phase ends (assign a whole list).")

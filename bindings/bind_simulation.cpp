@@ -101,7 +101,7 @@ void bind_simulation(py::module_& m) {
       .def_readonly("speed_mps", &EventRecord::speed_mps, "Earth-relative speed [m/s].")
       .def_readonly("gamma_rad", &EventRecord::gamma_rad, "Flight-path angle just before [rad].")
       .def_readonly("downrange_m", &EventRecord::downrange_m, "Downrange [m] (an impact: range from the pad).")
-      .def_readonly("lat_rad", &EventRecord::lat_rad, "Geocentric latitude [rad].")
+      .def_readonly("lat_rad", &EventRecord::lat_rad, "Latitude [rad]: geocentric on a sphere, geodetic on WGS-84.")
       .def_readonly("lon_rad", &EventRecord::lon_rad, "Longitude [rad].")
       .def_readonly("mass_before_kg", &EventRecord::mass_before_kg)
       .def_readonly("mass_after_kg", &EventRecord::mass_after_kg)
@@ -170,7 +170,9 @@ void bind_simulation(py::module_& m) {
   py::class_<FlightConditions>(m, "FlightConditions",
                                "Everything derived from one state: air, gravity, thrust, steering, forces (read-only).")
       .def_readonly("x", &FlightConditions::x, "KinematicState.")
-      .def_readonly("alt_m", &FlightConditions::alt_m, "Altitude [m].")
+      .def_readonly("alt_m", &FlightConditions::alt_m, "Altitude [m] (above the ellipsoid on WGS-84).")
+      .def_readonly("geodetic_lat_rad", &FlightConditions::geodetic_lat_rad,
+                    "Geodetic latitude [rad] (the geocentric one on a sphere).")
       .def_readonly("air", &FlightConditions::air, "AtmosphereSample.")
       .def_readonly("mach", &FlightConditions::mach, "Mach number [-].")
       .def_readonly("q_Pa", &FlightConditions::q_Pa, "Dynamic pressure [Pa].")
@@ -240,6 +242,33 @@ void bind_simulation(py::module_& m) {
            "released while C++ integrates; Ctrl-C raises KeyboardInterrupt. Raises SimulationError.")
       .def("advance_to", &advance, py::arg("t_s"),
            "Flies until mission time t_s [s] or an ending; returns the Status (running if not finished).")
+      .def(
+          "set_command",
+          [](PySimulation& s, std::optional<double> alpha_deg, std::optional<double> beta_deg,
+             std::optional<double> pitch_deg, std::optional<double> yaw_deg, double throttle) {
+            SampledCommand c;
+            const bool attitude = pitch_deg.has_value() || yaw_deg.has_value();
+            if (attitude && (alpha_deg || beta_deg))
+              throw ConfigError("set_command: give alpha_deg/beta_deg or pitch_deg/yaw_deg, not both", "", "command");
+            if (attitude && !(pitch_deg && yaw_deg))
+              throw ConfigError("set_command: an attitude needs both pitch_deg and yaw_deg", "", "command");
+            c.kind = attitude ? SampledCommand::Kind::kAttitude : SampledCommand::Kind::kAngles;
+            c.alpha_rad = alpha_deg.value_or(0.0) * kDegToRad;
+            c.beta_rad = beta_deg.value_or(0.0) * kDegToRad;
+            c.pitch_rad = pitch_deg.value_or(0.0) * kDegToRad;
+            c.yaw_rad = yaw_deg.value_or(0.0) * kDegToRad;
+            c.throttle = throttle;
+            s.sim->set_command(c);
+          },
+          py::kw_only(), py::arg("alpha_deg") = py::none(), py::arg("beta_deg") = py::none(),
+          py::arg("pitch_deg") = py::none(), py::arg("yaw_deg") = py::none(), py::arg("throttle") = 1.0,
+          "Sets the command a phase with steering law \"sampled\" holds until the next call (a testbed's\n"
+          "zero-order hold): the thrust axis by alpha_deg/beta_deg against the Earth-relative velocity, or\n"
+          "by pitch_deg (above the local horizontal) and yaw_deg (azimuth from north), and the throttle.\n"
+          "Call it at each tick, then advance_to the next: the integrator stops at every target while a\n"
+          "sampled phase flies and restarts there when the command changed. Raises ConfigError.")
+      .def_property_readonly("command_changes", [](PySimulation& s) { return s.sim->command_changes(); },
+                             "set_command calls that changed the command while a sampled phase flew.")
       .def_property_readonly("time_s", [](PySimulation& s) { return s.sim->time_s(); }, "Mission time [s].")
       .def_property_readonly("state", [](PySimulation& s) { return PyState{s.sim->state()}; },
                              "State at time_s (a copy).")

@@ -713,11 +713,12 @@ std::vector<Trigger> read_triggers(Table t) {
 
 SteeringConfig read_steering(Table t) {
   const std::string law = t.choice("law", "", {"vertical", "gravity_turn", "gamma_program", "alpha_program",
-                                              "attitude_table", "external", "linear_tangent"});
+                                              "attitude_table", "external", "linear_tangent", "sampled"});
   SteeringConfig out;
   if (law == "vertical") out = VerticalRiseConfig{};
   if (law == "gravity_turn") out = GravityTurnConfig{};
   if (law == "external") out = ExternalSteeringConfig{};
+  if (law == "sampled") out = SampledSteeringConfig{};
   if (law == "gamma_program") {
     GammaProgramConfig g;
     g.mu1 = t.required_number("mu1", "-");

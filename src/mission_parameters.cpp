@@ -53,8 +53,10 @@ void for_each_field(Mission& m, const FieldVisitor& f) {
   }
   if (auto* g = std::get_if<J2GravityConfig>(&m.gravity)) {
     f("gravity.j2", "-", 1.0, false, g->j2);
-    f("gravity.j3", "-", 1.0, false, g->j3);
-    f("gravity.j4", "-", 1.0, false, g->j4);
+    if (g->j3 != 0.0 || g->j4 != 0.0) {  // model "zonal" (model "j2" has neither)
+      f("gravity.j3", "-", 1.0, false, g->j3);
+      f("gravity.j4", "-", 1.0, false, g->j4);
+    }
   }
   if (m.wind.alt_m.size() == 1) {  // a constant wind
     f("wind.speed_m_s", "m/s", 1.0, false, m.wind.speed_mps[0]);

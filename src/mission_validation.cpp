@@ -46,6 +46,7 @@ const char* law_name(const SteeringConfig& s) {
   if (std::holds_alternative<AlphaProgramConfig>(s)) return "alpha_program";
   if (std::holds_alternative<AttitudeTableConfig>(s)) return "attitude_table";
   if (std::holds_alternative<ExternalSteeringConfig>(s)) return "external";
+  if (std::holds_alternative<SampledSteeringConfig>(s)) return "sampled";
   if (std::holds_alternative<LinearTangentConfig>(s)) return "linear_tangent";
   return "?";
 }
@@ -123,6 +124,8 @@ void check_wind(const WindConfig& w) {
       require(false, "wind.turbulence.min_wavelength_m", d->min_wavelength_m,
               ">= top_alt_m / 125000 = " + num(d->top_alt_m / 125000.0) + " m (at most a million grid nodes)");
     in_range("wind.turbulence.modes", d->modes, 1.0, 100000.0);
+    if (d->seed > (std::uint64_t{1} << 53))
+      require(false, "wind.turbulence.seed", static_cast<double>(d->seed), "at most 2^53");
   }
 }
 
@@ -310,6 +313,10 @@ void validate(const Mission& m) {
                           "in a later phase), or 'attitude_table' with integrator.formulation = \"inertial\", "
                           "which has no singularity there",
                       "", "flight.phase[1].steering.law");
+  if (starts_vertical && attitude_liftoff && std::get<AttitudeTableConfig>(f.phases.front().steering).yaw_rad.empty())
+    throw ConfigError("an attitude-steered lift-off needs yaw_deg: without it the thrust axis follows the "
+                      "velocity's heading, which a vehicle at rest does not have",
+                      "", "flight.phase[1].steering.yaw_deg");
   std::map<std::string, std::string> dropped;  // item -> key that drops it
   auto drop = [&](const std::string& item, const std::string& key) {
     if (!items.count(item)) {

@@ -153,6 +153,14 @@ std::unique_ptr<SteeringT<T>> build_steering(const SteeringConfig& config, const
       [](const AttitudeTableConfig& c) -> std::unique_ptr<SteeringT<T>> {
         return std::make_unique<AttitudeTableT<T>>(c.pitch_rad, c.yaw_rad);
       },
+      [&](const SampledSteeringConfig&) -> std::unique_ptr<SteeringT<T>> {
+        if constexpr (std::is_same_v<T, double>) {
+          return std::make_unique<SampledSteering>(start.sampled);
+        } else {
+          throw ConfigError("sensitivities are not available through a 'sampled' steering law (the host's "
+                            "commands cannot be differentiated)");
+        }
+      },
       [&](const ExternalSteeringConfig&) -> std::unique_ptr<SteeringT<T>> {
         if constexpr (std::is_same_v<T, double>) {
           if (!start.external || !*start.external)

@@ -44,6 +44,7 @@ FlightOutput flight_output_from_name(const std::string& name, const std::string&
 SensitivityReport flight_report(const Simulation& sim) {
   const Mission& m = sim.mission();
   const double mu = keplerian_mu(m), radius = m.earth.radius_m, omega = m.earth.rotation_radps;
+  const double flattening = m.earth.flattening;
   const Summary s = sim.summary();
   SensitivityReport r;
   r.status = s.status;
@@ -52,7 +53,7 @@ SensitivityReport flight_report(const Simulation& sim) {
   const StateVector& x = sim.state();
   const auto values = flight_outputs(sim.time_s(), x.data(), s.max_q_Pa.value, s.min_jettison_alt_m,
                                      s.max_axial_accel_g.value, s.max_alpha_rad.value, s.max_q_alpha_Pa_rad.value, mu,
-                                     radius, omega);
+                                     radius, flattening, omega);
   r.values = Eigen::Map<const Eigen::VectorXd>(values.data(), kFlightOutputCount);
   FlightSensitivities fs;
   try {
@@ -72,7 +73,7 @@ SensitivityReport flight_report(const Simulation& sim) {
   const AutoDiff g(s.max_axial_accel_g.value, derivative_from(fs.max_axial_accel_g.transpose()));
   const AutoDiff al(s.max_alpha_rad.value, derivative_from(fs.max_alpha_rad.transpose()));
   const AutoDiff qa(s.max_q_alpha_Pa_rad.value, derivative_from(fs.max_q_alpha_Pa_rad.transpose()));
-  const auto outs = flight_outputs(t, xa.data(), q, jet, g, al, qa, mu, radius, omega);
+  const auto outs = flight_outputs(t, xa.data(), q, jet, g, al, qa, mu, radius, flattening, omega);
   r.jacobian.resize(kFlightOutputCount, np);
   for (int i = 0; i < kFlightOutputCount; ++i)
     for (Eigen::Index j = 0; j < np; ++j) r.jacobian(i, j) = derivative_of(outs[static_cast<std::size_t>(i)], static_cast<int>(j));

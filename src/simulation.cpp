@@ -117,6 +117,8 @@ using detail::thread_cpu_seconds;
 struct Simulation::Impl final : OdeSystem {
   Mission mission;
   SteeringCallback external;
+  SampledCommand held_command;       // what a "sampled" phase flies (Simulation::set_command)
+  long command_changes = 0;          // set_command calls that changed it (each a restart)
   Environment env;
   double orbit_mu = 0.0;   // gravitational parameter of the Keplerian elements (model_factory.hpp)
   Vehicle vehicle;
@@ -641,13 +643,13 @@ struct Simulation::Impl final : OdeSystem {
     const GammaProgramConfig* program = std::get_if<GammaProgramConfig>(&p.steering);
     const double mu_now = 1.0 - x[kMass] / book.seg.stage_ignition_mass_kg;
     const int branch = program ? (mu_now < program->mu1 ? 0 : mu_now < program->mu2 ? 1 : 2) : -1;
-    steering_start = SteeringStart{t, x[kFlightPathAngle], &external, branch};
+    steering_start = SteeringStart{t, x[kFlightPathAngle], &external, &held_command, branch};
     if (np > 0) {
       x_ad[kFlightPathAngle] -= seeds(p.pitch_kick_rad);
       start_segment(book_ad, vehicle_ad, s, p.thrust, ignites_now, ignited[s] != 0, t_ad, x_ad.data());
       book_ad.seg.max_thrust_accel_mps2 = book.seg.max_thrust_accel_mps2;
       book_ad.seg.throttle_curve = book.seg.throttle_curve;
-      steering_start_ad = SteeringStartT<AutoDiff>{t_ad, x_ad[kFlightPathAngle], nullptr, branch};
+      steering_start_ad = SteeringStartT<AutoDiff>{t_ad, x_ad[kFlightPathAngle], nullptr, nullptr, branch};
     }
     build_steering();
 
@@ -716,7 +718,7 @@ struct Simulation::Impl final : OdeSystem {
     e.speed_mps = x[kSpeed];
     e.gamma_rad = before.fc.x.gamma_rad;
     e.downrange_m = x[kDownrange];
-    e.lat_rad = x[kLatitude];
+    e.lat_rad = before.fc.geodetic_lat_rad;
     e.lon_rad = x[kLongitude];
     e.mass_before_kg = before.fc.x.mass_kg;
     e.alpha_before_rad = before.fc.alpha_rad;
@@ -923,8 +925,26 @@ struct Simulation::Impl final : OdeSystem {
     restart_integrator();
   }
 
+  bool sampled_phase() const { return std::holds_alternative<SampledSteeringConfig>(phase_cfg().steering); }
+
+  /// A new held command from the host. Unchanged: nothing happens. Changed while a sampled phase
+  /// flies: the integrator restarts at the current time (the dense-output state if the last step
+  /// went past it), so that no step straddles the jump and no history from before it is used.
+  /// (Keeping CVODE's history across the jump took fewer steps but missed the tolerance by two
+  /// orders of magnitude; starting with the last step's size took more steps than CVODE's own
+  /// estimate: docs/testbed.md.)
+  void set_command(const SampledCommand& c) {
+    c.check();
+    if (c == held_command) return;
+    held_command = c;
+    if (status != Status::kRunning || !sampled_phase() || !integrator) return;
+    ++command_changes;
+    if (t_int != t) x = interpolate_flight_path(t);  // the part of the step beyond t is discarded
+    restart_integrator();
+  }
+
   /// Restarts the integrator at (t, x) with the current root functions: every discontinuity
-  /// (phase change, separation, jettison) goes through here.
+  /// (phase change, separation, jettison, a changed held command) goes through here.
   void restart_integrator() {
     root_dirs.clear();
     for (const auto& rs : roots_spec) root_dirs.push_back(direction_of(rs.trigger.kind));
@@ -1191,7 +1211,9 @@ struct Simulation::Impl final : OdeSystem {
       Integrator::Outcome outcome;
       const double t_accepted = t_int;  // the step may move t_int before it fails
       try {
-        outcome = integrator->step(mission.flight.max_time_s, t_int, y_int.data(), roots_found);
+        // A held command may change at the target: no step goes past it while one is flown.
+        outcome = integrator->step(sampled_phase() ? std::min(target, mission.flight.max_time_s) : mission.flight.max_time_s,
+                                   t_int, y_int.data(), roots_found);
       } catch (const IntegrationError& e) {
         // Name the quantity that went non-finite at the last accepted state, when one did.
         const std::string q = non_finite_quantity(t_accepted, flight_path(t_accepted, x_int));
@@ -1208,8 +1230,9 @@ struct Simulation::Impl final : OdeSystem {
         }
       if (mission.output.step_maxima) track_step_maxima();
       if (np > 0 && max_q.t_s != max_q_grad_t) update_max_q_sensitivity();
-      pending = outcome == Integrator::Outcome::kRoot ? Pending::kRoot
-                : outcome == Integrator::Outcome::kStop ? Pending::kStop : Pending::kNone;
+      // kStop at a sampled phase's target (before max_time_s) is the tick, not the time limit.
+      const bool time_limit = outcome == Integrator::Outcome::kStop && t_int >= mission.flight.max_time_s;
+      pending = outcome == Integrator::Outcome::kRoot ? Pending::kRoot : time_limit ? Pending::kStop : Pending::kNone;
     }
     if (status != Status::kRunning && !drops_flown) fly_drops();
     cpu_s += thread_cpu_seconds() - c0;
@@ -1287,6 +1310,9 @@ Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
 Status Simulation::run() { return impl_->advance_to(std::numeric_limits<double>::infinity()); }
 Status Simulation::advance_to(double t_s) { return impl_->advance_to(t_s); }
+void Simulation::set_command(const SampledCommand& command) { impl_->set_command(command); }
+const SampledCommand& Simulation::command() const { return impl_->held_command; }
+long Simulation::command_changes() const { return impl_->command_changes; }
 double Simulation::time_s() const { return impl_->t; }
 const StateVector& Simulation::state() const { return impl_->x; }
 FlightConditions Simulation::flight_conditions() const { return impl_->conditions(impl_->t, impl_->x); }

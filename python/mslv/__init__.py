@@ -26,7 +26,7 @@ from ._core import (  # noqa: F401  (re-exported configuration and result types)
     FlightConditions, FlightPlan, GammaProgramConfig, GravitySample, GravityTurnConfig, Igf1980GravityConfig,
     IntegratorSettings, InverseSquareGravityConfig, J2GravityConfig, JettisonEventConfig, JettisonItemConfig,
     KinematicState, LaunchSite, Mission, OutputSettings, PaperDragConfig, PhaseConfig, PointMassGravityConfig,
-    Simulation, StageConfig, State, Status, SteeringCommand, SteeringInput, Table1D, Table2D,
+    SampledSteeringConfig, Simulation, StageConfig, State, Status, SteeringCommand, SteeringInput, Table1D, Table2D,
     TableAtmosphereConfig, TableDragConfig, Trigger, Us76AtmosphereConfig, VehicleConfig, VerticalRiseConfig,
     WindConfig, validate, write_events_csv, write_summary_json, write_trajectory_csv,
 )
@@ -210,7 +210,8 @@ for _cls in (AerodynamicsConfig, AlphaProgramConfig, AttitudeTableConfig, Consta
              JettisonEventConfig, JettisonItemConfig, LaunchSite, OutputSettings, PaperDragConfig, PhaseConfig,
              PointMassGravityConfig, StageConfig, SteeringCommand, TableDragConfig, TableAtmosphereConfig,
              Us76AtmosphereConfig, VehicleConfig, VerticalRiseConfig, SteeringInput, FlightConditions,
-             KinematicState, AtmosphereSample, GravitySample, DiscreteGust, DrydenTurbulenceSpec, WindConfig):
+             KinematicState, AtmosphereSample, GravitySample, DiscreteGust, DrydenTurbulenceSpec, WindConfig,
+             SampledSteeringConfig):
     _cls.__repr__ = _config_repr  # type: ignore[method-assign]
 
 

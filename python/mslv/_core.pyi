@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AerodynamicsConfig', 'AlphaProgramConfig', 'AtmosphereSample', 'AttitudeTableConfig', 'ConstantDragConfig', 'DiscreteGust', 'DrydenTurbulenceSpec', 'EarthConstants', 'EventRecord', 'ExponentialAtmosphereConfig', 'ExponentialLayer', 'ExponentialLayerList', 'ExternalSteeringConfig', 'FlightConditions', 'FlightPlan', 'GammaProgramConfig', 'GravitySample', 'GravityTurnConfig', 'Igf1980GravityConfig', 'IntegratorSettings', 'InverseSquareGravityConfig', 'J2GravityConfig', 'JettisonEventConfig', 'JettisonEventList', 'JettisonItemConfig', 'JettisonItemList', 'KinematicState', 'LaunchSite', 'LinearTangentConfig', 'Mission', 'OutputSettings', 'PaperDragConfig', 'PhaseConfig', 'PhaseList', 'PointMassGravityConfig', 'Simulation', 'StageConfig', 'StageList', 'State', 'Status', 'SteeringCommand', 'SteeringInput', 'Table1D', 'Table2D', 'TableAtmosphereConfig', 'TableDragConfig', 'Trigger', 'TriggerList', 'Us76AtmosphereConfig', 'VehicleConfig', 'VerticalRiseConfig', 'WindConfig', 'campaign_uniform', 'compute_sensitivities', 'default_target_tolerance', 'design_problems', 'dispersion_paths', 'dispersions', 'draw_dispersions', 'events_csv', 'flight_output_names', 'flight_outputs', 'get_parameter', 'load_mission', 'load_mission_string', 'mission_parameters', 'run_batch', 'run_campaign', 'set_dispersions', 'set_parameter', 'solve_targets', 'trajectory_csv', 'validate', 'write_events_csv', 'write_outputs', 'write_summary_json', 'write_trajectory_csv']
+__all__: list[str] = ['AerodynamicsConfig', 'AlphaProgramConfig', 'AtmosphereSample', 'AttitudeTableConfig', 'ConstantDragConfig', 'DiscreteGust', 'DrydenTurbulenceSpec', 'EarthConstants', 'EventRecord', 'ExponentialAtmosphereConfig', 'ExponentialLayer', 'ExponentialLayerList', 'ExternalSteeringConfig', 'FlightConditions', 'FlightPlan', 'GammaProgramConfig', 'GravitySample', 'GravityTurnConfig', 'Igf1980GravityConfig', 'IntegratorSettings', 'InverseSquareGravityConfig', 'J2GravityConfig', 'JettisonEventConfig', 'JettisonEventList', 'JettisonItemConfig', 'JettisonItemList', 'KinematicState', 'LaunchSite', 'LinearTangentConfig', 'Mission', 'OutputSettings', 'PaperDragConfig', 'PhaseConfig', 'PhaseList', 'PointMassGravityConfig', 'SampledSteeringConfig', 'Simulation', 'StageConfig', 'StageList', 'State', 'Status', 'SteeringCommand', 'SteeringInput', 'Table1D', 'Table2D', 'TableAtmosphereConfig', 'TableDragConfig', 'Trigger', 'TriggerList', 'Us76AtmosphereConfig', 'VehicleConfig', 'VerticalRiseConfig', 'WindConfig', 'campaign_uniform', 'compute_sensitivities', 'default_target_tolerance', 'design_problems', 'dispersion_paths', 'dispersions', 'draw_dispersions', 'events_csv', 'flight_output_names', 'flight_outputs', 'get_parameter', 'load_mission', 'load_mission_string', 'mission_parameters', 'run_batch', 'run_campaign', 'set_dispersions', 'set_parameter', 'solve_targets', 'trajectory_csv', 'validate', 'write_events_csv', 'write_outputs', 'write_summary_json', 'write_trajectory_csv']
 class Table1D:
     """
     y(x) by linear interpolation, held constant beyond the end knots.
@@ -123,7 +123,7 @@ class LaunchSite:
     @property
     def altitude_m(self) -> float:
         """
-        Pad altitude above the sphere [m].
+        Pad altitude above the sphere, or the ellipsoid [m].
         """
     @altitude_m.setter
     def altitude_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -171,7 +171,7 @@ class LaunchSite:
     @property
     def latitude_deg(self) -> float:
         """
-        Geocentric latitude of the pad [deg].
+        Latitude of the pad [deg]: geocentric on a sphere, geodetic on WGS-84.
         """
     @latitude_deg.setter
     def latitude_deg(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -179,7 +179,7 @@ class LaunchSite:
     @property
     def latitude_rad(self) -> float:
         """
-        Geocentric latitude of the pad [rad].
+        Latitude of the pad [rad]: geocentric on a sphere, geodetic on WGS-84.
         """
     @latitude_rad.setter
     def latitude_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1479,6 +1479,16 @@ class ExternalSteeringConfig:
         """
     def __repr__(self) -> str:
         ...
+class SampledSteeringConfig:
+    """
+    law = "sampled": the command the host holds with Simulation.set_command.
+    """
+    def __init__(self, **kwargs) -> None:
+        """
+        Creates the object with its defaults, then sets each keyword argument as an attribute.
+        """
+    def __repr__(self) -> str:
+        ...
 class PhaseConfig:
     """
     One phase of the flight plan ([[flight.phase]]).
@@ -1548,10 +1558,11 @@ class PhaseConfig:
     @property
     def steering(self) -> typing.Any:
         """
-        Steering law config (VerticalRiseConfig, GravityTurnConfig, GammaProgramConfig, AlphaProgramConfig, AttitudeTableConfig, ExternalSteeringConfig, LinearTangentConfig); returned by reference.
+        Steering law config (VerticalRiseConfig, GravityTurnConfig, GammaProgramConfig, AlphaProgramConfig, AttitudeTableConfig, ExternalSteeringConfig, LinearTangentConfig, SampledSteeringConfig); returned by
+        reference.
         """
     @steering.setter
-    def steering(self, arg1: VerticalRiseConfig | GravityTurnConfig | GammaProgramConfig | AlphaProgramConfig | AttitudeTableConfig | ExternalSteeringConfig | LinearTangentConfig) -> None:
+    def steering(self, arg1: VerticalRiseConfig | GravityTurnConfig | GammaProgramConfig | AlphaProgramConfig | AttitudeTableConfig | ExternalSteeringConfig | LinearTangentConfig | SampledSteeringConfig) -> None:
         ...
     @property
     def terminate(self) -> bool:
@@ -2234,6 +2245,12 @@ class SteeringInput:
         """
         Thrust at full throttle [N].
         """
+    @property
+    def vertical_tilt_rad(self) -> float:
+        """
+        Geodetic minus geocentric latitude [rad] (0 on a sphere): the ellipsoid's vertical is the
+        geocentric one tilted north by this angle.
+        """
 class SteeringCommand:
     """
     What a steering function returns: SteeringCommand(alpha_rad=..., beta_rad=..., throttle=...).
@@ -2454,7 +2471,7 @@ class EventRecord:
     @property
     def lat_rad(self) -> float:
         """
-        Geocentric latitude [rad].
+        Latitude [rad]: geocentric on a sphere, geodetic on WGS-84.
         """
     @property
     def lon_deg(self) -> float:
@@ -2704,7 +2721,7 @@ class FlightConditions:
     @property
     def alt_m(self) -> float:
         """
-        Altitude [m].
+        Altitude [m] (above the ellipsoid on WGS-84).
         """
     @property
     def axial_accel_mps2(self) -> float:
@@ -2741,6 +2758,11 @@ class FlightConditions:
     def force_side_N(self) -> float:
         """
         F_S [N].
+        """
+    @property
+    def geodetic_lat_rad(self) -> float:
+        """
+        Geodetic latitude [rad] (the geocentric one on a sphere).
         """
     @property
     def gravity(self) -> GravitySample:
@@ -2842,6 +2864,14 @@ class Simulation:
         Flies to the end of the flight plan (or another ending) and returns the Status. The GIL is
         released while C++ integrates; Ctrl-C raises KeyboardInterrupt. Raises SimulationError.
         """
+    def set_command(self, *, alpha_deg: typing.SupportsFloat | typing.SupportsIndex | None = None, beta_deg: typing.SupportsFloat | typing.SupportsIndex | None = None, pitch_deg: typing.SupportsFloat | typing.SupportsIndex | None = None, yaw_deg: typing.SupportsFloat | typing.SupportsIndex | None = None, throttle: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+        """
+        Sets the command a phase with steering law "sampled" holds until the next call (a testbed's
+        zero-order hold): the thrust axis by alpha_deg/beta_deg against the Earth-relative velocity, or
+        by pitch_deg (above the local horizontal) and yaw_deg (azimuth from north), and the throttle.
+        Call it at each tick, then advance_to the next: the integrator stops at every target while a
+        sampled phase flies and restarts there when the command changed. Raises ConfigError.
+        """
     def summary(self) -> typing.Any:
         """
         The summary as a dict, with the fields of summary.json (degrees, SI; None for non-finite).
@@ -2857,6 +2887,11 @@ class Simulation:
     def trajectory_column(self, name: str) -> numpy.typing.NDArray[numpy.float64]:
         """
         One column as a numpy array (a copy). Raises ConfigError for an unknown name.
+        """
+    @property
+    def command_changes(self) -> int:
+        """
+        set_command calls that changed the command while a sampled phase flew.
         """
     @property
     def event_table(self) -> list[EventRecord]:

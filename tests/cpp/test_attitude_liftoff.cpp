@@ -19,7 +19,7 @@ TEST_CASE("attitude-steered lift-off from rest matches the constant-direction bu
   const double pitch = 60.0 * kPi / 180.0;
   Mission m = mslv_test::vertical_burn(inert, prop, isp, thrust, g, R, 0.0);
   m.vehicle.stages[0].aerodynamics.drag = ConstantDragConfig{0.0};
-  m.flight.phases[0].steering = AttitudeTableConfig{Table1D({0.0}, {pitch}), Table1D()};
+  m.flight.phases[0].steering = AttitudeTableConfig{Table1D({0.0}, {pitch}), Table1D({0.0}, {0.5 * kPi})};
   m.integrator.formulation = IntegratorSettings::Formulation::kInertial;
   m.output.drop_impacts = false;
   Simulation sim(m);
@@ -55,7 +55,7 @@ TEST_CASE("attitude-steered lift-off from rest matches the constant-direction bu
 
 TEST_CASE("an attitude-steered first phase from rest needs the inertial form", "[liftoff]") {
   Mission m = mslv_test::vertical_burn(400.0, 1600.0, 280.0, 60000.0, 9.80665, 1e12, 0.0);
-  m.flight.phases[0].steering = AttitudeTableConfig{Table1D({0.0}, {1.0}), Table1D()};
+  m.flight.phases[0].steering = AttitudeTableConfig{Table1D({0.0}, {1.0}), Table1D({0.0}, {0.5 * kPi})};
   try {
     validate(m);
     FAIL("accepted");
@@ -64,6 +64,14 @@ TEST_CASE("an attitude-steered first phase from rest needs the inertial form", "
   }
   m.integrator.formulation = IntegratorSettings::Formulation::kInertial;
   CHECK_NOTHROW(validate(m));
+  // Without a yaw the axis would follow a heading the vehicle at rest does not have.
+  std::get<AttitudeTableConfig>(m.flight.phases[0].steering).yaw_rad = Table1D();
+  try {
+    validate(m);
+    FAIL("accepted");
+  } catch (const ConfigError& e) {
+    CHECK(e.key() == "flight.phase[1].steering.yaw_deg");
+  }
 }
 
 TEST_CASE("on WGS-84 an attitude table's pitch is measured from the ellipsoid's horizontal", "[liftoff][wgs84]") {
@@ -74,7 +82,7 @@ TEST_CASE("on WGS-84 an attitude table's pitch is measured from the ellipsoid's 
   m.earth.flattening = kWgs84Flattening;
   m.launch.latitude_rad = 45.0 * kPi / 180.0;
   m.launch.azimuth_rad = 0.0;
-  m.flight.phases[0].steering = AttitudeTableConfig{Table1D({0.0}, {60.0 * kPi / 180.0}), Table1D()};
+  m.flight.phases[0].steering = AttitudeTableConfig{Table1D({0.0}, {60.0 * kPi / 180.0}), Table1D({0.0}, {0.0})};
   m.integrator.formulation = IntegratorSettings::Formulation::kInertial;
   m.output.drop_impacts = false;
   Simulation sim(m);

@@ -119,3 +119,28 @@ TEST_CASE("a flight on WGS-84: geodetic launch site, outputs, and both formulati
   s.run();
   CHECK(std::abs(s.summary().perigee_alt_m - fp.summary().perigee_alt_m) > 100.0);
 }
+
+TEST_CASE("on WGS-84 a yaw-less attitude table keeps the axis in the velocity's plane", "[wgs84][steering]") {
+  // Heading east at 45 deg N the geodetic vertical leans north out of the velocity's vertical
+  // plane: the law keeps the axis in the plane (beta = 0) at the commanded geodetic elevation.
+  Mission m = mslv_test::vertical_burn(400.0, 1600.0, 280.0, 30000.0, 9.80665, kA, 0.0);
+  m.earth = EarthConstants{};
+  m.earth.flattening = kWgs84Flattening;
+  m.gravity = J2GravityConfig{kWgs84J2, kWgs84J3, kWgs84J4};
+  m.launch.latitude_rad = 45.0 * kDeg;
+  m.launch.altitude_m = 10000.0;
+  m.launch.speed_mps = 250.0;
+  m.launch.flight_path_angle_rad = 20.0 * kDeg;
+  m.launch.azimuth_rad = 90.0 * kDeg;
+  m.flight.phases[0].steering = AttitudeTableConfig{Table1D({0.0}, {25.0 * kDeg}), Table1D()};
+  m.flight.phases[0].end.push_back(Trigger{Trigger::Kind::kDuration, 30.0});
+  m.output.drop_impacts = false;
+  Simulation sim(m);
+  sim.run();
+  const auto& tr = sim.trajectory();
+  for (std::size_t i = 0; i + 1 < tr.rows(); ++i) {
+    CHECK_THAT(tr.column("beta_deg")[i], WithinAbs(0.0, 1e-12));
+    CHECK_THAT(tr.column("pitch_deg")[i], WithinAbs(25.0, 1e-9));
+  }
+  CHECK(tr.rows() > 20);
+}

@@ -3,6 +3,7 @@
 /// max q) to free mission parameters: exact derivatives through every event, from a
 /// Simulation that integrates the forward sensitivity equations (docs/targeting.md).
 
+#include "mslv/environment/earth_shape.hpp"
 #include <string>
 #include <vector>
 
@@ -45,19 +46,21 @@ FlightOutput flight_output_from_name(const std::string& name, const std::string&
 
 /// The end-of-flight outputs as functions of the final state, its time, max q, the lowest
 /// jettison altitude and the sampled maxima of axial load, angle of attack and q alpha (T: double
-/// or AutoDiff). `mu` is the Keplerian gravitational parameter, R
-/// the Earth radius, omega its rotation.
+/// or AutoDiff). `mu` is the Keplerian gravitational parameter, R the Earth's (equatorial)
+/// radius, f its flattening (the final altitude is geodetic on an ellipsoid), omega its rotation.
 template <class T>
 std::array<T, kFlightOutputCount> flight_outputs(const T& t_s, const T* x, const T& max_q_Pa, const T& min_jettison_alt_m,
                                                  const T& max_axial_accel_g, const T& max_alpha_rad,
                                                  const T& max_q_alpha_Pa_rad, double mu, double radius_m,
-                                                 double omega_radps) {
+                                                 double flattening, double omega_radps) {
   const InertialStateT<T> is = inertial_from_flight_path(t_s, x[kRadius], x[kLongitude], x[kLatitude], x[kSpeed],
                                                          x[kFlightPathAngle], x[kHeading], omega_radps);
   const OrbitElementsT<T> o = orbit_elements(is, mu);
   std::array<T, kFlightOutputCount> out;
   out[static_cast<int>(FlightOutput::kTimeFinal)] = t_s;
-  out[static_cast<int>(FlightOutput::kAltitude)] = x[kRadius] - radius_m;
+  out[static_cast<int>(FlightOutput::kAltitude)] =
+      flattening == 0.0 ? T(x[kRadius] - radius_m)
+                        : geodetic_from_geocentric(x[kRadius], x[kLatitude], radius_m, flattening).alt_m;
   out[static_cast<int>(FlightOutput::kSpeed)] = x[kSpeed];
   out[static_cast<int>(FlightOutput::kInertialSpeed)] = is.v_I.norm();
   out[static_cast<int>(FlightOutput::kGamma)] = x[kFlightPathAngle] * kRadToDeg;

@@ -36,6 +36,9 @@ inline DerivativeVector derivative_from(const Eigen::VectorXd& v) {
 
 inline double value_of(double x) { return x; }
 inline double value_of(const AutoDiff& x) { return x.value(); }
+/// Zero with no derivative either (a double: zero).
+inline bool is_exact_zero(double x) { return x == 0.0; }
+inline bool is_exact_zero(const AutoDiff& x) { return x.value() == 0.0 && (x.derivatives().array() == 0.0).all(); }
 
 /// Derivative `j` of `x` (zero for a constant, whose derivative vector is empty).
 inline double derivative_of(const AutoDiff& x, int j) { return x.derivatives()(j); }

@@ -36,7 +36,9 @@ GeodeticPointT<T> geodetic_from_geocentric(const T& r_m, const T& lat_c_rad, dou
   const T F = 54.0 * b * b * z * z;
   const T G = p * p + (1.0 - e2) * z * z - e2 * (a * a - b * b);
   const T c = e2 * e2 * F * p * p / (G * G * G);
-  const T s = pow(T(1.0 + c + sqrt(c * c + 2.0 * c)), 1.0 / 3.0);
+  // At c = 0 (the equator, the poles) sqrt's derivative would be 0 * inf: the root is 0 there.
+  const T root = value_of(c) > 0.0 ? T(sqrt(c * c + 2.0 * c)) : T(0.0 * c);
+  const T s = pow(T(1.0 + c + root), 1.0 / 3.0);
   const T k = s + 1.0 / s + 1.0;
   const T P = F / (3.0 * k * k * G * G);
   const T Q = sqrt(1.0 + 2.0 * e2 * e2 * P);

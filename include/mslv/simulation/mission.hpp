@@ -182,9 +182,10 @@ struct LinearTangentConfig {
   double b_per_s = 0.0;
 };
 struct ExternalSteeringConfig {};         ///< the callback given to Simulation
+struct SampledSteeringConfig {};          ///< the command the host sets with Simulation::set_command
 using SteeringConfig = std::variant<VerticalRiseConfig, GravityTurnConfig, GammaProgramConfig,
                                     AlphaProgramConfig, AttitudeTableConfig, ExternalSteeringConfig,
-                                    LinearTangentConfig>;
+                                    LinearTangentConfig, SampledSteeringConfig>;
 
 struct PhaseConfig {
   std::string name;

@@ -6,6 +6,7 @@
 
 #include "mslv/environment/environment.hpp"
 #include "mslv/guidance/external_steering.hpp"
+#include "mslv/guidance/sampled_command.hpp"
 #include "mslv/simulation/mission.hpp"
 #include "mslv/vehicle/vehicle.hpp"
 
@@ -51,6 +52,7 @@ struct SteeringStartT {
   T t_s = 0.0;
   T gamma_rad = 0.0;                ///< flight-path angle as the phase begins (after any kick)
   const SteeringCallback* external = nullptr;
+  const SampledCommand* sampled = nullptr;  ///< the host's held command (law "sampled")
   int branch = -1;                  ///< piece of a gamma(mu) program in force (see GammaProgramT)
 };
 using SteeringStart = SteeringStartT<double>;

@@ -8,6 +8,7 @@
 #include "mslv/core/state.hpp"
 #include "mslv/dynamics/flight_conditions.hpp"
 #include "mslv/guidance/external_steering.hpp"
+#include "mslv/guidance/sampled_command.hpp"
 #include "mslv/simulation/mission.hpp"
 #include "mslv/simulation/mission_parameters.hpp"
 #include "mslv/simulation/status.hpp"
@@ -52,6 +53,15 @@ class Simulation {
   /// Flies until mission time `t_s` or an ending, whichever comes first; recording grid rows
   /// and events on the way. Returns the status (kRunning if not finished).
   Status advance_to(double t_s);
+  /// Sets the command a phase with steering law "sampled" flies, held until the next call (a
+  /// testbed's zero-order hold: call it at each tick, then advance_to the next). While such a
+  /// phase flies, advance_to never integrates past its target; a changed command restarts the
+  /// integrator there, an unchanged one costs nothing. Before the first call the command is
+  /// alpha = beta = 0 at full throttle. Throws ConfigError for a value out of range.
+  void set_command(const SampledCommand& command);
+  const SampledCommand& command() const;
+  /// How many set_command calls changed the command while a sampled phase flew.
+  long command_changes() const;
 
   double time_s() const;
   /// Flight-path state at time_s() (see core/state.hpp for the layout).

@@ -44,7 +44,7 @@ struct EventRecord {
   std::string phase_before, phase_after;
   int stage_before = 0, stage_after = 0;  ///< 1-based; 0 = none
   double alt_m = 0.0, speed_mps = 0.0, gamma_rad = 0.0, downrange_m = 0.0;
-  double lat_rad = 0.0, lon_rad = 0.0;
+  double lat_rad = 0.0, lon_rad = 0.0;  ///< latitude geocentric on a sphere, geodetic on an ellipsoid (as alt_m)
   double mass_before_kg = 0.0, mass_after_kg = 0.0;
   double alpha_before_rad = 0.0, alpha_after_rad = 0.0;
   double gamma_rate_before_radps = 0.0, gamma_rate_after_radps = 0.0;
@@ -94,7 +94,8 @@ struct Summary {
   std::string message;
   double t_final_s = 0.0;
   std::string final_phase;
-  // state at the end of the flight (injection when status == kOrbit)
+  // state at the end of the flight (injection when status == kOrbit); altitude and latitude
+  // above the sphere, or geodetic on an ellipsoid
   double alt_m = 0.0, lat_rad = 0.0, lon_rad = 0.0, speed_mps = 0.0, inertial_speed_mps = 0.0;
   double gamma_rad = 0.0, chi_rad = 0.0, mass_kg = 0.0, downrange_m = 0.0;
   OrbitElements orbit;
