@@ -130,6 +130,21 @@ TEST_CASE("wind: sensitivities through the air-relative aerodynamics and the win
   });
 }
 
+TEST_CASE("WGS-84: sensitivities through geodetic altitudes, from the equator", "[sensitivity][wgs84]") {
+  // Launch at latitude 0, where the closed-form geodetic conversion has c = 0 (its square root
+  // at zero): derivatives stay finite and match the differences.
+  Mission m = load("mslv_default.toml");
+  m.earth.flattening = kWgs84Flattening;
+  m.gravity = J2GravityConfig{kWgs84J2, kWgs84J3, kWgs84J4};
+  m.launch.latitude_rad = 0.0;
+  check_against_differences(m, {
+      {"flight.phase[2].pitch_kick_deg", 0.004},
+      // From the equator the inclination hardly depends on the payload (-1.7e-7 deg/kg): 1e-4.
+      {"vehicle.payload_mass_kg", 0.2, 1e-4},
+      {"vehicle.stage[1].isp_vac_s", 0.3},
+  });
+}
+
 TEST_CASE("VEGA: sensitivities through a coast duration, an apogee cut-off and the AVUM restart", "[sensitivity]") {
   check_against_differences(load("vega.toml"), {
       {"flight.phase[4].end.duration_s", 0.05},
