@@ -773,7 +773,8 @@ int cmd_sampled(const Args& a) {
   j.key("rates").begin_array();
   for (double hz : rates) {
     const double dt = 1.0 / hz;
-    // The host's guidance: the continuous flight's thrust axis at each tick.
+    // The host's guidance: the continuous flight's thrust axis at each tick (its azimuth is the
+    // velocity's heading: the mission flies beta = 0 on a sphere).
     std::vector<double> pitch, yaw;
     {
       mslv::Simulation sim(base);

@@ -258,7 +258,21 @@ void bind_simulation(py::module_& m) {
             c.pitch_rad = pitch_deg.value_or(0.0) * kDegToRad;
             c.yaw_rad = yaw_deg.value_or(0.0) * kDegToRad;
             c.throttle = throttle;
-            s.sim->set_command(c);
+            // Range errors in the units given (C++ checks again, in radians).
+            auto in_deg = [](const char* name, std::optional<double> v, double limit) {
+              if (v && !(std::abs(*v) <= limit))
+                throw ConfigError("set_command: " + std::string(name) + " = " + py::str(py::float_(*v)).cast<std::string>() +
+                                      "; it must be finite, |" + name + "| <= " + py::str(py::float_(limit)).cast<std::string>(),
+                                  "", "command");
+            };
+            in_deg("alpha_deg", alpha_deg, 180.0);
+            in_deg("beta_deg", beta_deg, 180.0);
+            in_deg("pitch_deg", pitch_deg, 90.0);
+            in_deg("yaw_deg", yaw_deg, 1e9);
+            if (!(throttle >= 0.0 && throttle <= 1.0))
+              throw ConfigError("set_command: throttle = " + py::str(py::float_(throttle)).cast<std::string>() +
+                                    "; it must be between 0 and 1", "", "command");
+            checked(s).set_command(c);
           },
           py::kw_only(), py::arg("alpha_deg") = py::none(), py::arg("beta_deg") = py::none(),
           py::arg("pitch_deg") = py::none(), py::arg("yaw_deg") = py::none(), py::arg("throttle") = 1.0,

@@ -306,6 +306,10 @@ struct Simulation::Impl final : OdeSystem {
     const std::string& file = mission.source_file;
     if (inertial_form_requested())
       throw ConfigError("sensitivities need integrator.formulation = \"flight_path\"", file, "integrator.formulation");
+    for (std::size_t i = 0; i < mission.flight.phases.size(); ++i)
+      if (std::holds_alternative<SampledSteeringConfig>(mission.flight.phases[i].steering))
+        throw ConfigError("sensitivities are not available through a 'sampled' steering law (the host's commands "
+                          "cannot be differentiated)", file, "flight.phase[" + std::to_string(i + 1) + "].steering.law");
     if (static_cast<int>(paths.size()) > kMaxDerivatives)
       throw ConfigError("at most " + std::to_string(kMaxDerivatives) + " free parameters (got " +
                         std::to_string(paths.size()) + ")", file);
@@ -927,6 +931,13 @@ struct Simulation::Impl final : OdeSystem {
 
   bool sampled_phase() const { return std::holds_alternative<SampledSteeringConfig>(phase_cfg().steering); }
 
+  void end_at_time_limit() {
+    status = Status::kTimeLimit;
+    message = "time limit flight.max_time_s = " + fixed(mission.flight.max_time_s, 1) + " s reached in phase '" +
+              phase_cfg().name + "'";
+    if (last_row_t != t) record_row(0);
+  }
+
   /// A new held command from the host. Unchanged: nothing happens. Changed while a sampled phase
   /// flies: the integrator restarts at the current time (the dense-output state if the last step
   /// went past it), so that no step straddles the jump and no history from before it is used.
@@ -1192,17 +1203,21 @@ struct Simulation::Impl final : OdeSystem {
         if (t == t_int && pending == Pending::kRoot) {
           pending = Pending::kNone;
           handle_root();
+          // A root exactly at the time limit: the flight ends there (it would not move on).
+          if (status == Status::kRunning && t >= mission.flight.max_time_s) end_at_time_limit();
         } else if (t == t_int && pending == Pending::kStop) {
           pending = Pending::kNone;
-          status = Status::kTimeLimit;
-          message = "time limit flight.max_time_s = " + fixed(mission.flight.max_time_s, 1) +
-                    " s reached in phase '" + phase_cfg().name + "'";
-          if (last_row_t != t) record_row(0);
+          end_at_time_limit();
         }
         if (t >= target) break;
         continue;
       }
       if (t >= target) break;
+      // A sampled phase stops at the target: within rounding of it there is nothing to step
+      // (CVODE refuses a first step shorter than its round-off after a restart).
+      const double t_stop = sampled_phase() ? std::min(target, mission.flight.max_time_s) : mission.flight.max_time_s;
+      if (sampled_phase() && t_stop - t_int <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t_stop)))
+        break;
       t_step_start = t_int;
       if (++steps_taken > mission.integrator.max_steps)
         throw IntegrationError("more than integrator.max_steps = " + std::to_string(mission.integrator.max_steps) +
@@ -1212,8 +1227,7 @@ struct Simulation::Impl final : OdeSystem {
       const double t_accepted = t_int;  // the step may move t_int before it fails
       try {
         // A held command may change at the target: no step goes past it while one is flown.
-        outcome = integrator->step(sampled_phase() ? std::min(target, mission.flight.max_time_s) : mission.flight.max_time_s,
-                                   t_int, y_int.data(), roots_found);
+        outcome = integrator->step(t_stop, t_int, y_int.data(), roots_found);
       } catch (const IntegrationError& e) {
         // Name the quantity that went non-finite at the last accepted state, when one did.
         const std::string q = non_finite_quantity(t_accepted, flight_path(t_accepted, x_int));

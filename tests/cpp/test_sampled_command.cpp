@@ -104,3 +104,34 @@ TEST_CASE("set_command refuses values out of range, naming them", "[sampled][tes
   c.pitch_rad = 2.0;
   CHECK_THROWS_WITH(sim.set_command(c), mslv_test::contains("pitch_rad"));
 }
+
+TEST_CASE("a sampled phase after a vertical rise that ends just below a tick; burnout inside a tick", "[sampled][testbed]") {
+  // The rise ends at 2.3 s, and the 10 Hz tick after it is (22 + 1) * 0.1 = 2.3000000000000003 s:
+  // the sampled phase begins within rounding of its first target. Then the stage burns out inside
+  // a tick: the event is at the depletion time m_p Isp g0 / T exactly as in a run without ticks.
+  const double prop = 1200.0, isp = 290.0, thrust = 4.0e4;
+  Mission m = mslv_test::vertical_burn(300.0, prop, isp, thrust, 9.80665, kEarthRadius_m, 0.0);
+  m.flight.phases[0].end.push_back(Trigger{Trigger::Kind::kTime, 2.3});
+  PhaseConfig steer;
+  steer.name = "steered";
+  steer.thrust = true;
+  steer.steering = SampledSteeringConfig{};
+  m.flight.phases.push_back(steer);
+  m.output.drop_impacts = false;
+  Simulation sim(m);
+  const double dt = 0.1;
+  for (long k = 0; sim.status() == Status::kRunning && k < 100000; ++k) {
+    SampledCommand c;
+    c.kind = SampledCommand::Kind::kAttitude;
+    c.pitch_rad = (85.0 - 0.2 * k * dt) * kDeg;
+    c.yaw_rad = 90.0 * kDeg;
+    sim.set_command(c);
+    sim.advance_to((k + 1) * dt);
+  }
+  REQUIRE(sim.status() != Status::kRunning);
+  REQUIRE(sim.events().size() >= 2);
+  CHECK_THAT(sim.events()[0].t_s, WithinAbs(2.3, 1e-12));
+  const double burnout = prop * isp * kG0_mps2 / thrust;  // 85.30 s, not on a tick
+  CHECK_THAT(sim.events()[1].t_s, WithinAbs(burnout, 1e-6));
+  CHECK(std::fmod(burnout, dt) > 1e-3);
+}

@@ -49,3 +49,13 @@ def test_held_zero_alpha_is_the_gravity_turn():
     a, b = sim.summary()["orbit"], ref.summary["orbit"]
     assert a["perigee_alt_m"] == pytest.approx(b["perigee_alt_m"], abs=0.5)
     assert math.isfinite(a["perigee_alt_m"])
+
+
+def test_set_command_errors_are_in_degrees():
+    m = _third_stage_sampled()
+    m.phases[1].steering = mslv.SampledSteeringConfig()
+    sim = mslv.Simulation(m)
+    with pytest.raises(mslv.ConfigError, match="alpha_deg = 200"):
+        sim.set_command(alpha_deg=200.0)
+    with pytest.raises(mslv.ConfigError, match="pitch_deg"):
+        sim.set_command(pitch_deg=95.0, yaw_deg=0.0)

@@ -25,9 +25,11 @@ struct SampledCommand {
   double yaw_rad = 0.0;    ///< azimuth from north towards east
   double throttle = 1.0;   ///< 0..1, as a steering law's throttle (the phase's own limits still apply)
 
+  /// The same command flown: kind, throttle and the two angles the kind uses.
   bool operator==(const SampledCommand& o) const {
-    return kind == o.kind && alpha_rad == o.alpha_rad && beta_rad == o.beta_rad && pitch_rad == o.pitch_rad &&
-           yaw_rad == o.yaw_rad && throttle == o.throttle;
+    if (kind != o.kind || throttle != o.throttle) return false;
+    return kind == Kind::kAngles ? alpha_rad == o.alpha_rad && beta_rad == o.beta_rad
+                                 : pitch_rad == o.pitch_rad && yaw_rad == o.yaw_rad;
   }
   bool operator!=(const SampledCommand& o) const { return !(*this == o); }
 

@@ -56,11 +56,13 @@ class Simulation {
   /// Sets the command a phase with steering law "sampled" flies, held until the next call (a
   /// testbed's zero-order hold: call it at each tick, then advance_to the next). While such a
   /// phase flies, advance_to never integrates past its target; a changed command restarts the
-  /// integrator there, an unchanged one costs nothing. Before the first call the command is
-  /// alpha = beta = 0 at full throttle. Throws ConfigError for a value out of range.
+  /// integrator there, an unchanged one costs no restart (the ticks still cut steps). Before the
+  /// first call the command is alpha = beta = 0 at full throttle (the row at t = 0, recorded at
+  /// construction, shows that). Throws ConfigError for a value out of range.
   void set_command(const SampledCommand& command);
   const SampledCommand& command() const;
-  /// How many set_command calls changed the command while a sampled phase flew.
+  /// How many set_command calls changed the command while a sampled phase flew (the first
+  /// command, replacing the default at t = 0, counts).
   long command_changes() const;
 
   double time_s() const;
