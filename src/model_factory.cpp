@@ -57,12 +57,21 @@ std::shared_ptr<const Gravity> make_gravity(const GravityConfig& config, const E
 
 std::shared_ptr<const Wind> make_wind(const WindConfig& config) {
   if (config.calm()) return nullptr;
-  std::vector<WindSample> steady;
-  for (std::size_t i = 0; i < config.alt_m.size(); ++i)
-    steady.push_back(wind_from(config.speed_scale * config.speed_mps[i], config.from_azimuth_rad[i] + config.direction_offset_rad));
+  std::vector<double> north, east;
+  for (std::size_t i = 0; i < config.alt_m.size(); ++i) {
+    const WindSample w =
+        wind_from(config.speed_scale * config.speed_mps[i], config.from_azimuth_rad[i] + config.direction_offset_rad);
+    north.push_back(w.north_mps);
+    east.push_back(w.east_mps);
+  }
+  Table1D north_table, east_table;
+  if (!north.empty()) {
+    north_table = Table1D(config.alt_m, north, "wind profile");
+    east_table = Table1D(config.alt_m, east, "wind profile");
+  }
   std::shared_ptr<const DrydenTurbulence> turbulence;
   if (config.turbulence) turbulence = std::make_shared<DrydenTurbulence>(*config.turbulence);
-  return std::make_shared<Wind>(config.alt_m, std::move(steady), config.gusts, std::move(turbulence));
+  return std::make_shared<Wind>(std::move(north_table), std::move(east_table), config.gusts, std::move(turbulence));
 }
 
 Environment make_environment(const Mission& mission) {

@@ -255,11 +255,7 @@ struct Simulation::Impl final : OdeSystem {
       case Trigger::Kind::kTime: return tt - val;
       case Trigger::Kind::kAltitude: return alt - val;
       case Trigger::Kind::kSpeed: return v - val;
-      case Trigger::Kind::kDynamicPressureBelow: {
-        if (!env.wind) return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * v * v - val;
-        const T va = airspeed(y, alt);
-        return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * va * va - val;
-      }
+      case Trigger::Kind::kDynamicPressureBelow: return dynamic_pressure(y, alt) - val;
       case Trigger::Kind::kHeatFluxBelow: {
         if (!env.wind) return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * abs(v) * v * v - val;
         const T va = airspeed(y, alt);
@@ -282,6 +278,15 @@ struct Simulation::Impl final : OdeSystem {
       case Trigger::Kind::kMachCrossing: return airspeed(y, alt) / env.atmosphere->sample(alt).speed_of_sound_mps - val;
     }
     return T(1.0);
+  }
+
+  /// q = rho V_a^2 / 2 of flight-path state `y` at altitude `alt` [Pa] (V_a = V in calm air).
+  template <class T>
+  T dynamic_pressure(const T* y, const T& alt) const {
+    const T rho = env.atmosphere->sample(alt).density_kgpm3;
+    if (!env.wind) return 0.5 * rho * y[kSpeed] * y[kSpeed];
+    const T va = airspeed(y, alt);
+    return 0.5 * rho * va * va;
   }
 
   /// Airspeed |v - w| of flight-path state `y` at altitude `alt` [m/s] (|V| in calm air).
@@ -479,9 +484,7 @@ struct Simulation::Impl final : OdeSystem {
 
   /// q = rho V_a^2 / 2 of a flight-path state (V_a = V in calm air).
   AutoDiff dynamic_pressure(const std::array<AutoDiff, kStateSize>& xa) const {
-    const AutoDiff alt = env.earth.altitude_m(xa[kRadius], xa[kLatitude]);
-    const AutoDiff v = env.wind ? airspeed(xa.data(), alt) : xa[kSpeed];
-    return 0.5 * env.atmosphere->sample(alt).density_kgpm3 * v * v;
+    return dynamic_pressure(xa.data(), AutoDiff(env.earth.altitude_m(xa[kRadius], xa[kLatitude])));
   }
 
   FlightSensitivities sensitivities() const {
@@ -1215,8 +1218,9 @@ struct Simulation::Impl final : OdeSystem {
       if (t >= target) break;
       // A sampled phase stops at the target: within rounding of it there is nothing to step
       // (CVODE refuses a first step shorter than its round-off after a restart).
-      const double t_stop = sampled_phase() ? std::min(target, mission.flight.max_time_s) : mission.flight.max_time_s;
-      if (sampled_phase() && t_stop - t_int <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t_stop)))
+      const bool sampled = sampled_phase();
+      const double t_stop = sampled ? std::min(target, mission.flight.max_time_s) : mission.flight.max_time_s;
+      if (sampled && t_stop - t_int <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t_stop)))
         break;
       t_step_start = t_int;
       if (++steps_taken > mission.integrator.max_steps)

@@ -87,7 +87,9 @@ TEST_CASE("air-relative velocity is v - w resolved in the velocity frame", "[win
 
 TEST_CASE("a gust rises and falls as 1 - cos over its band; a profile interpolates components", "[wind]") {
   const DiscreteGust gust{1000.0, 400.0, 12.0, 0.0};  // from the north: blows south
-  const Wind wind({0.0, 10000.0}, {wind_from(10.0, 270.0 * kDeg), wind_from(30.0, 180.0 * kDeg)}, {gust}, nullptr);
+  const WindSample low = wind_from(10.0, 270.0 * kDeg), high = wind_from(30.0, 180.0 * kDeg);
+  const Wind wind(Table1D({0.0, 10000.0}, {low.north_mps, high.north_mps}),
+                  Table1D({0.0, 10000.0}, {low.east_mps, high.east_mps}), {gust}, nullptr);
   const WindSample at_peak = wind.at(1200.0), steady = wind.at(0.0);
   CHECK_THAT(steady.east_mps, WithinAbs(10.0, 1e-12));
   CHECK_THAT(at_peak.north_mps - 0.12 * 30.0, WithinAbs(-12.0, 1e-9));  // 12 % of the way to 30 m/s northwards

@@ -175,11 +175,24 @@ T total_angle_of_attack(const T& alpha_rad, const T& beta_rad) {
                                T(cos(beta_rad)));
 }
 
+/// sin and cos of `a`; at a = 0 exactly 0 and 1, derivative included (sin' = cos = 1, cos' = 0).
+template <class T>
+void sin_cos_exact_at_zero(const T& a, T& s, T& c) {
+  using std::cos;
+  using std::sin;
+  if (value_of(a) != 0.0) {
+    s = sin(a);
+    c = cos(a);
+  } else {
+    s = a;
+    c = T(1.0);
+  }
+}
+
 /// Total angle of attack from which a lift-curve slope's lift fades out (30 deg) [rad].
 inline constexpr double kLinearLiftFadeStart_rad = kPi / 6.0;
 
-/// Sines and cosines of alpha and beta (exact at zero, derivative included: cos' = -sin = 0,
-/// sin' = cos = 1), the aerodynamic angles, coefficients and forces, and F_V, F_N, F_S, for the
+/// Sines and cosines of alpha and beta (sin_cos_exact_at_zero), the aerodynamic angles, coefficients and forces, and F_V, F_N, F_S, for the
 /// thrust angles fc.alpha_rad, fc.beta_rad. In calm air the aerodynamic angles are the thrust
 /// angles and the forces act along -V, in the plane of alpha and across it. With wind the thrust
 /// axis u = (cos a cos b, sin a, cos a sin b) is resolved in the frame of the air-relative velocity
@@ -192,20 +205,8 @@ void apply_aerodynamics(FlightConditionsT<T>& fc, const StageT<T>& stage, const 
   using std::cos;
   using std::sin;
   using std::sqrt;
-  if (value_of(fc.alpha_rad) != 0.0) {
-    fc.sin_alpha = sin(fc.alpha_rad);
-    fc.cos_alpha = cos(fc.alpha_rad);
-  } else {
-    fc.sin_alpha = fc.alpha_rad;
-    fc.cos_alpha = T(1.0);
-  }
-  if (value_of(fc.beta_rad) != 0.0) {
-    fc.sin_beta = sin(fc.beta_rad);
-    fc.cos_beta = cos(fc.beta_rad);
-  } else {
-    fc.sin_beta = fc.beta_rad;
-    fc.cos_beta = T(1.0);
-  }
+  sin_cos_exact_at_zero(fc.alpha_rad, fc.sin_alpha, fc.cos_alpha);
+  sin_cos_exact_at_zero(fc.beta_rad, fc.sin_beta, fc.cos_beta);
   const T ca = fc.cos_alpha;
   const AirVelocityT<T>& air = fc.air_velocity;
   const bool wind = value_of(fc.wind.north_mps) != 0.0 || value_of(fc.wind.east_mps) != 0.0;

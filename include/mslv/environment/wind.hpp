@@ -10,6 +10,7 @@
 
 #include "mslv/core/autodiff.hpp"
 #include "mslv/core/constants.hpp"
+#include "mslv/core/interpolation.hpp"
 #include "mslv/environment/dryden_turbulence.hpp"
 
 namespace mslv {
@@ -39,14 +40,15 @@ struct DiscreteGust {
 };
 
 /// The wind model handed to the dynamics: immutable, thread-safe, never NaN for a finite
-/// altitude. Steady profile (linear in altitude between knots of north/east components,
-/// constant beyond the first and last), plus gusts, plus turbulence.
+/// altitude. Steady profile (north and east components against altitude, linear between knots and
+/// held beyond the first and last: Table1D), plus gusts, plus turbulence.
 class Wind {
  public:
-  /// `alt_m` strictly increasing (one knot: a constant wind); components in m/s.
-  Wind(std::vector<double> alt_m, std::vector<WindSample> steady, std::vector<DiscreteGust> gusts,
+  /// `north_mps`, `east_mps`: the steady components against altitude [m/s] (empty: none).
+  Wind(Table1D north_mps, Table1D east_mps, std::vector<DiscreteGust> gusts,
        std::shared_ptr<const DrydenTurbulence> turbulence)
-      : alt_m_(std::move(alt_m)), steady_(std::move(steady)), gusts_(std::move(gusts)), turbulence_(std::move(turbulence)) {
+      : north_(std::move(north_mps)), east_(std::move(east_mps)), gusts_(std::move(gusts)),
+        turbulence_(std::move(turbulence)) {
     for (const DiscreteGust& g : gusts_) gust_dir_.push_back(wind_from(1.0, g.from_azimuth_rad));
   }
 
@@ -59,21 +61,8 @@ class Wind {
   WindSampleT<T> evaluate(const T& alt_m) const {
     using std::cos;
     WindSampleT<T> w;
+    if (!north_.empty()) w = {north_(alt_m), east_(alt_m)};
     const double h = value_of(alt_m);
-    if (!alt_m_.empty()) {
-      if (alt_m_.size() == 1 || h <= alt_m_.front()) {
-        w = {T(steady_.front().north_mps), T(steady_.front().east_mps)};
-      } else if (h >= alt_m_.back()) {
-        w = {T(steady_.back().north_mps), T(steady_.back().east_mps)};
-      } else {
-        std::size_t i = 1;
-        while (alt_m_[i] < h) ++i;  // tables are short (tens of knots)
-        const double h0 = alt_m_[i - 1], h1 = alt_m_[i];
-        const T s = (alt_m - h0) / (h1 - h0);
-        w.north_mps = steady_[i - 1].north_mps + s * (steady_[i].north_mps - steady_[i - 1].north_mps);
-        w.east_mps = steady_[i - 1].east_mps + s * (steady_[i].east_mps - steady_[i - 1].east_mps);
-      }
-    }
     for (std::size_t k = 0; k < gusts_.size(); ++k) {
       const DiscreteGust& g = gusts_[k];
       if (!(h > g.base_alt_m && h < g.base_alt_m + g.thickness_m)) continue;
@@ -90,8 +79,7 @@ class Wind {
     return w;
   }
 
-  std::vector<double> alt_m_;
-  std::vector<WindSample> steady_;
+  Table1D north_, east_;
   std::vector<DiscreteGust> gusts_;
   std::vector<WindSample> gust_dir_;  ///< unit vector of each gust's direction of motion
   std::shared_ptr<const DrydenTurbulence> turbulence_;
