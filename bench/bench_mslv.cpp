@@ -24,6 +24,10 @@
 //                                                         against forward differences, same process)
 //   bench_mslv atmosphere - [--reps N]                   (ns per US76 sample, double and AutoDiff, in
 //                                                         altitude bands, against the exponential model)
+//   bench_mslv sampled    MISSION [--hz 10,100,1000]     (held commands per tick against the continuous
+//                                                         flight and an external callback: docs/testbed.md)
+//   bench_mslv snapshot   MISSION [--hz 100] [--at T1,T2,...]  (a testbed frame, save_state, restore_state
+//                                                         against flying to T: docs/testbed.md)
 //
 // A "run" is what a user pays for one flight given a loaded Mission: constructing the Simulation
 // (validation, models, first phase) and run(). The TOML load is timed separately (load_cpu_s).
@@ -759,6 +763,44 @@ int cmd_atmosphere(const Args& a) {
 /// azimuth) that the continuous flight has at that tick, held to the next; and, for comparison,
 /// today's alternative, an "external" callback that returns the same held axis (a jump inside the
 /// integrator's steps). Steps, right-hand sides and CPU per flight; final-state gaps.
+/// The host guidance the testbed benchmarks replay: the continuous flight's thrust axis (pitch,
+/// and the velocity's heading as azimuth: the missions fly beta = 0 on a sphere) at each tick of
+/// `dt`, and the mission with every non-vertical phase flown as `law`.
+struct HeldAxes {
+  double dt = 0.0;
+  std::vector<double> pitch, yaw;
+  void at(double t, double& p, double& y) const {
+    const std::size_t k = std::min(pitch.size() - 1, static_cast<std::size_t>(std::floor(t / dt + 1e-9)));
+    p = pitch[k];
+    y = yaw[k];
+  }
+  mslv::SampledCommand command(long k) const {
+    mslv::SampledCommand c;
+    c.kind = mslv::SampledCommand::Kind::kAttitude;
+    at(static_cast<double>(k) * dt, c.pitch_rad, c.yaw_rad);
+    return c;
+  }
+};
+HeldAxes held_axes(const mslv::Mission& base, double dt) {
+  HeldAxes h;
+  h.dt = dt;
+  mslv::Simulation sim(base);
+  for (long k = 0; sim.status() == mslv::Status::kRunning; ++k) {
+    const mslv::FlightConditions fc = sim.flight_conditions();
+    h.pitch.push_back(mslv::pitch_angle(fc));
+    h.yaw.push_back(sim.state()[mslv::kHeading]);
+    sim.advance_to(static_cast<double>(k + 1) * dt);
+  }
+  return h;
+}
+template <class Law>
+mslv::Mission with_law(const mslv::Mission& base) {
+  mslv::Mission m = base;
+  for (auto& p : m.flight.phases)
+    if (!std::holds_alternative<mslv::VerticalRiseConfig>(p.steering)) p.steering = Law{};
+  return m;
+}
+
 int cmd_sampled(const Args& a) {
   double load_cpu = 0.0;
   const mslv::Mission base = load(a, load_cpu);
@@ -773,37 +815,14 @@ int cmd_sampled(const Args& a) {
   j.key("rates").begin_array();
   for (double hz : rates) {
     const double dt = 1.0 / hz;
-    // The host's guidance: the continuous flight's thrust axis at each tick (its azimuth is the
-    // velocity's heading: the mission flies beta = 0 on a sphere).
-    std::vector<double> pitch, yaw;
-    {
-      mslv::Simulation sim(base);
-      for (long k = 0; sim.status() == mslv::Status::kRunning; ++k) {
-        const mslv::FlightConditions fc = sim.flight_conditions();
-        pitch.push_back(mslv::pitch_angle(fc));
-        yaw.push_back(sim.state()[mslv::kHeading]);
-        sim.advance_to(static_cast<double>(k + 1) * dt);
-      }
-    }
-    auto axis_at = [&](double t, double& p, double& y) {
-      const std::size_t k = std::min(pitch.size() - 1, static_cast<std::size_t>(std::floor(t / dt + 1e-9)));
-      p = pitch[k];
-      y = yaw[k];
-    };
-    mslv::Mission sampled = base, callback = base;
-    for (std::size_t i = 0; i < base.flight.phases.size(); ++i) {
-      if (std::holds_alternative<mslv::VerticalRiseConfig>(base.flight.phases[i].steering)) continue;
-      sampled.flight.phases[i].steering = mslv::SampledSteeringConfig{};
-      callback.flight.phases[i].steering = mslv::ExternalSteeringConfig{};
-    }
+    const HeldAxes axes = held_axes(base, dt);
+    const mslv::Mission sampled = with_law<mslv::SampledSteeringConfig>(base);
+    const mslv::Mission callback = with_law<mslv::ExternalSteeringConfig>(base);
     const double c0 = thread_cpu_s();
     mslv::Simulation s(sampled);
     long ticks = 0;
     for (long k = 0; s.status() == mslv::Status::kRunning; ++k, ++ticks) {
-      mslv::SampledCommand c;
-      c.kind = mslv::SampledCommand::Kind::kAttitude;
-      axis_at(static_cast<double>(k) * dt, c.pitch_rad, c.yaw_rad);
-      s.set_command(c);
+      s.set_command(axes.command(k));
       s.advance_to(static_cast<double>(k + 1) * dt);
     }
     const double sampled_cpu = thread_cpu_s() - c0;
@@ -811,7 +830,7 @@ int cmd_sampled(const Args& a) {
     const double c1 = thread_cpu_s();
     mslv::Simulation cb(callback, [&](const mslv::SteeringInput& in) {
       double p = 0.0, y = 0.0;
-      axis_at(in.t_s, p, y);
+      axes.at(in.t_s, p, y);
       return mslv::attitude_command(p, y, in);
     });
     cb.run();
@@ -836,9 +855,75 @@ int cmd_sampled(const Args& a) {
   return 0;
 }
 
+/// Testbed costs at --hz (default 100): a frame (set_command, advance_to one tick, navigation()),
+/// save_state, and restore_state against flying to the same time, at --at times (default 100,
+/// 300, 500 s), for the continuous mission and for its held-command replay (cmd_sampled).
+int cmd_snapshot(const Args& a) {
+  double load_cpu = 0.0;
+  const mslv::Mission base = load(a, load_cpu);
+  const double hz = a.get_double("--hz", 100.0), dt = 1.0 / hz;
+  std::vector<double> times = a.get_list("--at");
+  if (times.empty()) times = {100.0, 300.0, 500.0};
+  const HeldAxes axes = held_axes(base, dt);
+  const mslv::Mission sampled = with_law<mslv::SampledSteeringConfig>(base);
+  Json j;
+  j.begin_object().field("command", std::string("snapshot")).field("mission", base.name).field("hz", hz);
+  {  // a frame: the command, one tick, the navigation state a testbed reads
+    mslv::Simulation s(sampled);
+    double nav_cpu = 0.0, sink = 0.0;
+    long ticks = 0;
+    const double c0 = thread_cpu_s();
+    for (long k = 0; s.status() == mslv::Status::kRunning; ++k, ++ticks) {
+      s.set_command(axes.command(k));
+      s.advance_to(static_cast<double>(k + 1) * dt);
+      const double n0 = thread_cpu_s();
+      sink += s.navigation().specific_force_body_mps2.x();
+      nav_cpu += thread_cpu_s() - n0;
+    }
+    const double total = thread_cpu_s() - c0;
+    j.field("ticks", ticks).field("frame_cpu_s", total / static_cast<double>(ticks));
+    j.field("navigation_cpu_s", nav_cpu / static_cast<double>(ticks)).field("sink", sink);
+  }
+  j.key("at").begin_array();
+  for (double ts : times) {
+    for (int held = 0; held < 2; ++held) {
+      const mslv::Mission& m = held ? sampled : base;
+      const double c0 = thread_cpu_s();
+      mslv::Simulation s(m);
+      for (long k = 0; s.status() == mslv::Status::kRunning && static_cast<double>(k) * dt < ts - 0.5 * dt; ++k) {
+        if (held) s.set_command(axes.command(k));
+        s.advance_to(held ? static_cast<double>(k + 1) * dt : ts);
+        if (!held) break;
+      }
+      const double fly_cpu = thread_cpu_s() - c0;
+      std::vector<double> save_cpu;
+      mslv::Snapshot snap;
+      for (int r = 0; r < 21; ++r) {
+        const double c1 = thread_cpu_s();
+        snap = s.save_state();
+        save_cpu.push_back(thread_cpu_s() - c1);
+      }
+      std::vector<double> restore_cpu;
+      for (int r = 0; r < 3; ++r) {
+        const double c2 = thread_cpu_s();
+        s.restore_state(snap);
+        restore_cpu.push_back(thread_cpu_s() - c2);
+      }
+      const double restore = stats_of(restore_cpu).median;
+      j.begin_object().field("t_s", s.time_s()).field("held_commands", held != 0).field("calls", snap.calls());
+      j.field("fly_there_cpu_s", fly_cpu).field("save_cpu_s", stats_of(save_cpu).median);
+      j.field("restore_cpu_s", restore).field("restore_over_fly", restore / fly_cpu);
+      j.end_object();
+    }
+  }
+  j.end_array().end_object();
+  std::cout << j.str() << '\n';
+  return 0;
+}
+
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::cerr << "usage: bench_mslv {single|ladder|duration|coast|grid|throughput|rss|loop|sampled|...} MISSION [options]\n"
+    std::cerr << "usage: bench_mslv {single|ladder|duration|coast|grid|throughput|rss|loop|sampled|snapshot|...} MISSION [options]\n"
                  "(see the comment at the top of bench/bench_mslv.cpp)\n";
     return 2;
   }
@@ -861,6 +946,7 @@ int main(int argc, char** argv) {
     if (a.command == "target") return cmd_target(a);
     if (a.command == "atmosphere") return cmd_atmosphere(a);
     if (a.command == "sampled") return cmd_sampled(a);
+    if (a.command == "snapshot") return cmd_snapshot(a);
     std::cerr << "bench_mslv: unknown command '" << a.command << "'\n";
     return 2;
   } catch (const std::exception& e) {

@@ -1,6 +1,7 @@
 // The stepping executive (include/mslv/simulation/simulation.hpp), its status, events and
 // flight conditions. The GIL is released while C++ integrates; run() integrates in chunks and
 // checks for Ctrl-C between them.
+#include <cstdio>
 #include <cstring>
 #include <sstream>
 
@@ -23,6 +24,11 @@ constexpr double kRunChunk_s = 10.0;  // mission time between two Ctrl-C checks 
 /// Flight-path state with named accessors (core/state.hpp layout).
 struct PyState {
   StateVector x{};
+};
+/// A snapshot and whether the flight it saved had already failed (PySimulation::failure).
+struct PySnapshot {
+  Snapshot snap;
+  std::string failure;
 };
 
 double rad2deg(double r) { return r * 180.0 / kPi; }
@@ -216,6 +222,61 @@ void bind_simulation(py::module_& m) {
             return axial;
           },
           "Sensed acceleration along the thrust axis [m/s^2].");
+  auto vec3 = [](const Eigen::Vector3d& v) { return to_array({v.x(), v.y(), v.z()}); };
+  auto quat = [](const Eigen::Quaterniond& q) { return to_array({q.w(), q.x(), q.y(), q.z()}); };
+  py::class_<NavigationState>(m, "NavigationState",
+                              "Position, velocity, attitude and specific force in the frames a testbed reads\n"
+                              "(docs/testbed.md, Outputs): ECI (x through Greenwich at t = 0), ECEF, NED of the\n"
+                              "local (geodetic) vertical, body (x along the thrust axis). Read-only.")
+      .def_readonly("t_s", &NavigationState::t_s, "Mission time [s].")
+      .def_readonly("lat_rad", &NavigationState::lat_rad, "Geodetic latitude (geocentric on a sphere) [rad].")
+      .def_readonly("lon_rad", &NavigationState::lon_rad, "Longitude in (-pi, pi] [rad].")
+      .def_readonly("alt_m", &NavigationState::alt_m, "Height above the ellipsoid (sphere) [m].")
+      .def_property_readonly("lat_deg", [](const NavigationState& n) { return rad2deg(n.lat_rad); })
+      .def_property_readonly("lon_deg", [](const NavigationState& n) { return rad2deg(n.lon_rad); })
+      .def_property_readonly("r_eci_m", [=](const NavigationState& n) { return vec3(n.r_eci_m); }, "[m], shape (3,).")
+      .def_property_readonly("v_eci_mps", [=](const NavigationState& n) { return vec3(n.v_eci_mps); },
+                             "Inertial velocity [m/s].")
+      .def_property_readonly("r_ecef_m", [=](const NavigationState& n) { return vec3(n.r_ecef_m); }, "[m].")
+      .def_property_readonly("v_ecef_mps", [=](const NavigationState& n) { return vec3(n.v_ecef_mps); },
+                             "Earth-relative velocity in ECEF axes [m/s].")
+      .def_property_readonly("v_ned_mps", [=](const NavigationState& n) { return vec3(n.v_ned_mps); },
+                             "Earth-relative velocity, north/east/down [m/s].")
+      .def_property_readonly("q_ned_from_body", [=](const NavigationState& n) { return quat(n.q_ned_from_body); },
+                             "Attitude quaternion [w, x, y, z] (scalar first): v_ned = q v_body q*.")
+      .def_property_readonly("q_eci_from_body", [=](const NavigationState& n) { return quat(n.q_eci_from_body); },
+                             "Attitude quaternion against ECI [w, x, y, z].")
+      .def_readonly("roll_rad", &NavigationState::roll_rad, "3-2-1 Euler roll against NED [rad].")
+      .def_readonly("pitch_rad", &NavigationState::pitch_rad, "Euler pitch: elevation of the thrust axis [rad].")
+      .def_readonly("yaw_rad", &NavigationState::yaw_rad, "Euler yaw: azimuth of the thrust axis from north [rad].")
+      .def_property_readonly("roll_deg", [](const NavigationState& n) { return rad2deg(n.roll_rad); })
+      .def_property_readonly("pitch_deg", [](const NavigationState& n) { return rad2deg(n.pitch_rad); })
+      .def_property_readonly("yaw_deg", [](const NavigationState& n) { return rad2deg(n.yaw_rad); })
+      .def_property_readonly("specific_force_body_mps2",
+                             [=](const NavigationState& n) { return vec3(n.specific_force_body_mps2); },
+                             "What an accelerometer measures (thrust and aerodynamic force per unit mass), body axes\n"
+                             "[m/s^2].")
+      .def("__repr__", [](const NavigationState& n) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "NavigationState(t_s=%.3f, lat_deg=%.6f, lon_deg=%.6f, alt_m=%.1f, pitch_deg=%.2f, yaw_deg=%.2f)",
+                      n.t_s, rad2deg(n.lat_rad), rad2deg(n.lon_rad), n.alt_m, rad2deg(n.pitch_rad), rad2deg(n.yaw_rad));
+        return std::string(buf);
+      });
+
+  py::class_<PySnapshot>(m, "Snapshot",
+                         "A saved point of a flight (Simulation.save_state): restore_state puts it back on any\n"
+                         "Simulation and the flight continues bit-identically (docs/testbed.md, Snapshots).")
+      .def_property_readonly("t_s", [](const PySnapshot& p) { return p.snap.time_s(); }, "Mission time saved [s].")
+      .def_property_readonly("state", [](const PySnapshot& p) { return PyState{p.snap.state()}; }, "State saved.")
+      .def_property_readonly("phase_index", [](const PySnapshot& p) { return p.snap.phase_index(); })
+      .def_property_readonly("status", [](const PySnapshot& p) { return p.snap.status(); })
+      .def_property_readonly("mission", [](const PySnapshot& p) { return p.snap.mission(); }, "The mission (a copy).")
+      .def_property_readonly("calls", [](const PySnapshot& p) { return p.snap.calls(); },
+                             "Host calls (commands, advances) a restore replays.")
+      .def("__repr__", [](const PySnapshot& p) {
+        return "Snapshot(t_s=" + std::to_string(p.snap.time_s()) + ", phase_index=" + std::to_string(p.snap.phase_index()) +
+               ", calls=" + std::to_string(p.snap.calls()) + ")";
+      });
 
   py::class_<PySimulation>(m, "Simulation",
                            "One flight, stepped from Python: advance_to(t) / state / flight_conditions() in a loop,\n"
@@ -288,6 +349,23 @@ void bind_simulation(py::module_& m) {
                              "State at time_s (a copy).")
       .def("flight_conditions", [](PySimulation& s) { return checked(s).flight_conditions(); },
            "FlightConditions at time_s (calls the steering law once).")
+      .def("navigation", [](PySimulation& s) { return checked(s).navigation(); },
+           "NavigationState at time_s: geodetic, ECI/ECEF/NED position and velocity, attitude, specific force.")
+      .def("save_state", [](PySimulation& s) { return PySnapshot{s.sim->save_state(), s.failure}; },
+           "Snapshot of the flight at time_s (cheap: no copy of the trajectory).")
+      .def(
+          "restore_state",
+          [](PySimulation& s, const PySnapshot& p) {
+            {
+              py::gil_scoped_release nogil;
+              s.sim->restore_state(p.snap);
+            }
+            s.failure = p.failure;
+          },
+          py::arg("snapshot"),
+          "Replaces this flight by the one saved in `snapshot` (its mission; this Simulation's steering\n"
+          "function), which then continues bit-identically. Costs a replay from t = 0. Raises ConfigError\n"
+          "if the replay does not reproduce the saved state (a steering function that is not pure).")
       .def_property_readonly("phase_index", [](PySimulation& s) { return s.sim->phase_index(); }, "0-based phase.")
       .def_property_readonly("phase_name", [](PySimulation& s) { return s.sim->phase_name(); })
       .def_property_readonly("stage_index", [](PySimulation& s) { return s.sim->stage_index(); },

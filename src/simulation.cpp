@@ -518,8 +518,43 @@ struct Simulation::Impl final : OdeSystem {
   }
 
   // ---- set-up --------------------------------------------------------------------------
+  // ---- snapshots (snapshot.hpp): the host calls that acted on the flight -------------------
+  detail::HostLog host_log;
+  std::vector<std::string> parameter_paths;
+  mutable std::shared_ptr<const Mission> mission_copy;  // shared by the snapshots, made at the first
+
+  /// The flight of a snapshot: fresh models, the host calls replayed (Simulation::restore_state).
+  static std::unique_ptr<Impl> replayed(const Snapshot& snapshot, SteeringCallback external) {
+    if (!snapshot.mission_)
+      throw ConfigError("restore_state: the snapshot is empty (not made by save_state)", "", "snapshot");
+    auto fresh = std::make_unique<Impl>(*snapshot.mission_, std::move(external), snapshot.parameters_);
+    fresh->mission_copy = snapshot.mission_;
+    snapshot.log_.for_each([&](const detail::HostCall& c) {
+      if (c.kind == detail::HostCall::Kind::kSetCommand) {
+        fresh->set_command(c.command);
+      } else if (!c.threw) {
+        fresh->advance_to(c.target_s);
+      } else {
+        try {
+          fresh->advance_to(c.target_s);
+        } catch (...) {  // the saved flight threw here too
+        }
+      }
+    });
+    const bool same = fresh->t == snapshot.t_s_ && fresh->x == snapshot.x_ && fresh->phase == snapshot.phase_ &&
+                      fresh->status == snapshot.status_;
+    if (!same)
+      throw ConfigError("restore_state: replaying the snapshot's " + std::to_string(snapshot.log_.size()) +
+                            " calls reached t = " + fixed(fresh->t, 6) + " s, not the saved state at t = " +
+                            fixed(snapshot.t_s_, 6) + " s: an external steering callback that is not a pure "
+                            "function of its input?",
+                        "", "snapshot");
+    fresh->host_log = snapshot.log_;
+    return fresh;
+  }
+
   Impl(Mission m, SteeringCallback ext, const std::vector<std::string>& parameters = {})
-      : mission(std::move(m)), external(std::move(ext)) {
+      : mission(std::move(m)), external(std::move(ext)), parameter_paths(parameters) {
     try {
       validate(mission);
     } catch (const ConfigError& e) {  // edited after loading (code, --dt): name the file, no line
@@ -1326,14 +1361,56 @@ Simulation::~Simulation() = default;
 Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
-Status Simulation::run() { return impl_->advance_to(std::numeric_limits<double>::infinity()); }
-Status Simulation::advance_to(double t_s) { return impl_->advance_to(t_s); }
-void Simulation::set_command(const SampledCommand& command) { impl_->set_command(command); }
+Status Simulation::run() { return advance_to(std::numeric_limits<double>::infinity()); }
+Status Simulation::advance_to(double t_s) {
+  detail::HostCall call;
+  call.kind = detail::HostCall::Kind::kAdvance;
+  call.target_s = t_s;
+  try {
+    const Status s = impl_->advance_to(t_s);
+    impl_->host_log.push(call);
+    return s;
+  } catch (...) {
+    call.threw = true;
+    impl_->host_log.push(call);
+    throw;
+  }
+}
+void Simulation::set_command(const SampledCommand& command) {
+  const bool changes = command != impl_->held_command;
+  impl_->set_command(command);  // a rejected command changes nothing and is not recorded
+  if (!changes) return;
+  detail::HostCall call;
+  call.kind = detail::HostCall::Kind::kSetCommand;
+  call.command = command;
+  impl_->host_log.push(call);
+}
+
+Snapshot Simulation::save_state() const {
+  Snapshot s;
+  if (!impl_->mission_copy) impl_->mission_copy = std::make_shared<const Mission>(impl_->mission);
+  s.mission_ = impl_->mission_copy;
+  s.parameters_ = impl_->parameter_paths;
+  s.log_ = impl_->host_log;
+  s.t_s_ = impl_->t;
+  s.x_ = impl_->x;
+  s.phase_ = impl_->phase;
+  s.status_ = impl_->status;
+  return s;
+}
+
+void Simulation::restore_state(const Snapshot& snapshot) { impl_ = Impl::replayed(snapshot, impl_->external); }
+
+Simulation::Simulation(const Snapshot& snapshot, SteeringCallback external)
+    : impl_(Impl::replayed(snapshot, std::move(external))) {}
 const SampledCommand& Simulation::command() const { return impl_->held_command; }
 long Simulation::command_changes() const { return impl_->command_changes; }
 double Simulation::time_s() const { return impl_->t; }
 const StateVector& Simulation::state() const { return impl_->x; }
 FlightConditions Simulation::flight_conditions() const { return impl_->conditions(impl_->t, impl_->x); }
+NavigationState Simulation::navigation() const {
+  return navigation_state(flight_conditions(), impl_->env.earth.rotation_radps);
+}
 int Simulation::phase_index() const { return impl_->phase; }
 const std::string& Simulation::phase_name() const { return impl_->phase_cfg().name; }
 int Simulation::stage_index() const { return impl_->stage; }

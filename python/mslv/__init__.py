@@ -25,8 +25,8 @@ from ._core import (  # noqa: F401  (re-exported configuration and result types)
     DiscreteGust, DrydenTurbulenceSpec, EarthConstants, EventRecord, ExponentialAtmosphereConfig, ExponentialLayer, ExternalSteeringConfig,
     FlightConditions, FlightPlan, GammaProgramConfig, GravitySample, GravityTurnConfig, Igf1980GravityConfig,
     IntegratorSettings, InverseSquareGravityConfig, J2GravityConfig, JettisonEventConfig, JettisonItemConfig,
-    KinematicState, LaunchSite, Mission, OutputSettings, PaperDragConfig, PhaseConfig, PointMassGravityConfig,
-    SampledSteeringConfig, Simulation, StageConfig, State, Status, SteeringCommand, SteeringInput, Table1D, Table2D,
+    KinematicState, LaunchSite, Mission, NavigationState, OutputSettings, PaperDragConfig, PhaseConfig, PointMassGravityConfig,
+    SampledSteeringConfig, Simulation, Snapshot, StageConfig, State, Status, SteeringCommand, SteeringInput, Table1D, Table2D,
     TableAtmosphereConfig, TableDragConfig, Trigger, Us76AtmosphereConfig, VehicleConfig, VerticalRiseConfig,
     WindConfig, validate, write_events_csv, write_summary_json, write_trajectory_csv,
 )
@@ -49,7 +49,7 @@ MissionLike = Union["Mission", str, "os.PathLike[str]", Mapping[str, Any]]
 SteeringFunction = Callable[["SteeringInput"], Any]
 
 __all__ = [
-    "ConfigError", "Error", "SimulationError", "Mission", "Simulation", "Result", "Trajectory", "Status",
+    "ConfigError", "Error", "SimulationError", "Mission", "Simulation", "Snapshot", "NavigationState", "Result", "Trajectory", "Status",
     "SteeringCommand", "SteeringInput", "StageInfo", "load_mission", "load_mission_string", "mission_from_dict",
     "mission_to_toml", "simulate", "vehicle_info", "format_vehicle_info", "data_path", "validate", "plot",
     "sensitivities", "target", "optimise", "OptimiseResult", "parameters", "get_parameter", "set_parameter", "outputs", "save_mission",

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AerodynamicsConfig', 'AlphaProgramConfig', 'AtmosphereSample', 'AttitudeTableConfig', 'ConstantDragConfig', 'DiscreteGust', 'DrydenTurbulenceSpec', 'EarthConstants', 'EventRecord', 'ExponentialAtmosphereConfig', 'ExponentialLayer', 'ExponentialLayerList', 'ExternalSteeringConfig', 'FlightConditions', 'FlightPlan', 'GammaProgramConfig', 'GravitySample', 'GravityTurnConfig', 'Igf1980GravityConfig', 'IntegratorSettings', 'InverseSquareGravityConfig', 'J2GravityConfig', 'JettisonEventConfig', 'JettisonEventList', 'JettisonItemConfig', 'JettisonItemList', 'KinematicState', 'LaunchSite', 'LinearTangentConfig', 'Mission', 'OutputSettings', 'PaperDragConfig', 'PhaseConfig', 'PhaseList', 'PointMassGravityConfig', 'SampledSteeringConfig', 'Simulation', 'StageConfig', 'StageList', 'State', 'Status', 'SteeringCommand', 'SteeringInput', 'Table1D', 'Table2D', 'TableAtmosphereConfig', 'TableDragConfig', 'Trigger', 'TriggerList', 'Us76AtmosphereConfig', 'VehicleConfig', 'VerticalRiseConfig', 'WindConfig', 'campaign_uniform', 'compute_sensitivities', 'default_target_tolerance', 'design_problems', 'dispersion_paths', 'dispersions', 'draw_dispersions', 'events_csv', 'flight_output_names', 'flight_outputs', 'get_parameter', 'load_mission', 'load_mission_string', 'mission_parameters', 'run_batch', 'run_campaign', 'set_dispersions', 'set_parameter', 'solve_targets', 'trajectory_csv', 'validate', 'write_events_csv', 'write_outputs', 'write_summary_json', 'write_trajectory_csv']
+__all__: list[str] = ['AerodynamicsConfig', 'AlphaProgramConfig', 'AtmosphereSample', 'AttitudeTableConfig', 'ConstantDragConfig', 'DiscreteGust', 'DrydenTurbulenceSpec', 'EarthConstants', 'EventRecord', 'ExponentialAtmosphereConfig', 'ExponentialLayer', 'ExponentialLayerList', 'ExternalSteeringConfig', 'FlightConditions', 'FlightPlan', 'GammaProgramConfig', 'GravitySample', 'GravityTurnConfig', 'Igf1980GravityConfig', 'IntegratorSettings', 'InverseSquareGravityConfig', 'J2GravityConfig', 'JettisonEventConfig', 'JettisonEventList', 'JettisonItemConfig', 'JettisonItemList', 'KinematicState', 'LaunchSite', 'LinearTangentConfig', 'Mission', 'NavigationState', 'OutputSettings', 'PaperDragConfig', 'PhaseConfig', 'PhaseList', 'PointMassGravityConfig', 'SampledSteeringConfig', 'Simulation', 'Snapshot', 'StageConfig', 'StageList', 'State', 'Status', 'SteeringCommand', 'SteeringInput', 'Table1D', 'Table2D', 'TableAtmosphereConfig', 'TableDragConfig', 'Trigger', 'TriggerList', 'Us76AtmosphereConfig', 'VehicleConfig', 'VerticalRiseConfig', 'WindConfig', 'campaign_uniform', 'compute_sensitivities', 'default_target_tolerance', 'design_problems', 'dispersion_paths', 'dispersions', 'draw_dispersions', 'events_csv', 'flight_output_names', 'flight_outputs', 'get_parameter', 'load_mission', 'load_mission_string', 'mission_parameters', 'run_batch', 'run_campaign', 'set_dispersions', 'set_parameter', 'solve_targets', 'trajectory_csv', 'validate', 'write_events_csv', 'write_outputs', 'write_summary_json', 'write_trajectory_csv']
 class Table1D:
     """
     y(x) by linear interpolation, held constant beyond the end knots.
@@ -2840,6 +2840,138 @@ class FlightConditions:
         """
         KinematicState.
         """
+class NavigationState:
+    """
+    Position, velocity, attitude and specific force in the frames a testbed reads
+    (docs/testbed.md, Outputs): ECI (x through Greenwich at t = 0), ECEF, NED of the
+    local (geodetic) vertical, body (x along the thrust axis). Read-only.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def alt_m(self) -> float:
+        """
+        Height above the ellipsoid (sphere) [m].
+        """
+    @property
+    def lat_deg(self) -> float:
+        ...
+    @property
+    def lat_rad(self) -> float:
+        """
+        Geodetic latitude (geocentric on a sphere) [rad].
+        """
+    @property
+    def lon_deg(self) -> float:
+        ...
+    @property
+    def lon_rad(self) -> float:
+        """
+        Longitude in (-pi, pi] [rad].
+        """
+    @property
+    def pitch_deg(self) -> float:
+        ...
+    @property
+    def pitch_rad(self) -> float:
+        """
+        Euler pitch: elevation of the thrust axis [rad].
+        """
+    @property
+    def q_eci_from_body(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Attitude quaternion against ECI [w, x, y, z].
+        """
+    @property
+    def q_ned_from_body(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Attitude quaternion [w, x, y, z] (scalar first): v_ned = q v_body q*.
+        """
+    @property
+    def r_ecef_m(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [m].
+        """
+    @property
+    def r_eci_m(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [m], shape (3,).
+        """
+    @property
+    def roll_deg(self) -> float:
+        ...
+    @property
+    def roll_rad(self) -> float:
+        """
+        3-2-1 Euler roll against NED [rad].
+        """
+    @property
+    def specific_force_body_mps2(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        What an accelerometer measures (thrust and aerodynamic force per unit mass), body axes
+        [m/s^2].
+        """
+    @property
+    def t_s(self) -> float:
+        """
+        Mission time [s].
+        """
+    @property
+    def v_ecef_mps(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Earth-relative velocity in ECEF axes [m/s].
+        """
+    @property
+    def v_eci_mps(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Inertial velocity [m/s].
+        """
+    @property
+    def v_ned_mps(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Earth-relative velocity, north/east/down [m/s].
+        """
+    @property
+    def yaw_deg(self) -> float:
+        ...
+    @property
+    def yaw_rad(self) -> float:
+        """
+        Euler yaw: azimuth of the thrust axis from north [rad].
+        """
+class Snapshot:
+    """
+    A saved point of a flight (Simulation.save_state): restore_state puts it back on any
+    Simulation and the flight continues bit-identically (docs/testbed.md, Snapshots).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def calls(self) -> int:
+        """
+        Host calls (commands, advances) a restore replays.
+        """
+    @property
+    def mission(self) -> Mission:
+        """
+        The mission (a copy).
+        """
+    @property
+    def phase_index(self) -> int:
+        ...
+    @property
+    def state(self) -> State:
+        """
+        State saved.
+        """
+    @property
+    def status(self) -> Status:
+        ...
+    @property
+    def t_s(self) -> float:
+        """
+        Mission time saved [s].
+        """
 class Simulation:
     """
     One flight, stepped from Python: advance_to(t) / state / flight_conditions() in a loop,
@@ -2859,10 +2991,24 @@ class Simulation:
         """
         FlightConditions at time_s (calls the steering law once).
         """
+    def navigation(self) -> NavigationState:
+        """
+        NavigationState at time_s: geodetic, ECI/ECEF/NED position and velocity, attitude, specific force.
+        """
+    def restore_state(self, snapshot: Snapshot) -> None:
+        """
+        Replaces this flight by the one saved in `snapshot` (its mission; this Simulation's steering
+        function), which then continues bit-identically. Costs a replay from t = 0. Raises ConfigError
+        if the replay does not reproduce the saved state (a steering function that is not pure).
+        """
     def run(self) -> Status:
         """
         Flies to the end of the flight plan (or another ending) and returns the Status. The GIL is
         released while C++ integrates; Ctrl-C raises KeyboardInterrupt. Raises SimulationError.
+        """
+    def save_state(self) -> Snapshot:
+        """
+        Snapshot of the flight at time_s (cheap: no copy of the trajectory).
         """
     def set_command(self, *, alpha_deg: typing.SupportsFloat | typing.SupportsIndex | None = None, beta_deg: typing.SupportsFloat | typing.SupportsIndex | None = None, pitch_deg: typing.SupportsFloat | typing.SupportsIndex | None = None, yaw_deg: typing.SupportsFloat | typing.SupportsIndex | None = None, throttle: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
         """

@@ -5,12 +5,14 @@
 #include <string>
 #include <vector>
 
+#include "mslv/analysis/navigation_state.hpp"
 #include "mslv/core/state.hpp"
 #include "mslv/dynamics/flight_conditions.hpp"
 #include "mslv/guidance/external_steering.hpp"
 #include "mslv/guidance/sampled_command.hpp"
 #include "mslv/simulation/mission.hpp"
 #include "mslv/simulation/mission_parameters.hpp"
+#include "mslv/simulation/snapshot.hpp"
 #include "mslv/simulation/status.hpp"
 #include "mslv/simulation/trajectory.hpp"
 
@@ -44,6 +46,9 @@ class Simulation {
   /// flight-path formulation and no external steering. Throws ConfigError for a bad path, a
   /// field that is not differentiable, or a repeated path.
   Simulation(Mission mission, const std::vector<std::string>& parameters);
+  /// The flight of `snapshot`, restored (as restore_state); `external` serves its external
+  /// phases and must be the same pure function the saved flight used.
+  explicit Simulation(const Snapshot& snapshot, SteeringCallback external = {});
   ~Simulation();
   Simulation(Simulation&&) noexcept;
   Simulation& operator=(Simulation&&) noexcept;
@@ -65,11 +70,24 @@ class Simulation {
   /// command, replacing the default at t = 0, counts).
   long command_changes() const;
 
+  /// Saves this flight at time_s(): restore_state(snapshot), on this or any Simulation, puts it
+  /// back so that it continues bit-identically (snapshot.hpp). Cost: a copy of the host-call
+  /// log's tail (at most 1023 calls) and of the mission (once per Simulation).
+  Snapshot save_state() const;
+  /// Replaces this flight by the one saved in `snapshot` (its mission, parameters and calls; the
+  /// external steering callback stays this Simulation's). Cost: building the models and
+  /// replaying the flight from t = 0. Throws ConfigError (key "snapshot") if the replay does not
+  /// reproduce the saved state; this Simulation is then unchanged.
+  void restore_state(const Snapshot& snapshot);
+
   double time_s() const;
   /// Flight-path state at time_s() (see core/state.hpp for the layout).
   const StateVector& state() const;
   /// Derived quantities (air, forces, steering) at time_s().
   FlightConditions flight_conditions() const;
+  /// Position, velocity, attitude and specific force at time_s() in the frames a testbed reads
+  /// (geodetic, ECI, ECEF, NED, body; analysis/navigation_state.hpp).
+  NavigationState navigation() const;
   int phase_index() const;            ///< 0-based into mission().flight.phases
   const std::string& phase_name() const;
   int stage_index() const;            ///< 0-based lowest attached stage
