@@ -13,6 +13,7 @@ endif()
 
 # A pip build (scikit-build-core sets SKBUILD) builds the Python extension and mslv-run only.
 if(SKBUILD)
+  set(BUILD_SHARED_LIBS OFF)  # the extension module carries the library
   set(MSLV_DEFAULT_TESTS OFF)
   set(MSLV_DEFAULT_PYTHON ON)
 else()
@@ -81,13 +82,31 @@ add_library(mslv
   src/mission_archive.cpp
   src/csv_table.cpp
   src/input_file.cpp
-  src/output_writers.cpp)
+  src/output_writers.cpp
+  src/c_api.cpp
+  src/realtime_pacer.cpp
+  src/version.cpp)
 add_library(mslv::mslv ALIAS mslv)
 set_target_properties(mslv PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME mslv)
 target_compile_features(mslv PUBLIC cxx_std_17)
+# include/mslv/version.hpp is configured from the project version into the build tree.
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/mslv/version.hpp @ONLY)
 target_include_directories(mslv PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# -DBUILD_SHARED_LIBS=ON builds libmslv.so: SUNDIALS and toml++ stay private (a consumer needs
+# neither their headers nor, with a static SUNDIALS, their libraries), and a version script
+# exports only the C++ API (namespace mslv) and the C API (mslv_*).
+get_target_property(MSLV_LIBRARY_TYPE mslv TYPE)
+if(MSLV_LIBRARY_TYPE STREQUAL "SHARED_LIBRARY")
+  set_target_properties(mslv PROPERTIES VERSION ${PROJECT_VERSION}
+                        SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+    target_link_options(mslv PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/mslv.map")
+    set_property(TARGET mslv APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/mslv.map)
+  endif()
+endif()
 target_link_libraries(mslv
   PUBLIC Eigen3::Eigen
   PRIVATE ${MSLV_SUNDIALS_LIBS})
@@ -143,8 +162,8 @@ if(NOT SKBUILD)
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(DIRECTORY include/mslv DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(FILES ${PROJECT_BINARY_DIR}/include/mslv/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mslv)
   install(EXPORT mslvTargets NAMESPACE mslv:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mslv)
-  get_target_property(MSLV_LIBRARY_TYPE mslv TYPE)
   if(MSLV_LIBRARY_TYPE STREQUAL "STATIC_LIBRARY")
     set(MSLV_STATIC_LIBRARY TRUE)
   else()
@@ -163,6 +182,9 @@ endif()
 if(MSLV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(examples)  # built and run by the tests
+  add_test(NAME example_testbed_loop
+           COMMAND testbed_loop ${PROJECT_SOURCE_DIR}/data/missions/mslv_default.toml --quiet)
 endif()
 
 option(MSLV_BUILD_BENCH "Build the benchmark program bench_mslv (bench/, docs/performance.md)" ON)

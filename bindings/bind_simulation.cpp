@@ -356,10 +356,16 @@ void bind_simulation(py::module_& m) {
       .def(
           "restore_state",
           [](PySimulation& s, const PySnapshot& p) {
-            {
+            // The replay may call the steering function again, including a call that raised in
+            // the saved flight (whose error the replay then ignores): start and end clean.
+            s.callback->error = py::none();
+            try {
               py::gil_scoped_release nogil;
               s.sim->restore_state(p.snap);
+            } catch (const CallbackError&) {
+              raise_callback_error(*s.callback);
             }
+            s.callback->error = py::none();
             s.failure = p.failure;
           },
           py::arg("snapshot"),

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <mutex>
 
 #include "mslv/analysis/impact_point.hpp"
 #include "mslv/analysis/orbit.hpp"
@@ -522,6 +523,7 @@ struct Simulation::Impl final : OdeSystem {
   detail::HostLog host_log;
   std::vector<std::string> parameter_paths;
   mutable std::shared_ptr<const Mission> mission_copy;  // shared by the snapshots, made at the first
+  mutable std::once_flag mission_copy_made;              // (save_state is const: thread-safe)
 
   /// The flight of a snapshot: fresh models, the host calls replayed (Simulation::restore_state).
   static std::unique_ptr<Impl> replayed(const Snapshot& snapshot, SteeringCallback external) {
@@ -530,15 +532,17 @@ struct Simulation::Impl final : OdeSystem {
     auto fresh = std::make_unique<Impl>(*snapshot.mission_, std::move(external), snapshot.parameters_);
     fresh->mission_copy = snapshot.mission_;
     snapshot.log_.for_each([&](const detail::HostCall& c) {
-      if (c.kind == detail::HostCall::Kind::kSetCommand) {
-        fresh->set_command(c.command);
-      } else if (!c.threw) {
-        fresh->advance_to(c.target_s);
-      } else {
-        try {
-          fresh->advance_to(c.target_s);
-        } catch (...) {  // the saved flight threw here too
-        }
+      auto call = [&] {
+        if (c.kind == detail::HostCall::Kind::kSetCommand) fresh->set_command(c.command);
+        else fresh->advance_to(c.target_s);
+      };
+      if (!c.threw) {
+        call();
+        return;
+      }
+      try {
+        call();
+      } catch (...) {  // the saved flight threw here too
       }
     });
     const bool same = fresh->t == snapshot.t_s_ && fresh->x == snapshot.x_ && fresh->phase == snapshot.phase_ &&
@@ -1377,18 +1381,26 @@ Status Simulation::advance_to(double t_s) {
   }
 }
 void Simulation::set_command(const SampledCommand& command) {
-  const bool changes = command != impl_->held_command;
-  impl_->set_command(command);  // a rejected command changes nothing and is not recorded
-  if (!changes) return;
+  command.check();  // a rejected command changes nothing and is not recorded
+  if (command == impl_->held_command) return;
   detail::HostCall call;
   call.kind = detail::HostCall::Kind::kSetCommand;
   call.command = command;
-  impl_->host_log.push(call);
+  try {
+    impl_->set_command(command);  // the restart may fail after the command changed
+    impl_->host_log.push(call);
+  } catch (...) {
+    call.threw = true;
+    impl_->host_log.push(call);
+    throw;
+  }
 }
 
 Snapshot Simulation::save_state() const {
   Snapshot s;
-  if (!impl_->mission_copy) impl_->mission_copy = std::make_shared<const Mission>(impl_->mission);
+  std::call_once(impl_->mission_copy_made, [this] {
+    if (!impl_->mission_copy) impl_->mission_copy = std::make_shared<const Mission>(impl_->mission);
+  });
   s.mission_ = impl_->mission_copy;
   s.parameters_ = impl_->parameter_paths;
   s.log_ = impl_->host_log;

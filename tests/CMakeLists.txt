@@ -28,3 +28,19 @@ add_test(NAME consumer_find_package
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work -DGENERATOR=${CMAKE_GENERATOR}
                  -DSANITIZE=${MSLV_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+
+# The C API from a C program (C99, no C++ in the test itself).
+enable_language(C)
+add_executable(test_c_api c/test_c_api.c)
+set_target_properties(test_c_api PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+                      LINKER_LANGUAGE CXX)
+target_link_libraries(test_c_api PRIVATE mslv::mslv)
+target_compile_options(test_c_api PRIVATE -Wall -Wextra -pedantic-errors $<$<BOOL:${MSLV_WARNINGS_AS_ERRORS}>:-Werror>)
+add_test(NAME c_api COMMAND test_c_api ${CMAKE_CURRENT_BINARY_DIR})
+
+# A shared libmslv (the sanitizer build) exports only its API.
+get_target_property(MSLV_TESTED_LIBRARY_TYPE mslv TYPE)
+find_program(MSLV_NM nm)
+if(MSLV_TESTED_LIBRARY_TYPE STREQUAL "SHARED_LIBRARY" AND MSLV_NM AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  add_test(NAME exported_symbols COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/exported_symbols.sh $<TARGET_FILE:mslv>)
+endif()

@@ -6,12 +6,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 
 #include <unistd.h>
 
 #include "mslv/io/mission_loader.hpp"
 #include "mslv/io/output_writers.hpp"
+#include "mslv/simulation/realtime_pacer.hpp"
 #include "mslv/simulation/simulation.hpp"
+#include "frame_stream.hpp"
 
 namespace {
 constexpr int kExitOk = 0, kExitBadInput = 2, kExitSimulationFailed = 3;
@@ -36,6 +39,37 @@ void install_stop_handlers() {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
 }
+/// A check of an option's value: a positive finite number (`what` completes "must be a positive
+/// ..." in the message; `name` is the value's placeholder in --help).
+CLI::Validator positive(const std::string& what, const std::string& name) {
+  return CLI::Validator(
+      [what](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !(v > 0.0) || !std::isfinite(v))
+          return "must be a positive " + what + ", got '" + text + "'";
+        return {};
+      },
+      name);
+}
+
+/// Flies `sim` in frames of `frame_s` (advance_to each frame's end), paced to the wall clock at
+/// `speed` times real time when speed > 0, each frame's state sent to `stream` when given.
+mslv::PacerStats fly_frames(mslv::Simulation& sim, double frame_s, double speed, mslv_cli::FrameStream* stream) {
+  std::unique_ptr<mslv::RealtimePacer> pacer;
+  if (speed > 0.0) pacer = std::make_unique<mslv::RealtimePacer>(frame_s, speed);
+  if (stream) {
+    stream->header();
+    stream->frame(sim);
+  }
+  for (long k = 0; sim.status() == mslv::Status::kRunning; ++k) {
+    if (pacer) pacer->begin_frame(k + 1);  // frame k + 1 (its state at (k + 1) frame_s) is due then
+    sim.advance_to(static_cast<double>(k + 1) * frame_s);
+    if (stream) stream->frame(sim);
+    if (pacer) pacer->end_frame();
+  }
+  return pacer ? pacer->stats() : mslv::PacerStats{};
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -51,16 +85,8 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", traj_path, "Trajectory CSV (default: standard output)");
   app.add_option("--events", events_path, "Event table CSV");
   app.add_option("--summary", summary_path, "Summary JSON");
-  const CLI::Validator positive_seconds(
-      [](std::string& text) -> std::string {
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end != '\0' || !(v > 0.0) || !std::isfinite(v))
-          return "must be a positive number of seconds, got '" + text + "'";
-        return {};
-      },
-      "SECONDS > 0");
-  app.add_option("--dt", dt, "Output grid spacing in seconds (overrides output.dt_s)")->check(positive_seconds);
+  app.add_option("--dt", dt, "Output grid spacing in seconds (overrides output.dt_s)")
+      ->check(positive("number of seconds", "SECONDS > 0"));
   app.add_flag("-q,--quiet", quiet, "Do not print the summary line on standard error");
   std::vector<std::string> columns;
   app.add_option("--columns", columns,
@@ -73,6 +99,17 @@ int main(int argc, char** argv) {
                "output (or to --summary), the events to --events; for scripted sweeps")
       ->excludes(app.get_option("-o"))
       ->excludes(app.get_option("--columns"));
+  double realtime = 0.0, frame_hz = 0.0;
+  std::string stream_dest;
+  app.add_option("--realtime", realtime,
+                 "Fly paced to the wall clock at SPEED times real time (1: real time), in frames of "
+                 "--frame-hz; overruns are reported on standard error")
+      ->check(positive("number", "SPEED > 0"));
+  app.add_option("--frame-hz", frame_hz, "Frame rate of --realtime and --stream [Hz] (default 100)")
+      ->check(positive("number of hertz", "HZ > 0"));
+  app.add_option("--stream", stream_dest,
+                 "Send each frame's state as a CSV line to - (standard output; the trajectory then goes "
+                 "only to -o) or to udp:PORT on localhost (docs/testbed.md)");
   bool untrusted = false;
   app.add_flag("--untrusted", untrusted,
                "The mission comes from an untrusted source: its table files must lie inside its folder");
@@ -114,6 +151,20 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
   try {
+    std::unique_ptr<mslv_cli::FrameStream> stream;
+    if (!stream_dest.empty()) stream = std::make_unique<mslv_cli::FrameStream>(stream_dest);
+    if (stream && stream->to_stdout()) {
+      if (summary_only && summary_path.empty())
+        throw mslv::ConfigError("standard output carries the frames: give the summary a file with --summary", "",
+                                "--stream -");
+      for (const auto& [option, path] : {std::pair<const char*, const std::string*>{"-o", &traj_path},
+                                          {"--events", &events_path}, {"--summary", &summary_path}})
+        if (*path == "/dev/stdout" || *path == "/dev/fd/1" || *path == "-")
+          throw mslv::ConfigError(std::string("standard output carries the frames: ") + option + " " + *path +
+                                  " would mix with them", "", "--stream -");
+    }
+    const bool framed = realtime > 0.0 || stream || frame_hz > 0.0;
+    if (framed && frame_hz <= 0.0) frame_hz = 100.0;
     mslv::Simulation sim(mission);
     std::vector<mslv::OutputFile> outputs;
     if (!traj_path.empty())
@@ -124,13 +175,23 @@ int main(int argc, char** argv) {
       outputs.push_back({"--summary", summary_path,
                          [&](std::ostream& o) { mslv::write_summary_json(o, sim.summary(), mission); }});
     mslv::check_outputs(outputs, mission.input_files);  // before the run, not after it
-    sim.run();
+    mslv::PacerStats paced;
+    if (framed) paced = fly_frames(sim, 1.0 / frame_hz, realtime, stream.get());
+    else sim.run();
     const mslv::Summary s = sim.summary();
     mslv::write_outputs(outputs, mission.input_files);
+    const bool stdout_taken = stream && stream->to_stdout();
     if (summary_only) {
-      if (summary_path.empty()) mslv::write_summary_json(std::cout, s, mission);
-    } else if (traj_path.empty()) {
+      if (summary_path.empty() && !stdout_taken) mslv::write_summary_json(std::cout, s, mission);
+    } else if (traj_path.empty() && !stdout_taken) {
       mslv::write_trajectory_csv(std::cout, sim.trajectory());
+    }
+    if (realtime > 0.0 && !quiet) {
+      std::fprintf(stderr,
+                   "mslv-run: paced at %g x real time: %ld frames at %g Hz, %ld overrun(s) (worst %.3f ms late), "
+                   "work %.1f us mean, %.1f us worst per frame\n",
+                   realtime, paced.frames, frame_hz, paced.overruns, 1e3 * paced.max_lateness_s,
+                   1e6 * paced.mean_work_s(), 1e6 * paced.max_work_s);
     }
     if (!quiet) {
       std::fprintf(stderr, "mslv-run: %s: %s (t = %.3f s, %ld steps, %.2f ms CPU)\n", mission.name.c_str(),

@@ -116,4 +116,47 @@ grep -q '"status": "orbit"' "$WORK/via_stdout.json" || fail "--summary /dev/stdo
 [ -L /dev/stdout ] || [ ! -e /dev/stdout ] || fail "/dev/stdout is no longer a link"
 ls -a /dev | grep -q '\.part-' && fail "a temporary was left in /dev"
 
+# --stream - --frame-hz 10: one CSV line per frame on standard output, the trajectory only to -o;
+# the frames are the trajectory's states (its 1 s grid rows are every tenth frame)
+"$BIN" "$M" --stream - --frame-hz 10 -o "$WORK/framed.csv" -q > "$WORK/frames.csv" 2> "$WORK/frames_err.txt"; rc=$?
+[ $rc -eq 0 ] || fail "--stream - exit $rc: $(cat "$WORK/frames_err.txt")"
+head -1 "$WORK/frames.csv" | grep -q '^t_s,phase,stage,lat_deg,lon_deg,alt_m,v_north_m_s,' || fail "--stream header"
+awk -F, 'NR>1 && NR<5 {printf "%s ", $1}' "$WORK/frames.csv" | grep -q '^0 0.10000000000000001 0.20000000000000001 ' \
+  || fail "--stream frame times: $(awk -F, 'NR>1 && NR<5 {printf "%s ", $1}' "$WORK/frames.csv")"
+python3 - "$WORK/frames.csv" "$WORK/framed.csv" <<'PY' || fail "--stream frames do not match the trajectory"
+import csv, sys
+frames = list(csv.DictReader(open(sys.argv[1])))
+rows = {float(r["t_s"]): r for r in csv.DictReader(open(sys.argv[2])) if r["event"] == "0"}
+assert len(frames) > 5000, len(frames)
+checked = 0
+for f in frames:
+    r = rows.get(float(f["t_s"]))  # frames at exactly a grid time (k * 0.1 s may round off it)
+    if r is None:
+        continue
+    assert abs(float(f["alt_m"]) - float(r["alt_m"])) < 1e-6 * max(1.0, abs(float(r["alt_m"]))), (f["t_s"], f["alt_m"], r["alt_m"])
+    assert abs(float(f["speed_m_s"]) - float(r["speed_m_s"])) < 1e-6 * max(1.0, float(r["speed_m_s"]))
+    assert abs(float(f["pitch_deg"]) - float(r["pitch_deg"])) < 1e-6
+    checked += 1
+assert checked > 50, checked
+PY
+# Flown in frames, the flight is bit for bit the plain run's
+"$BIN" "$M" -o "$WORK/plain.csv" -q || fail "plain run exit $?"
+cmp -s "$WORK/plain.csv" "$WORK/framed.csv" || fail "--stream --frame-hz 10 changed the trajectory"
+"$BIN" "$M" --stream - -o /dev/stdout 2> /dev/null > /dev/null; rc=$?
+[ $rc -eq 2 ] || fail "--stream - -o /dev/stdout exit $rc (want 2)"
+# --realtime 2000 --frame-hz 20 (573 s of flight in about 0.29 s of wall time): the pacing report
+start=$(date +%s.%N)
+"$BIN" "$M" --realtime 2000 --frame-hz 20 -o /dev/null 2> "$WORK/rt_err.txt"; rc=$?
+end=$(date +%s.%N)
+[ $rc -eq 0 ] || fail "--realtime exit $rc: $(cat "$WORK/rt_err.txt")"
+grep -q 'paced at 2000 x real time: 114[0-9][0-9] frames at 20 Hz' "$WORK/rt_err.txt" || fail "--realtime report: $(cat "$WORK/rt_err.txt")"
+python3 -c "import sys; sys.exit(0 if $end - $start >= 0.28 else 1)" || fail "--realtime 2000 finished early: $start .. $end"
+"$BIN" "$M" --realtime 0 2> "$WORK/rt0_err.txt"; rc=$?
+[ $rc -eq 2 ] || fail "--realtime 0 exit $rc (want 2)"
+"$BIN" "$M" --stream udp:99999 -o /dev/null 2> "$WORK/udp_err.txt"; rc=$?
+[ $rc -eq 2 ] || fail "--stream udp:99999 exit $rc (want 2)"
+grep -q -- '--stream: .udp:99999.: give - (standard output) or udp:PORT' "$WORK/udp_err.txt" || fail "--stream message: $(cat "$WORK/udp_err.txt")"
+"$BIN" "$M" --stream - --summary-only 2> "$WORK/so_err.txt" > /dev/null; rc=$?
+[ $rc -eq 2 ] || fail "--stream - --summary-only exit $rc (want 2)"
+
 echo "cli tests passed"

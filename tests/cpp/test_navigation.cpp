@@ -16,31 +16,20 @@ using Catch::Matchers::WithinAbs;
 namespace {
 constexpr double kDeg = kPi / 180.0;
 
-/// An air-launched single stage under a held sampled command, rotating Earth, US76 drag and
-/// linear lift; `wgs84` selects the ellipsoid, else a sphere with point-mass gravity.
+/// The air-launched burn under a held sampled command; `wgs84` selects the ellipsoid (J2
+/// gravity), else a sphere with point-mass gravity.
 Mission burn(bool wgs84) {
-  Mission m = mslv_test::vertical_burn(300.0, 1200.0, 290.0, 4.0e4, 0.0, kEarthRadius_m, 0.3);
-  m.earth = EarthConstants{};
+  Mission m = mslv_test::air_launched_burn(60.0);
   if (wgs84) {
     m.earth.radius_m = 6378137.0;
     m.earth.flattening = kWgs84Flattening;
-    m.gravity = J2GravityConfig{};
   } else {
     m.gravity = PointMassGravityConfig{};
   }
   m.launch.latitude_rad = 40.0 * kDeg;
   m.launch.longitude_rad = -20.0 * kDeg;
-  m.launch.altitude_m = 12000.0;
-  m.launch.speed_mps = 230.0;
-  m.launch.flight_path_angle_rad = 20.0 * kDeg;
   m.launch.azimuth_rad = 70.0 * kDeg;
-  m.vehicle.stages[0].aerodynamics.lift_slope_per_rad = Table1D({0.0}, {2.0});
-  PhaseConfig& p = m.flight.phases[0];
-  p.end.push_back(Trigger{Trigger::Kind::kDuration, 60.0});
-  p.steering = SampledSteeringConfig{};
   m.integrator.rtol = 1e-12;
-  m.output.dt_s = 10.0;
-  m.output.drop_impacts = false;
   return m;
 }
 
@@ -178,8 +167,28 @@ TEST_CASE("navigation state: a vertical rise from the pad", "[navigation]") {
   const NavigationState n = sim.navigation();
   CHECK_THAT(n.pitch_rad, WithinAbs(0.5 * kPi, 1e-7));
   CHECK((n.q_ned_from_body * Eigen::Vector3d::UnitX() - Eigen::Vector3d(0, 0, -1)).norm() < 1e-12);
+  CHECK_THAT(n.yaw_rad, WithinAbs(30.0 * kDeg, 1e-9));  // the launch azimuth, held
+  CHECK_THAT(n.roll_rad, WithinAbs(0.0, 0.0));
   CHECK(n.v_ned_mps.z() < -10.0);
   CHECK_THAT(n.v_ned_mps.head<2>().norm(), WithinAbs(0.0, 1e-9));
   // Axial specific force: thrust over mass (no drag here).
   CHECK_THAT(n.specific_force_body_mps2.x(), WithinAbs(4.0e4 / sim.state()[kMass], 1e-9));
+}
+
+TEST_CASE("navigation state: on WGS-84 the unbanked body rolls by the vertical's tilt", "[navigation]") {
+  const Mission m = burn(true);
+  SampledCommand c;
+  c.kind = SampledCommand::Kind::kAngles;
+  c.alpha_rad = 4.0 * kDeg;
+  Simulation sim(m);
+  sim.set_command(c);
+  sim.advance_to(25.0);
+  const NavigationState n = sim.navigation();
+  // The body's y axis is the geocentric horizontal right of the velocity, (-sin chi, cos chi, 0)
+  // in geocentric NED; its down component in geodetic NED is sin(tilt) sin(chi), and for 3-2-1
+  // angles that is cos(pitch) sin(roll).
+  const double tilt = n.lat_rad - sim.state()[kLatitude], chi = sim.state()[kHeading];
+  REQUIRE(tilt > 0.15 * kDeg);
+  CHECK_THAT(n.roll_rad, WithinAbs(std::asin(std::sin(tilt) * std::sin(chi) / std::cos(n.pitch_rad)), 1e-12));
+  CHECK(std::abs(n.roll_rad) > 0.1 * kDeg);
 }

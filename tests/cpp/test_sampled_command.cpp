@@ -19,22 +19,11 @@ double pitch_at(double t) { return (30.0 - t / 3.0) * kDeg; }
 /// An air-launched single stage burning 60 s under a pitch program, on the rotating Earth with
 /// US76 drag and lift; `law` is the program as an attitude table or as "sampled".
 Mission burn(bool sampled) {
-  Mission m = mslv_test::vertical_burn(300.0, 1200.0, 290.0, 4.0e4, 0.0, kEarthRadius_m, 0.3);
-  m.earth = EarthConstants{};
-  m.gravity = J2GravityConfig{};
-  m.launch.altitude_m = 12000.0;
-  m.launch.speed_mps = 230.0;
-  m.launch.flight_path_angle_rad = 20.0 * kDeg;
-  m.launch.azimuth_rad = 90.0 * kDeg;
-  m.vehicle.stages[0].aerodynamics.lift_slope_per_rad = Table1D({0.0}, {2.0});
-  PhaseConfig& p = m.flight.phases[0];
-  p.end.push_back(Trigger{Trigger::Kind::kDuration, 60.0});
-  if (sampled) p.steering = SampledSteeringConfig{};
-  else p.steering = AttitudeTableConfig{Table1D({0.0, 60.0}, {pitch_at(0.0), pitch_at(60.0)}), Table1D({0.0}, {90.0 * kDeg})};
-  m.integrator.rtol = 1e-10;
+  Mission m = mslv_test::air_launched_burn(60.0);
+  if (!sampled)
+    m.flight.phases[0].steering =
+        AttitudeTableConfig{Table1D({0.0, 60.0}, {pitch_at(0.0), pitch_at(60.0)}), Table1D({0.0}, {90.0 * kDeg})};
   m.integrator.max_steps = 1000000;  // 1000 Hz: about 4 steps per tick, 60 000 ticks
-  m.output.dt_s = 10.0;
-  m.output.drop_impacts = false;
   return m;
 }
 

@@ -148,18 +148,8 @@ TEST_CASE("snapshots: the shipped missions (drops, jettisons, separations) at ma
 }
 
 TEST_CASE("snapshots: sampled commands rerun from a snapshot with another command", "[snapshot]") {
-  Mission m = mslv_test::vertical_burn(300.0, 1200.0, 290.0, 4.0e4, 0.0, kEarthRadius_m, 0.3);
-  m.earth = EarthConstants{};
-  m.gravity = J2GravityConfig{};
-  m.launch.altitude_m = 12000.0;
-  m.launch.speed_mps = 230.0;
-  m.launch.flight_path_angle_rad = 20.0 * kDeg;
-  m.launch.azimuth_rad = 90.0 * kDeg;
-  m.flight.phases[0].end.push_back(Trigger{Trigger::Kind::kDuration, 30.0});
-  m.flight.phases[0].steering = SampledSteeringConfig{};
-  m.integrator.rtol = 1e-10;
+  Mission m = mslv_test::air_launched_burn(30.0);
   m.output.dt_s = 1.0;
-  m.output.drop_impacts = false;
   // The host: 100 Hz, pitch falling 1/3 deg/s; from tick `k_switch` on, `offset` more pitch.
   auto fly = [](Simulation& sim, long k0, double offset, long k_switch) {
     for (long k = k0; sim.status() == Status::kRunning && k < 10000; ++k) {
@@ -242,4 +232,29 @@ TEST_CASE("snapshots: a steering callback that is not pure is detected, the flig
   CHECK(a.time_s() == t);
   CHECK(a.phase_name() == "external");
   CHECK_THROWS_AS(Simulation(Snapshot{}), ConfigError);
+}
+
+TEST_CASE("snapshots: a flight that failed, saved before and after the failure", "[snapshot]") {
+  const Mission m = every_law();
+  // Pure, but it throws from 66 s on: the external phase (60-72 s) fails there.
+  SteeringCallback failing = [](const SteeringInput& in) {
+    if (in.t_s > 66.0) throw std::runtime_error("guidance computer offline");
+    return pure_steering(in);
+  };
+  Simulation a(m, failing);
+  a.advance_to(62.0);
+  const Snapshot before = a.save_state();
+  CHECK_THROWS_WITH(a.advance_to(90.0), "guidance computer offline");
+  const Snapshot after = a.save_state();
+  Simulation b(after, failing);  // the failed call is replayed, its exception ignored
+  CHECK(b.time_s() == a.time_s());
+  for (std::size_t i = 0; i < kStateSize; ++i) CHECK(same_bits(b.state()[i], a.state()[i]));
+  Simulation c(before, failing);  // rewound before it, the flight fails again the same way
+  CHECK_THROWS_WITH(c.advance_to(90.0), "guidance computer offline");
+  CHECK(c.time_s() == a.time_s());
+  // Rewound before it with a working callback, the flight goes on.
+  Simulation d(before, pure_steering);
+  d.run();
+  CHECK(d.finished());
+  CHECK(d.events().size() == m.flight.phases.size());
 }

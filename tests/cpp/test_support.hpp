@@ -51,4 +51,26 @@ inline mslv::Mission vertical_burn(double inert_kg, double prop_kg, double isp_s
   return m;
 }
 
+/// An air-launched single stage (12 km, 230 m/s, 20 deg up, heading east) burning `duration_s`
+/// under a "sampled" phase, on the rotating Earth with J2 gravity, US76 drag (C_D 0.3) and a linear
+/// lift (C_L_alpha 2 per rad); rtol 1e-10, rows every 10 s, no dropped bodies.
+inline mslv::Mission air_launched_burn(double duration_s) {
+  using namespace mslv;
+  Mission m = vertical_burn(300.0, 1200.0, 290.0, 4.0e4, 0.0, kEarthRadius_m, 0.3);
+  m.earth = EarthConstants{};
+  m.gravity = J2GravityConfig{};
+  m.launch.altitude_m = 12000.0;
+  m.launch.speed_mps = 230.0;
+  m.launch.flight_path_angle_rad = 20.0 * kPi / 180.0;
+  m.launch.azimuth_rad = 90.0 * kPi / 180.0;
+  m.vehicle.stages[0].aerodynamics.lift_slope_per_rad = Table1D({0.0}, {2.0});
+  PhaseConfig& p = m.flight.phases[0];
+  p.end.push_back(Trigger{Trigger::Kind::kDuration, duration_s});
+  p.steering = SampledSteeringConfig{};
+  m.integrator.rtol = 1e-10;
+  m.output.dt_s = 10.0;
+  m.output.drop_impacts = false;
+  return m;
+}
+
 }  // namespace mslv_test

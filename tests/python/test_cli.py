@@ -188,3 +188,41 @@ def test_mslv_run_stops_cleanly_on_a_signal(tmp_path, mslv_cmd, sig, code, word)
     assert p.returncode == code, err
     assert word in err
     assert not out.exists() or not any(out.iterdir())
+
+
+def test_stream_frames_over_udp(mslv_run_cmd):
+    # A display listening on a local UDP port receives the header, then one datagram per frame
+    # (paced at 200x real time, 2.5 ms apart, so that a busy machine's socket buffer keeps up;
+    # a lost datagram is allowed).
+    import socket
+
+    sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    sock.bind(("127.0.0.1", 0))
+    sock.settimeout(0.5)
+    port = sock.getsockname()[1]
+    proc = subprocess.Popen([mslv_run_cmd, DEFAULT_MISSION, "--stream", f"udp:{port}", "--frame-hz", "2",
+                             "--realtime", "200", "-o", "/dev/null", "-q"], stderr=subprocess.PIPE, text=True)
+    datagrams = []
+    try:
+        deadline = time.monotonic() + 120.0
+        while time.monotonic() < deadline:
+            try:
+                datagrams.append(sock.recv(4096).decode())
+            except socket.timeout:
+                if proc.poll() is not None:
+                    break
+    finally:
+        _, err = proc.communicate(timeout=60)
+        sock.close()
+    assert proc.returncode == 0, err
+    header = [d for d in datagrams if d.startswith("t_s,")]
+    frames = [d for d in datagrams if not d.startswith("t_s,")]
+    assert header and header[0].startswith("t_s,phase,stage,lat_deg,lon_deg,alt_m,")
+    assert len(header) >= 10  # the header again every 100 frames
+    times = [float(x.split(",")[0]) for x in frames]
+    assert times[0] == 0.0
+    assert all(b > a for a, b in zip(times, times[1:]))
+    assert all(abs(2 * t - round(2 * t)) < 1e-9 for t in times[:-1])  # on the 2 Hz frames
+    assert 1100 <= len(times) <= 1148  # 573.4 s at 2 Hz, and the t = 0 line
+    last = dict(zip(header[0].split(","), frames[-1].split(",")))
+    assert float(last["alt_m"]) > 400e3

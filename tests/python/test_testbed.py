@@ -2,19 +2,16 @@
 restore a flight bit-identically (including one steered by a Python function)."""
 
 import math
-import os
 
 import numpy as np
 import pytest
 
 import mslv
-
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-DEFAULT = os.path.join(ROOT, "data", "missions", "mslv_default.toml")
+from conftest import DEFAULT_MISSION
 
 
 def _mission():
-    m = mslv.load_mission(DEFAULT)
+    m = mslv.load_mission(str(DEFAULT_MISSION))
     m.output.drop_impacts = False
     return m
 
@@ -103,3 +100,32 @@ def test_snapshot_with_a_python_steering_function():
     with pytest.raises(mslv.ConfigError, match="pure function"):
         c.restore_state(c.save_state())
     assert c.time_s == 60.0
+
+
+def test_restore_around_a_steering_exception():
+    m = _mission()
+    m.phases[1].steering = mslv.ExternalSteeringConfig()
+
+    def steer(inp):
+        if inp.t_s > 40.0:
+            raise ValueError("guidance offline")
+        return (math.radians(-1.0), 0.0, 1.0)
+
+    sim = mslv.Simulation(m, steering=steer)
+    sim.advance_to(30.0)
+    before = sim.save_state()
+    with pytest.raises(mslv.SimulationError) as failed:
+        sim.run()
+    assert isinstance(failed.value.__cause__, ValueError)
+    after = sim.save_state()
+    sim.restore_state(before)  # rewound: it can fly again, and fails the same way
+    assert sim.time_s == 30.0
+    sim.navigation()
+    with pytest.raises(mslv.SimulationError) as again:
+        sim.run()
+    assert isinstance(again.value.__cause__, ValueError)
+    sim.restore_state(after)  # the failed flight itself: restored, but it cannot go on
+    with pytest.raises(mslv.SimulationError, match="failed earlier"):
+        sim.advance_to(100.0)
+    sim.restore_state(before)
+    assert sim.time_s == 30.0

@@ -9,7 +9,9 @@
 /// vertical on a sphere). Body: x along the thrust axis; mslv flies a point mass, so the roll
 /// about that axis is not modelled. By convention the body frame is the velocity frame (x along
 /// the Earth-relative velocity, y horizontal to its right, z completing downwards) turned by beta
-/// about z, then alpha about the new y: with beta = 0 the body's y axis is horizontal (no bank).
+/// about z, then alpha about the new y: with beta = 0 the body's y axis is horizontal (no bank)
+/// against the geocentric vertical, so on WGS-84 its roll against geodetic NED is up to the
+/// vertical's tilt (0.19 deg at most), 0 on a sphere.
 
 #include <algorithm>
 #include <cmath>
@@ -58,13 +60,14 @@ inline Eigen::Matrix3d rotation_from_azimuth_elevation(double psi, double theta)
 }
 
 /// The navigation state of flight conditions `fc` (compute_flight_conditions' output, so that its
-/// sines and cosines are set) on Earth `earth` rotating at `omega_radps`.
+/// sines and cosines are set) on an Earth rotating at `omega_radps`.
 inline NavigationState navigation_state(const FlightConditions& fc, double omega_radps) {
   NavigationState n;
   const KinematicState& k = fc.x;
   n.t_s = k.t_s;
   n.lat_rad = fc.geodetic_lat_rad;
   n.lon_rad = std::remainder(k.lon_rad, 2.0 * kPi);
+  if (n.lon_rad == -kPi) n.lon_rad = kPi;
   n.alt_m = fc.alt_m;
 
   const InertialState is = inertial_from_flight_path(k.t_s, k.r_m, k.lon_rad, k.lat_rad, k.speed_mps, k.gamma_rad,
@@ -105,7 +108,7 @@ inline NavigationState navigation_state(const FlightConditions& fc, double omega
   if (std::abs(s_pitch) < 1.0 - 1e-12) {
     n.yaw_rad = std::atan2(ned_from_body(1, 0), ned_from_body(0, 0));
     n.roll_rad = std::atan2(ned_from_body(2, 1), ned_from_body(2, 2));
-  } else {  // gimbal lock: the body's y axis gives yaw + roll (pitch up) or yaw - roll (down)
+  } else {  // gimbal lock: the body's y axis gives yaw - roll (pitch up) or yaw + roll (down)
     n.yaw_rad = std::atan2(-ned_from_body(0, 1), ned_from_body(1, 1));
     n.roll_rad = 0.0;
   }

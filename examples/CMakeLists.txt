@@ -1,0 +1,16 @@
+# Examples, built with the project (and by the tests), or on their own against an installed mslv:
+#   cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH=PREFIX && cmake --build build-examples
+cmake_minimum_required(VERSION 3.20)
+if(NOT TARGET mslv::mslv)
+  project(mslv_examples LANGUAGES CXX)
+  set(CMAKE_CXX_STANDARD 17)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  find_package(mslv REQUIRED)
+endif()
+add_executable(testbed_loop testbed_loop/testbed_loop.cpp)
+target_link_libraries(testbed_loop PRIVATE mslv::mslv)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(testbed_loop PRIVATE -Wall -Wextra)
+endif()
