@@ -4,6 +4,7 @@
 // those references valid through every change of the mission's shape. SI units; angles are
 // radians in the C++ members (`*_rad`), with `*_deg` properties beside them where the mission
 // file uses degrees.
+#include <optional>
 #include <sstream>
 #include <variant>
 
@@ -226,11 +227,19 @@ void bind_mission(py::module_& m) {
             if (s.thrust_vac_N.x().size() == 1) return py::float_(s.thrust_vac_N.y().front());
             return py::none();
           },
-          [](StageConfig& s, double v) {
-            s.thrust_vac_N = Table1D({0.0}, {v}, "thrust_vac_N");
+          [](StageConfig& s, std::optional<double> v) {
+            if (!v) {  // None: the thrust is the curve's; there must be one
+              if (s.thrust_vac_N.x().size() > 1) return;
+              throw ConfigError("thrust_vac_N = None: the stage '" + s.name +
+                                    "' has no thrust curve to use instead; set thrust_curve = Table1D(times_s, "
+                                    "thrust_N) (or thrust_vac_N to a number)",
+                                "", "thrust_vac_N");
+            }
+            s.thrust_vac_N = Table1D({0.0}, {*v}, "thrust_vac_N");
             s.thrust_source.clear();
           },
-          "Constant vacuum thrust [N]; None when the stage has a thrust curve (see thrust_curve).")
+          "Constant vacuum thrust [N]; None when the stage has a thrust curve (see thrust_curve). Setting\n"
+          "None keeps the curve (ConfigError when there is none).")
       .def_readwrite("thrust_source", &StageConfig::thrust_source, "Thrust-curve file, if any (for messages).")
       .def_readwrite("nozzle_exit_area_m2", &StageConfig::nozzle_exit_area_m2, "Nozzle exit area A_e [m^2].")
       .def_readwrite("exit_area_factor", &StageConfig::exit_area_factor,

@@ -4,7 +4,7 @@
 Run through scripts/make-validation-report.sh (which provides the Python venv and the binary).
 Every number in the report comes from a run of mslv-run made by this script on a variant of a
 mission in data/missions/ (only [integrator] keys, or the launch altitude for US76, are changed),
-or from the published reference tables in ../shared/reference/, which are copied in below with
+or from published reference tables (US76, Curtis, the Vega User's Manual), copied in below with
 their source. Nothing in the report is written by hand.
 
 Usage: validation_report.py --root REPO --exe path/to/mslv-run [--repeats N]
@@ -72,7 +72,7 @@ def combo_name(f: str, m: str) -> str:
 
 
 # ----------------------------------------------------------------------------------------------
-# Published reference data (copied from ../shared/reference/*.md, which the report cites)
+# Published reference data (US76, Curtis, the Vega User's Manual; the report cites them)
 
 CURTIS_REF = {  # curtis.md: burnout values, drag and gravity losses (strings keep the printed digits)
     "curtis_n7": {"burn time (s)": "238.776", "burnout V (km/s)": "5.7366", "burnout gamma (deg)": "9.165",
@@ -610,8 +610,10 @@ def report_header(root: Path) -> list[str]:
         f"- date: {now}",
         f"- machine: {platform.node()}, {cpu}, {os.cpu_count()} CPUs, {platform.system()} {platform.release()}, "
         f"SUNDIALS {sundials or 'unknown'}, Python {platform.python_version()}",
-        "- references: `../shared/reference/curtis.md`, `vega.md`, `us76.md` (their numbers are copied "
-        "into `scripts/validation_report.py`)",
+        "- references: Curtis, *Orbital Mechanics for Engineering Students* (gravity-turn example 11.3 of the "
+        "2nd edition, 13.3 of the 3rd/4th), the Vega User's Manual (Arianespace, issue 4, 2014, via secondary "
+        "sources) and the U.S. Standard Atmosphere 1976; their numbers are copied into "
+        "`scripts/validation_report.py`",
         "- missions: `data/missions/*.toml`, each run as is or with only the keys named below changed "
         "(variants written next to a copy of `data/`)",
     ]
@@ -834,8 +836,9 @@ def crossing(t, y, level):
 
 def vega_section(run, norot, plots, checks) -> list[str]:
     md = ["", "## 3. VEGA against the published event times", "",
-          "`data/missions/vega.toml` as is. Published sequence: `../shared/reference/vega.md` (\"typical sequence "
-          "on early flights\", from secondary sources of the Vega User's Manual). The mission file's header lists "
+          "`data/missions/vega.toml` as is. Published sequence: the \"typical sequence on early flights\" of the "
+          "Vega User's Manual (Arianespace, issue 4, 2014), from secondary sources that agree closely. The mission "
+          "file's header lists "
           "its simplifications: constant average vacuum thrust per solid motor (no thrust curves, hence no "
           "ignition transient and no tail-off), interstages carried in the inert mass of the stage below, "
           "estimated Z23/Z9 nozzles, the M-V drag table; its flight plan has no coast between P80 and Z23 and a "
@@ -982,7 +985,8 @@ def plot_vega(model, sep1, sep2, z9i, sep3, fair, avum, path):
 def curtis_section(runs, plots, checks) -> list[str]:
     md = ["", "## 4. Curtis gravity turn against the published table", "",
           "`data/missions/curtis_n7.toml` and `curtis_n15.toml` as they are (rtol 1e-10, flight-path Adams), "
-          "against `../shared/reference/curtis.md`. Bound: "
+          "against Curtis, *Orbital Mechanics for Engineering Students* (example 11.3, 2nd edition; 13.3, "
+          "3rd/4th). Bound: "
           f"{CURTIS_REL_BOUND * 100:g} % of the published value (the reference's own advice) or half a unit in "
           "its last printed digit, whichever is larger. V and h at max q are interpolated linearly in the "
           "trajectory (grid 0.05 s).", ""]
@@ -1065,7 +1069,7 @@ def us76_section(runs, plots, checks) -> list[str]:
           "Each value is the first trajectory row (t = 0) of the default mission launched from the pad at that "
           "altitude (`launch.altitude_m`, `flight.max_time_s` = 0.5 s), so it is the engine's US76 model "
           "(`atmosphere.model = \"us76\"`) as the simulation evaluates it. Reference: "
-          "`../shared/reference/us76.md` (T is the kinetic temperature; at 86 km T_M = 186.946 K). Bound: "
+          "the U.S. Standard Atmosphere 1976 tables (T is the kinetic temperature; at 86 km T_M = 186.946 K). Bound: "
           f"{US76_REL_BOUND:g} relative (the reference's stated agreement between implementations) or half a "
           "unit in the last printed digit, whichever is larger.", "",
           "| z (km) | T (K) ref / mslv | p (Pa) ref / mslv | rho (kg/m^3) ref / mslv | a (m/s) ref / mslv | "
@@ -1100,7 +1104,7 @@ def us76_section(runs, plots, checks) -> list[str]:
     ax.axhline(US76_REL_BOUND, color="k", ls=":", lw=0.8, label=f"{US76_REL_BOUND:g}")
     ax.set_xlabel("geometric altitude (km)")
     ax.set_ylabel("|mslv / reference - 1|")
-    ax.set_title("US76: relative difference from ../shared/reference/us76.md (1e-12 = exact)", fontsize=10)
+    ax.set_title("US76: relative difference from the published US76 tables (1e-12 = exact)", fontsize=10)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8, ncol=3)
     fig.tight_layout()

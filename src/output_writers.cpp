@@ -252,7 +252,9 @@ void write_summary_json(std::ostream& o, const Summary& s, const Mission& m) {
   o << "  \"epoch_utc\": " << (s.epoch_utc.empty() ? std::string("null") : json_string(s.epoch_utc)) << ",\n";
   const auto& l = s.losses;
   o << "  \"delta_v_budget\": {\"ideal_m_s\": " << json_number(l.ideal_mps) << ", \"gravity_loss_m_s\": "
-    << json_number(l.gravity_mps) << ", \"drag_loss_m_s\": " << json_number(l.drag_mps)
+    << json_number(l.gravity_mps) << ", \"gravity_loss_burn_m_s\": " << json_number(l.gravity_mps - l.gravity_coast_mps)
+    << ", \"gravity_loss_coast_m_s\": " << json_number(l.gravity_coast_mps) << ", \"drag_loss_m_s\": "
+    << json_number(l.drag_mps)
     << ", \"steering_loss_m_s\": " << json_number(l.steering_mps) << ", \"back_pressure_loss_m_s\": "
     << json_number(l.back_pressure_mps) << ", \"frame_terms_m_s\": " << json_number(l.frame_mps)
     << ", \"relative_speed_gain_m_s\": " << json_number(l.relative_speed_gain_mps)
@@ -264,6 +266,9 @@ void write_summary_json(std::ostream& o, const Summary& s, const Mission& m) {
   o << "  \"max_stagnation_heat_flux_W_m2\": " << ext(s.max_stagnation_heat_flux_Wpm2) << ",\n";
   o << "  \"alpha_limit\": {\"first_t_s\": " << (s.first_alpha_limited_t_s < 0 ? "null" : json_number(s.first_alpha_limited_t_s))
     << ", \"rows\": " << s.alpha_limited_rows << "},\n";
+  o << "  \"warnings\": [";
+  for (std::size_t i = 0; i < s.warnings.size(); ++i) o << (i ? ", " : "") << json_string(s.warnings[i]);
+  o << "],\n";
   o << "  \"drops\": [";
   for (std::size_t i = 0; i < s.drops.size(); ++i) {
     const DropImpact& d = s.drops[i];

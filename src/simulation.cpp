@@ -127,6 +127,7 @@ struct Simulation::Impl final : OdeSystem {
   SteeringStart steering_start;      // how the current phase's law was started (rebuilt at its switches)
   Book<double> book;
   std::vector<char> ignited, item_attached, jettison_fired;
+  std::vector<double> separation_residual_kg;  ///< per stage: propellant it took away (NaN: attached)
   std::vector<DroppedBody> dropped;  ///< bodies left behind, in order, flown to the ground at the end
   std::vector<DropImpact> drops;
   bool drops_flown = false;
@@ -168,6 +169,10 @@ struct Simulation::Impl final : OdeSystem {
   double first_alpha_limited_t = -1.0;
   long alpha_limited_rows = 0;
   double initial_inertial_speed = 0.0;
+  // The gravity loss of the coasting phases (the integral's growth while the engine is off):
+  // the summary splits the loss into burns and coasts.
+  double gravity_loss_coast = 0.0, phase_gravity_loss_start = 0.0;
+  bool phase_open = false;
   double cpu_s = 0.0;
 
   // ---- sensitivities (np > 0): the same flight in AutoDiff -------------------------------
@@ -578,6 +583,7 @@ struct Simulation::Impl final : OdeSystem {
     book.ignition_mass_kg.assign(ns, 0.0);
     if (!parameters.empty()) init_sensitivities(parameters);
     ignited.assign(ns, 0);
+    separation_residual_kg.assign(ns, std::numeric_limits<double>::quiet_NaN());
     item_attached.assign(vehicle.jettison_items.size(), 1);
     jettison_fired.assign(mission.flight.jettison_events.size(), 0);
 
@@ -676,6 +682,8 @@ struct Simulation::Impl final : OdeSystem {
   void begin_phase() {
     const PhaseConfig& p = phase_cfg();
     const auto s = static_cast<std::size_t>(stage);
+    phase_gravity_loss_start = x[kLossGravity];
+    phase_open = true;
     x[kFlightPathAngle] -= p.pitch_kick_rad;
     holding = std::holds_alternative<VerticalRiseConfig>(p.steering);
     zero_attitude = std::holds_alternative<GravityTurnConfig>(p.steering);
@@ -733,19 +741,21 @@ struct Simulation::Impl final : OdeSystem {
       roots_spec.push_back({RootSpec::Source::kStall, {Trigger::Kind::kStall, 1.0}, -1});
     restart_integrator();
     if (immediate) {
-      const auto before = snapshot();
+      const auto before = moment();
       end_phase(trigger_name(immediate_trigger.kind), before);
     }
   }
 
-  struct Snapshot {
+  /// The flight conditions and state derivatives at the current time (what an event record and a
+  /// row are made from).
+  struct Moment {
     FlightConditions fc;
     StateVector xdot{};
     const std::string* phase_name = nullptr;
     int stage = 0;
   };
-  Snapshot snapshot() const {
-    Snapshot sn;
+  Moment moment() const {
+    Moment sn;
     sn.fc = conditions(t, x);
     flight_path_derivatives(sn.fc, env, sn.xdot.data());
     sn.phase_name = &phase_cfg().name;
@@ -753,7 +763,7 @@ struct Simulation::Impl final : OdeSystem {
     return sn;
   }
 
-  EventRecord make_record(const std::string& name, const std::string& trigger, const Snapshot& before) const {
+  EventRecord make_record(const std::string& name, const std::string& trigger, const Moment& before) const {
     EventRecord e;
     e.name = name;
     e.trigger = trigger;
@@ -776,7 +786,7 @@ struct Simulation::Impl final : OdeSystem {
   void complete_record(EventRecord& e) const {
     e.mass_after_kg = x[kMass];
     e.stage_after = stage + 1;
-    const Snapshot after = snapshot();
+    const Moment after = moment();
     e.phase_after = status == Status::kRunning ? *after.phase_name : "";
     e.alpha_after_rad = after.fc.alpha_rad;
     e.gamma_rate_after_radps = after.xdot[kFlightPathAngle];
@@ -809,10 +819,12 @@ struct Simulation::Impl final : OdeSystem {
   }
 
   /// Ends the current phase (actions, next phase or end of the plan).
-  void end_phase(const std::string& trigger, const Snapshot& before) {
+  void end_phase(const std::string& trigger, const Moment& before) {
     const PhaseConfig& p = phase_cfg();
     const auto s = static_cast<std::size_t>(stage);
     EventRecord rec = make_record(p.name + " end", trigger, before);
+    if (!book.seg.thrusting) gravity_loss_coast += x[kLossGravity] - phase_gravity_loss_start;
+    phase_open = false;
     if (book.seg.thrusting) {  // before any item drops (they move the burnout mass too)
       record_residual(book, s, x.data());
       if (np > 0) record_residual(book_ad, s, x_ad.data());
@@ -828,6 +840,7 @@ struct Simulation::Impl final : OdeSystem {
         body.aerodynamics.cd_scale = 1.0;
       }
       dropped.push_back(std::move(body));
+      separation_residual_kg[s] = book.propellant_left_kg[s];
       separate_stage(book, vehicle, s, x.data());
       if (np > 0) separate_stage(book_ad, vehicle_ad, s, x_ad.data());
       ++stage;
@@ -873,7 +886,7 @@ struct Simulation::Impl final : OdeSystem {
 
   // ---- stepping ------------------------------------------------------------------------
   void handle_root() {
-    const Snapshot before = snapshot();
+    const Moment before = moment();
     if (np > 0) begin_event_sensitivities(before.xdot);
     // Switches: the law's (gamma program at mu1, mu2) move it to its next branch and do not recur;
     // a model's crossing (a density or C_D jump) may recur. Neither is an event of the flight.
@@ -1168,7 +1181,7 @@ struct Simulation::Impl final : OdeSystem {
   }
 
   /// `side`: -1 the row just before an event, +1 just after, 0 a grid row (sets the difference).
-  void record_row(int event_id, const Snapshot* given = nullptr, int side = 0) {
+  void record_row(int event_id, const Moment* given = nullptr, int side = 0) {
     ++rows_sampled;
     last_row_t = t;
     if (!mission.output.record_trajectory) {  // the row's samples of the maxima (no derivatives needed), nothing kept
@@ -1179,8 +1192,8 @@ struct Simulation::Impl final : OdeSystem {
       if (np > 0 && max_q.t_s != max_q_grad_t) update_max_q_sensitivity();
       return;
     }
-    Snapshot local;
-    const Snapshot& sn = given ? *given : (local = snapshot(), local);
+    Moment local;
+    const Moment& sn = given ? *given : (local = moment(), local);
     TrajectoryRow row;
     row.fc = &sn.fc;
     row.x = &x;
@@ -1210,7 +1223,7 @@ struct Simulation::Impl final : OdeSystem {
 
   /// d(pitch)/dt along the trajectory by a finite difference on the flow [rad/s]: central on
   /// grid rows, one-sided at events so it never straddles the discontinuity.
-  double pitch_rate(const Snapshot& sn, int side) const {
+  double pitch_rate(const Moment& sn, int side) const {
     if (sn.fc.hold()) return 0.0;
     if (zero_attitude) return sn.xdot[kFlightPathAngle];  // alpha = beta = 0: pitch = gamma
     const double h = 1e-3;
@@ -1335,6 +1348,8 @@ struct Simulation::Impl final : OdeSystem {
     }
     s.losses.ideal_mps = x[kIdealDeltaV];
     s.losses.gravity_mps = x[kLossGravity];
+    s.losses.gravity_coast_mps =
+        gravity_loss_coast + (phase_open && !book.seg.thrusting ? x[kLossGravity] - phase_gravity_loss_start : 0.0);
     s.losses.drag_mps = x[kLossDrag];
     s.losses.steering_mps = x[kLossSteering];
     s.losses.back_pressure_mps = x[kLossBackPressure];
@@ -1353,7 +1368,49 @@ struct Simulation::Impl final : OdeSystem {
     s.integrator = integrator->stats();
     s.cpu_time_s = cpu_s;
     s.drops = drops;
+    if (status != Status::kRunning) s.warnings = plan_warnings(s);
     return s;
+  }
+
+  /// What looks wrong in a finished flight's plan (Summary::warnings, docs/outputs.md).
+  std::vector<std::string> plan_warnings(const Summary& s) const {
+    std::vector<std::string> w;
+    const bool plan_done = s.status == Status::kOrbit || s.status == Status::kSuborbital;
+    for (std::size_t i = 0; i < vehicle.stages.size(); ++i) {
+      const StageConfig& sc = mission.vehicle.stages[i];
+      if (!ignited[i]) {
+        if (plan_done || std::isfinite(separation_residual_kg[i]))
+          w.push_back("stage '" + sc.name + "' never ignited: its " + fixed(sc.propellant_mass_kg, 1) +
+                      " kg of propellant were never used (no phase with thrust = true flew on it" +
+                      (std::isfinite(separation_residual_kg[i]) ? ", and it was separated)" : ")"));
+        continue;
+      }
+      double left = separation_residual_kg[i];
+      const bool attached = !std::isfinite(left);
+      if (attached) {
+        if (!plan_done || static_cast<int>(i) != stage) continue;  // an ending cut it short: said by the status
+        left = book.propellant_left_kg[i];
+      }
+      if (left > 0.01 * sc.propellant_mass_kg && left > 1.0)
+        w.push_back("stage '" + sc.name + "' " + (attached ? "ended the flight" : "was separated") + " with " +
+                    fixed(left, 1) + " kg (" + fixed(100.0 * left / sc.propellant_mass_kg, 1) +
+                    " %) of its propellant unburned");
+    }
+    if (plan_done)
+      for (std::size_t j = 0; j < vehicle.jettison_items.size(); ++j)
+        if (item_attached[j])
+          w.push_back("jettison item '" + vehicle.jettison_items[j].name + "' (" +
+                      fixed(vehicle.jettison_items[j].mass_kg, 1) + " kg) was never dropped: its trigger never fired");
+    const double limited_s = static_cast<double>(s.alpha_limited_rows) * mission.output.dt_s;
+    if (limited_s >= 10.0)
+      w.push_back("the angle of attack was at its limit (alpha_max) at " + std::to_string(s.alpha_limited_rows) +
+                  " output rows, about " + fixed(limited_s, 0) + " s from t = " + fixed(s.first_alpha_limited_t_s, 1) +
+                  " s: the steering asked for more turn than the limit allows");
+    if (s.status == Status::kOrbit && s.alt_m < 100e3)
+      w.push_back("the flight plan ended at " + fixed(s.alt_m / 1e3, 1) +
+                  " km, inside the atmosphere: drag will bring the orbit down (perigee " +
+                  fixed(s.perigee_alt_m / 1e3, 1) + " km)");
+    return w;
   }
 };
 

@@ -17,6 +17,7 @@ file uses degrees. The GIL is released while C++ integrates. See docs/python.md.
 from __future__ import annotations
 
 import os
+import warnings
 from typing import Any, Callable, Mapping, Optional, Union
 
 from . import _core
@@ -31,7 +32,7 @@ from ._core import (  # noqa: F401  (re-exported configuration and result types)
     WindConfig, validate, write_events_csv, write_summary_json, write_trajectory_csv,
 )
 from . import _toml, plotting  # plotting imports matplotlib only when a plot is made
-from .errors import ConfigError, Error, SimulationError
+from .errors import ConfigError, Error, PlanWarning, SimulationError
 from .info import StageInfo, format_vehicle_info, vehicle_info
 from .design import (  # noqa: F401
     OUTPUT_NAMES, STATE_NAMES, OptimiseResult, Sensitivities, TargetResult, get_parameter, optimise, outputs, parameters,
@@ -49,7 +50,7 @@ MissionLike = Union["Mission", str, "os.PathLike[str]", Mapping[str, Any]]
 SteeringFunction = Callable[["SteeringInput"], Any]
 
 __all__ = [
-    "ConfigError", "Error", "SimulationError", "Mission", "Simulation", "Snapshot", "NavigationState", "Result", "Trajectory", "Status",
+    "ConfigError", "Error", "SimulationError", "PlanWarning", "Mission", "Simulation", "Snapshot", "NavigationState", "Result", "Trajectory", "Status",
     "SteeringCommand", "SteeringInput", "StageInfo", "load_mission", "load_mission_string", "mission_from_dict",
     "mission_to_toml", "simulate", "vehicle_info", "format_vehicle_info", "data_path", "validate", "plot",
     "sensitivities", "target", "optimise", "OptimiseResult", "parameters", "get_parameter", "set_parameter", "outputs", "save_mission",
@@ -179,7 +180,10 @@ def simulate(mission: MissionLike, steering: Optional[SteeringFunction] = None, 
         m.output.dt_s = float(dt_s)
     sim = Simulation(m, steering)
     sim.run()
-    return Result(sim)
+    result = Result(sim)
+    for w in result.summary["warnings"]:
+        warnings.warn(w, PlanWarning, stacklevel=2)
+    return result
 
 
 def plot(result: Any, directory: "Union[str, os.PathLike[str]]", fmt: str = "png") -> list:

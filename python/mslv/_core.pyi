@@ -885,10 +885,11 @@ class StageConfig:
     @property
     def thrust_vac_N(self) -> typing.Any:
         """
-        Constant vacuum thrust [N]; None when the stage has a thrust curve (see thrust_curve).
+        Constant vacuum thrust [N]; None when the stage has a thrust curve (see thrust_curve). Setting
+        None keeps the curve (ConfigError when there is none).
         """
     @thrust_vac_N.setter
-    def thrust_vac_N(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def thrust_vac_N(self, arg1: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
 class StageList:
     """

@@ -137,6 +137,8 @@ def _run(args: argparse.Namespace) -> int:
         return EXIT_BAD_INPUT
     if not args.quiet:
         s = result.summary
+        for w in s["warnings"]:
+            print(f"mslv: warning: {w}", file=sys.stderr)
         print(f"mslv: {mission.name}: {s['message']} (t = {s['t_final_s']:.3f} s, {s['integrator']['steps']} steps, "
               f"{1e3 * s['integrator']['cpu_time_s']:.2f} ms CPU)", file=sys.stderr)
         for k, v in written.items():

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Optional
 
-__all__ = ["Error", "ConfigError", "SimulationError"]
+__all__ = ["Error", "ConfigError", "SimulationError", "PlanWarning"]
 
 
 class Error(Exception):
@@ -54,3 +54,10 @@ class SimulationError(Error, RuntimeError):
     def __init__(self, message: str, time_s: Optional[float] = None) -> None:
         super().__init__(message)
         self.time_s = time_s
+
+
+class PlanWarning(UserWarning):
+    """A finished flight whose plan looks wrong (the summary's ``warnings``, docs/outputs.md): a
+    stage never ignited or separated with much propellant, a jettison item never dropped, the
+    angle of attack at its limit for long, an orbit ended inside the atmosphere.
+    :func:`mslv.simulate` issues one per sentence."""

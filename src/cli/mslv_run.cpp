@@ -194,6 +194,7 @@ int main(int argc, char** argv) {
                    1e6 * paced.mean_work_s(), 1e6 * paced.max_work_s);
     }
     if (!quiet) {
+      for (const std::string& w : s.warnings) std::fprintf(stderr, "mslv-run: warning: %s\n", w.c_str());
       std::fprintf(stderr, "mslv-run: %s: %s (t = %.3f s, %ld steps, %.2f ms CPU)\n", mission.name.c_str(),
                    s.message.c_str(), s.t_final_s, s.integrator.steps, 1e3 * s.cpu_time_s);
     }

@@ -1,4 +1,4 @@
-// US76 against ../shared/reference/us76.md; the exponential and table models.
+// US76 against the published U.S. Standard Atmosphere 1976 tables; the exponential and table models.
 #include <algorithm>
 #include <cmath>
 #include <vector>

@@ -88,7 +88,7 @@ TEST_CASE("the gap between the formulations shrinks with the tolerance", "[formu
 TEST_CASE("purely east or north flight on a non-rotating Earth stays in its plane", "[formulations]") {
   // On a non-rotating sphere the flight is planar and the same whatever the direction: the
   // east (az 90) and north (az 0) launches must agree with each other in both formulations, stay
-  // in their planes, and reproduce the Curtis gravity turn (../shared/reference/curtis.md, n = 7)
+  // in their planes, and reproduce the Curtis gravity turn (Curtis, Orbital Mechanics for Engineering Students, n = 7)
   // to the digits the reference prints (half a unit of its last digit).
   double speed[2][2], downrange[2][2], alt[2][2];
   const double azimuths[2] = {90.0, 0.0};

@@ -122,7 +122,7 @@ TEST_CASE("VEGA reaches orbit with its four stages and the fairing dropped on he
   int separations = 0;
   for (const auto& e : sim.events()) separations += e.stage_after == e.stage_before + 1;
   CHECK(separations == 3);  // four stages: three separations
-  // Published sequence: max q near 53 s (../shared/reference/vega.md). The mission flies each
+  // Published sequence: max q near 53 s (Vega User's Manual). The mission flies each
   // solid motor at its constant average thrust (the documented simplification; the P80's real
   // curve starts higher), which puts max q about 7 s late: within 15 % of the published time.
   CHECK_THAT(s.max_q_Pa.t_s, WithinAbs(53.0, 0.15 * 53.0));

@@ -10,6 +10,8 @@ import time
 
 import pytest
 
+import mslv
+
 from conftest import DATA, DEFAULT_MISSION, G0
 
 
@@ -77,12 +79,20 @@ def test_info_prints_stage_figures(mslv_cmd):
     mp = [9000.0, 2800.0, 700.0]
     isp = [275.0, 290.0, 295.0]
     dvs = [i * G0 * math.log(m / (m - p)) for i, m, p in zip(isp, m0, mp)]
-    lines = [l.split() for l in out.splitlines() if l[:1] in "123" and len(l.split()) == 11]
+    lines = [l.split() for l in out.splitlines() if l[:1] in "123" and len(l.split()) == 12]
     assert [l[1] for l in lines] == ["S1", "S2", "S3"]
     for l, dv, m in zip(lines, dvs, m0):
         assert float(l[4]) == pytest.approx(m, abs=0.05)
         assert float(l[10]) == pytest.approx(dv, abs=0.05)
-    assert f"total ideal delta-v {sum(dvs):.1f} m/s" in out
+    # As flown: the fairing (100 kg) goes during stage 2, so stage 3 starts 100 kg lighter than
+    # planned (Tsiolkovsky by hand), and the three stages add up to the summary's ideal delta-v.
+    flown = [float(l[11]) for l in lines]
+    dv3 = isp[2] * G0 * math.log((m0[2] - 100.0) / (m0[2] - 100.0 - mp[2]))
+    assert flown[2] == pytest.approx(dv3, abs=0.5)
+    assert flown[0] == pytest.approx(dvs[0], abs=0.5)
+    summary = mslv.simulate(mslv.load_mission(str(DEFAULT_MISSION))).summary
+    assert sum(flown) == pytest.approx(summary["delta_v_budget"]["ideal_m_s"], abs=0.3)
+    assert f"total ideal delta-v {sum(dvs):.1f} m/s planned, " in out
 
 
 def test_exit_code_2_for_bad_input(tmp_path, mslv_cmd, mslv_run_cmd):

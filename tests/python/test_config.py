@@ -201,3 +201,17 @@ def test_building_a_mission_in_code(default_mission):
     assert t["ideal_delta_v_m_s"][-1] == pytest.approx(250.0 * G0 * math.log(m0 / mf), rel=1e-6)
     with pytest.raises(TypeError, match="unexpected keyword argument 'isp'"):
         mslv.StageConfig(isp=3.0)
+
+
+def test_thrust_vac_none_keeps_a_curve_and_explains_itself():
+    m = mslv.load_mission(str(DEFAULT_MISSION))
+    stage = m.vehicle.stages[0]
+    with pytest.raises(mslv.ConfigError, match="has no thrust curve to use instead; set thrust_curve"):
+        stage.thrust_vac_N = None
+    assert stage.thrust_vac_N is not None  # unchanged
+    stage.thrust_curve = mslv.Table1D([0.0, 10.0, 80.0], [9.0e5, 1.0e6, 8.0e5])
+    assert stage.thrust_vac_N is None
+    stage.thrust_vac_N = None  # a curve: nothing to do
+    assert list(stage.thrust_curve.y) == [9.0e5, 1.0e6, 8.0e5]
+    stage.thrust_vac_N = 1.2e6
+    assert stage.thrust_vac_N == 1.2e6

@@ -175,3 +175,20 @@ def test_steering_returning_garbage_is_a_type_error_cause():
     with pytest.raises(mslv.SimulationError, match="steering callback raised TypeError: .*SteeringCommand") as e:
         sim.run()
     assert isinstance(e.value.__cause__, TypeError)
+
+
+def test_plan_warnings_are_issued_and_in_the_summary():
+    import warnings as w
+
+    m = mslv.load_mission(str(DEFAULT_MISSION))
+    m.output.drop_impacts = False
+    m.flight.jettison_events[0].when.value = 1e-12  # the fairing's trigger never fires
+    with pytest.warns(mslv.PlanWarning, match="jettison item 'fairing' \\(100.0 kg\\) was never dropped"):
+        r = mslv.simulate(m)
+    assert r.summary["warnings"] == ["jettison item 'fairing' (100.0 kg) was never dropped: its trigger never fired"]
+    with w.catch_warnings():
+        w.simplefilter("error")  # the default mission itself warns of nothing
+        r = mslv.simulate(mslv.load_mission(str(DEFAULT_MISSION)))
+    b = r.summary["delta_v_budget"]
+    assert b["gravity_loss_burn_m_s"] + b["gravity_loss_coast_m_s"] == pytest.approx(b["gravity_loss_m_s"], rel=1e-12)
+    assert b["gravity_loss_coast_m_s"] == pytest.approx(630.6, abs=0.5)

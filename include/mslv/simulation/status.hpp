@@ -55,6 +55,9 @@ struct EventRecord {
 /// relative speed gain = ideal - gravity - drag - steering - back-pressure + frame terms.
 struct LossBudget {
   double ideal_mps = 0.0, gravity_mps = 0.0, drag_mps = 0.0, steering_mps = 0.0, back_pressure_mps = 0.0;
+  /// Of gravity_mps, what accrued in coasting phases (engine off); gravity_mps minus it is the
+  /// loss of the burns, the figure published loss budgets give.
+  double gravity_coast_mps = 0.0;
   double frame_mps = 0.0;                ///< rotating-frame (centrifugal) and north-gravity terms of dV/dt
   double relative_speed_gain_mps = 0.0;  ///< V at the end minus V at the start
   double inertial_speed_gain_mps = 0.0;  ///< |v_I| at the end minus at the start (for reference)
@@ -122,6 +125,10 @@ struct Summary {
   /// Drop points of the bodies left behind, in the order they separated (empty when
   /// output.drop_impacts is off, and until the flight has finished).
   std::vector<DropImpact> drops;
+  /// Once finished: what looks wrong in the plan (a stage never ignited or separated with much
+  /// propellant, a jettison item never dropped, alpha at its limit for long, an orbit ended inside
+  /// the atmosphere), one sentence each; docs/outputs.md.
+  std::vector<std::string> warnings;
 };
 
 }  // namespace mslv
