@@ -265,7 +265,7 @@ void write_summary_json(std::ostream& o, const Summary& s, const Mission& m) {
   o << "  \"max_heat_flux_W_m2\": " << ext(s.max_heat_flux_Wpm2) << ",\n";
   o << "  \"max_stagnation_heat_flux_W_m2\": " << ext(s.max_stagnation_heat_flux_Wpm2) << ",\n";
   o << "  \"alpha_limit\": {\"first_t_s\": " << (s.first_alpha_limited_t_s < 0 ? "null" : json_number(s.first_alpha_limited_t_s))
-    << ", \"rows\": " << s.alpha_limited_rows << "},\n";
+    << ", \"rows\": " << s.alpha_limited_rows << ", \"time_s\": " << json_number(s.alpha_limited_s) << "},\n";
   o << "  \"warnings\": [";
   for (std::size_t i = 0; i < s.warnings.size(); ++i) o << (i ? ", " : "") << json_string(s.warnings[i]);
   o << "],\n";

@@ -168,6 +168,8 @@ struct Simulation::Impl final : OdeSystem {
   long steps_taken = 0;  // start of the integrator's last step (dense output valid after it)
   double first_alpha_limited_t = -1.0;
   long alpha_limited_rows = 0;
+  double alpha_limited_s = 0.0;  // time between consecutive rows both at the limit
+  double last_limited_row_t = std::numeric_limits<double>::quiet_NaN();
   double initial_inertial_speed = 0.0;
   // The gravity loss of the coasting phases (the integral's growth while the engine is off):
   // the summary splits the loss into burns and coasts.
@@ -1180,6 +1182,18 @@ struct Simulation::Impl final : OdeSystem {
     }
   }
 
+  /// Counts a row (grid or event) at which alpha is at its limit, and the time since the previous
+  /// row when that one was too (an event's two rows add nothing).
+  void count_alpha_limited(bool limited) {
+    if (!limited) {
+      last_limited_row_t = std::numeric_limits<double>::quiet_NaN();
+      return;
+    }
+    ++alpha_limited_rows;
+    if (std::isfinite(last_limited_row_t)) alpha_limited_s += t - last_limited_row_t;
+    last_limited_row_t = t;
+  }
+
   /// `side`: -1 the row just before an event, +1 just after, 0 a grid row (sets the difference).
   void record_row(int event_id, const Moment* given = nullptr, int side = 0) {
     ++rows_sampled;
@@ -1187,7 +1201,7 @@ struct Simulation::Impl final : OdeSystem {
     if (!mission.output.record_trajectory) {  // the row's samples of the maxima (no derivatives needed), nothing kept
       FlightConditions local_fc;
       const FlightConditions& fc = given ? given->fc : (local_fc = conditions(t, x), local_fc);
-      if (fc.alpha_limited) ++alpha_limited_rows;
+      count_alpha_limited(fc.alpha_limited);
       track_extrema_at(fc, loads(fc));
       if (np > 0 && max_q.t_s != max_q_grad_t) update_max_q_sensitivity();
       return;
@@ -1216,7 +1230,7 @@ struct Simulation::Impl final : OdeSystem {
     row.knudsen = l.knudsen;
     row.stagnation_heat_flux_Wpm2 = l.value[kStagnationFlux];
     trajectory.append(row);
-    if (sn.fc.alpha_limited) ++alpha_limited_rows;
+    count_alpha_limited(sn.fc.alpha_limited);
     track_extrema_at(sn.fc, l);
     if (np > 0 && max_q.t_s != max_q_grad_t) update_max_q_sensitivity();
   }
@@ -1239,6 +1253,22 @@ struct Simulation::Impl final : OdeSystem {
   }
 
   double grid_time(long k) const { return static_cast<double>(k) * mission.output.dt_s; }
+
+  /// The error for integrator.max_steps exceeded, with the likely cause: a flight path near the
+  /// vertical outside a vertical rise (the flight-path equations' singularity, where the heading
+  /// is undefined), else a tolerance too tight or a stiff flight.
+  IntegrationError too_many_steps() const {
+    const std::string head = "more than integrator.max_steps = " + std::to_string(mission.integrator.max_steps) +
+                             " steps in phase '" + phase_cfg().name + "'";
+    const double gamma_deg = x[kFlightPathAngle] * kRadToDeg;
+    if (!holding && std::abs(gamma_deg) > 89.0 && mission.integrator.formulation == IntegratorSettings::Formulation::kFlightPath)
+      return IntegrationError(head + ": the flight path has turned back to the vertical (gamma = " + fixed(gamma_deg, 3) +
+                                  " deg), where the flight-path equations are singular; steer the velocity away "
+                                  "from it (a negative angle of attack pitches it down), or fly integrator."
+                                  "formulation = \"inertial\"",
+                              t_int);
+    return IntegrationError(head + " (tolerance too tight, or a stiff flight; try method = \"bdf\")", t_int);
+  }
 
   Status advance_to(double target) {
     const double c0 = thread_cpu_seconds();
@@ -1275,10 +1305,7 @@ struct Simulation::Impl final : OdeSystem {
       if (sampled && t_stop - t_int <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t_stop)))
         break;
       t_step_start = t_int;
-      if (++steps_taken > mission.integrator.max_steps)
-        throw IntegrationError("more than integrator.max_steps = " + std::to_string(mission.integrator.max_steps) +
-                                   " steps (tolerance too tight, or a stiff or singular flight; try method = \"bdf\")",
-                               t_int);
+      if (++steps_taken > mission.integrator.max_steps) throw too_many_steps();
       Integrator::Outcome outcome;
       const double t_accepted = t_int;  // the step may move t_int before it fails
       try {
@@ -1365,10 +1392,11 @@ struct Simulation::Impl final : OdeSystem {
     s.max_q_alpha_Pa_rad = max_q_alpha;
     s.first_alpha_limited_t_s = first_alpha_limited_t;
     s.alpha_limited_rows = alpha_limited_rows;
+    s.alpha_limited_s = alpha_limited_s;
     s.integrator = integrator->stats();
     s.cpu_time_s = cpu_s;
     s.drops = drops;
-    if (status != Status::kRunning) s.warnings = plan_warnings(s);
+    if (status != Status::kRunning) s.warnings = plan_warnings(s);  // the plan as flown, once finished
     return s;
   }
 
@@ -1385,27 +1413,33 @@ struct Simulation::Impl final : OdeSystem {
                       (std::isfinite(separation_residual_kg[i]) ? ", and it was separated)" : ")"));
         continue;
       }
-      double left = separation_residual_kg[i];
-      const bool attached = !std::isfinite(left);
-      if (attached) {
-        if (!plan_done || static_cast<int>(i) != stage) continue;  // an ending cut it short: said by the status
-        left = book.propellant_left_kg[i];
+      // Propellant left in the stage that ended a plan short of orbit: a longer burn might have
+      // reached it. (A cut-off that leaves a reserve on the way to orbit, or before a
+      // separation, is a design choice: not warned about.)
+      if (s.status == Status::kSuborbital && static_cast<int>(i) == stage && !std::isfinite(separation_residual_kg[i])) {
+        const double left = book.propellant_left_kg[i];
+        if (left > 0.01 * sc.propellant_mass_kg && left > 1.0)
+          w.push_back("the flight plan ended short of orbit with " + fixed(left, 1) + " kg (" +
+                      fixed(100.0 * left / sc.propellant_mass_kg, 1) + " %) of the propellant of stage '" + sc.name +
+                      "' unburned");
       }
-      if (left > 0.01 * sc.propellant_mass_kg && left > 1.0)
-        w.push_back("stage '" + sc.name + "' " + (attached ? "ended the flight" : "was separated") + " with " +
-                    fixed(left, 1) + " kg (" + fixed(100.0 * left / sc.propellant_mass_kg, 1) +
-                    " %) of its propellant unburned");
     }
     if (plan_done)
       for (std::size_t j = 0; j < vehicle.jettison_items.size(); ++j)
-        if (item_attached[j])
-          w.push_back("jettison item '" + vehicle.jettison_items[j].name + "' (" +
-                      fixed(vehicle.jettison_items[j].mass_kg, 1) + " kg) was never dropped: its trigger never fired");
-    const double limited_s = static_cast<double>(s.alpha_limited_rows) * mission.output.dt_s;
-    if (limited_s >= 10.0)
-      w.push_back("the angle of attack was at its limit (alpha_max) at " + std::to_string(s.alpha_limited_rows) +
-                  " output rows, about " + fixed(limited_s, 0) + " s from t = " + fixed(s.first_alpha_limited_t_s, 1) +
-                  " s: the steering asked for more turn than the limit allows");
+        if (item_attached[j]) {
+          const std::string& name = vehicle.jettison_items[j].name;
+          bool has_trigger = false;
+          for (const auto& e : mission.flight.jettison_events) has_trigger = has_trigger || e.item == name;
+          for (const auto& p : mission.flight.phases)
+            for (const auto& i : p.jettison) has_trigger = has_trigger || i == name;
+          w.push_back("jettison item '" + name + "' (" + fixed(vehicle.jettison_items[j].mass_kg, 1) +
+                      " kg) was never dropped: " +
+                      (has_trigger ? "its trigger never fired" : "no phase and no [[flight.jettison]] drops it"));
+        }
+    if (s.alpha_limited_s >= 10.0)
+      w.push_back("the angle of attack was at its limit (alpha_max) for " + fixed(s.alpha_limited_s, 0) +
+                  " s (between output rows, the first at t = " + fixed(s.first_alpha_limited_t_s, 1) +
+                  " s): the steering asked for more turn than the limit allows");
     if (s.status == Status::kOrbit && s.alt_m < 100e3)
       w.push_back("the flight plan ended at " + fixed(s.alt_m / 1e3, 1) +
                   " km, inside the atmosphere: drag will bring the orbit down (perigee " +

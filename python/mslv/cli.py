@@ -88,8 +88,10 @@ def _parser() -> argparse.ArgumentParser:
     mc.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     mc.add_argument("--untrusted", action="store_true", help="the mission comes from an untrusted source: its table files must lie inside its folder")
 
-    i = sub.add_parser("info", help="print the validated vehicle without simulating",
-                       description="Validates MISSION and prints stage masses, T/W and ideal delta-v per stage.")
+    i = sub.add_parser("info", help="print the validated vehicle: masses, T/W, ideal delta-v planned and flown",
+                       description="Validates MISSION and prints stage masses, T/W and ideal delta-v per stage: as "
+                                   "planned (no simulation) and as flown (one quick flight of the mission, also "
+                                   "giving the gravity loss in burns and coasts).")
     i.add_argument("mission", help="mission file (TOML)")
     i.add_argument("--untrusted", action="store_true", help="the mission comes from an untrusted source: its table files must lie inside its folder")
     return p

@@ -58,6 +58,6 @@ class SimulationError(Error, RuntimeError):
 
 class PlanWarning(UserWarning):
     """A finished flight whose plan looks wrong (the summary's ``warnings``, docs/outputs.md): a
-    stage never ignited or separated with much propellant, a jettison item never dropped, the
+    stage never ignited, a plan ended short of orbit with propellant left, a jettison item never dropped, the
     angle of attack at its limit for long, an orbit ended inside the atmosphere.
     :func:`mslv.simulate` issues one per sentence."""

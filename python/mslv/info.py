@@ -62,6 +62,7 @@ def _flight(mission: "_core.Mission") -> Optional["_core.Simulation"]:
     fly alone (an external steering law) or fails."""
     m = mission.copy()
     m.output.drop_impacts = False
+    m.output.record_trajectory = True  # the rows are what the figures come from
     m.output.columns = ["stage", "ideal_delta_v_m_s"]
     try:
         sim = _core.Simulation(m)

@@ -1,6 +1,7 @@
 // The summary's warnings for plans that look wrong, and the gravity loss split into burns and
 // coasts (the coast part against a trapezoidal integral of g_r sin(gamma) over the coast's rows).
 #include <cmath>
+#include <cstdio>
 
 #include "catch_compat.hpp"
 #include "mslv/io/mission_loader.hpp"
@@ -34,14 +35,15 @@ TEST_CASE("plan warnings: none for the shipped missions", "[warnings]") {
 }
 
 TEST_CASE("plan warnings: a stage that never burns, a separation forgotten", "[warnings]") {
-  // Without S1's separation the S2 phases fly on the empty S1 (depleted at once): S2 and S3 are
-  // never ignited, and the plan ends suborbital with a heavy stack.
+  // Without S1's separation the S2 burn flies on the empty S1 (depleted at once), S2 separates
+  // at the end of it, and the last phase burns S2: S3 is never ignited, the plan ends suborbital.
   Mission m = default_mission();
   REQUIRE(m.flight.phases[1].separate);
   m.flight.phases[1].separate = false;
   const auto w = warnings_of(m);
   INFO(w.size());
   CHECK(any_contains(w, "stage 'S3' never ignited: its 700.0 kg of propellant were never used"));
+  CHECK_FALSE(any_contains(w, "stage 'S2' never ignited"));
 }
 
 TEST_CASE("plan warnings: a jettison that never fires", "[warnings]") {
@@ -60,8 +62,17 @@ TEST_CASE("plan warnings: alpha at its limit for long", "[warnings]") {
   sim.run();
   const Summary s = sim.summary();
   REQUIRE(s.alpha_limited_rows > 10);
-  CHECK(any_contains(s.warnings, "the angle of attack was at its limit (alpha_max) at " +
-                                     std::to_string(s.alpha_limited_rows) + " output rows"));
+  // The limited time from the rows: consecutive limited rows' spacing (1 s grid, events add 0).
+  const auto& t = sim.trajectory().column("t_s");
+  const auto& lim = sim.trajectory().column("alpha_limited");
+  double held = 0.0;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (lim[i] == 1.0 && lim[i - 1] == 1.0) held += t[i] - t[i - 1];
+  CHECK_THAT(s.alpha_limited_s, WithinAbs(held, 1e-9));
+  CHECK(held > 10.0);
+  char text[64];
+  std::snprintf(text, sizeof text, "at its limit (alpha_max) for %.0f s", held);
+  CHECK(any_contains(s.warnings, text));
 }
 
 TEST_CASE("plan warnings: an orbit that ends inside the atmosphere, propellant left", "[warnings]") {
@@ -77,10 +88,24 @@ TEST_CASE("plan warnings: an orbit that ends inside the atmosphere, propellant l
   REQUIRE(s.alt_m < 100e3);
   CHECK(any_contains(s.warnings, "inside the atmosphere"));
   CHECK(any_contains(s.warnings, "stage 'S2' never ignited"));
-  // A propellant cut-off that leaves most of S1 unburned.
+  // The last burn cut short (10 s of S3's 101 s): suborbital with most of S3's propellant left,
+  // 700 kg less what 10 s at 20 kN and Isp 295 s burn.
   Mission cut = default_mission();
-  cut.flight.phases[1].end = {Trigger{Trigger::Kind::kDuration, 10.0}};
-  CHECK(any_contains(warnings_of(cut), "stage 'S1' was separated with "));
+  cut.flight.phases.back().end = {Trigger{Trigger::Kind::kDuration, 10.0}};
+  const double left = 700.0 - 10.0 * 20e3 / (295.0 * kG0_mps2);
+  char text[160];
+  std::snprintf(text, sizeof text, "the flight plan ended short of orbit with %.1f kg (%.1f %%) of the propellant of stage 'S3'",
+                left, 100.0 * left / 700.0);
+  const auto w = warnings_of(cut);
+  INFO((w.empty() ? std::string("no warning") : w.front()));
+  CHECK(any_contains(w, text));
+  // A cut-off on the way to orbit that leaves a reserve is a design choice: no warning.
+  Mission reserve = default_mission();
+  reserve.flight.phases.back().end = {Trigger{Trigger::Kind::kPerigeeAltitude, 150e3}};
+  Simulation r(reserve);
+  r.run();
+  REQUIRE(r.status() == Status::kOrbit);
+  CHECK(r.summary().warnings.empty());
 }
 
 TEST_CASE("gravity loss: burns and coasts add up; the coast part against the rows", "[warnings]") {

@@ -90,6 +90,9 @@ def test_info_prints_stage_figures(mslv_cmd):
     dv3 = isp[2] * G0 * math.log((m0[2] - 100.0) / (m0[2] - 100.0 - mp[2]))
     assert flown[2] == pytest.approx(dv3, abs=0.5)
     assert flown[0] == pytest.approx(dvs[0], abs=0.5)
+    # Stage 2 drops the fairing during its burn: between Tsiolkovsky with and without it aboard.
+    assert isp[1] * G0 * math.log(m0[1] / (m0[1] - mp[1])) < flown[1]
+    assert flown[1] < isp[1] * G0 * math.log((m0[1] - 100.0) / (m0[1] - 100.0 - mp[1]))
     summary = mslv.simulate(mslv.load_mission(str(DEFAULT_MISSION))).summary
     assert sum(flown) == pytest.approx(summary["delta_v_budget"]["ideal_m_s"], abs=0.3)
     assert f"total ideal delta-v {sum(dvs):.1f} m/s planned, " in out

@@ -120,13 +120,14 @@ struct Summary {
   double min_jettison_alt_m = std::numeric_limits<double>::infinity();
   double first_alpha_limited_t_s = -1.0;  ///< first time alpha hit alpha_max (-1: never)
   long alpha_limited_rows = 0;
+  double alpha_limited_s = 0.0;  ///< time between consecutive output rows both at the limit [s]
   IntegratorStats integrator;
   double cpu_time_s = 0.0;
   /// Drop points of the bodies left behind, in the order they separated (empty when
   /// output.drop_impacts is off, and until the flight has finished).
   std::vector<DropImpact> drops;
-  /// Once finished: what looks wrong in the plan (a stage never ignited or separated with much
-  /// propellant, a jettison item never dropped, alpha at its limit for long, an orbit ended inside
+  /// Once finished: what looks wrong in the plan (a stage never ignited, a plan ended short of
+  /// orbit with propellant left, a jettison item never dropped, alpha at its limit for long, an orbit ended inside
   /// the atmosphere), one sentence each; docs/outputs.md.
   std::vector<std::string> warnings;
 };
