@@ -1261,7 +1261,7 @@ struct Simulation::Impl final : OdeSystem {
     const std::string head = "more than integrator.max_steps = " + std::to_string(mission.integrator.max_steps) +
                              " steps in phase '" + phase_cfg().name + "'";
     const double gamma_deg = x[kFlightPathAngle] * kRadToDeg;
-    if (!holding && std::abs(gamma_deg) > 89.0 && mission.integrator.formulation == IntegratorSettings::Formulation::kFlightPath)
+    if (!holding && std::abs(gamma_deg) > 89.9 && mission.integrator.formulation == IntegratorSettings::Formulation::kFlightPath)
       return IntegrationError(head + ": the flight path has turned back to the vertical (gamma = " + fixed(gamma_deg, 3) +
                                   " deg), where the flight-path equations are singular; steer the velocity away "
                                   "from it (a negative angle of attack pitches it down), or fly integrator."

@@ -192,3 +192,19 @@ def test_plan_warnings_are_issued_and_in_the_summary():
     b = r.summary["delta_v_budget"]
     assert b["gravity_loss_burn_m_s"] + b["gravity_loss_coast_m_s"] == pytest.approx(b["gravity_loss_m_s"], rel=1e-12)
     assert b["gravity_loss_coast_m_s"] == pytest.approx(630.6, abs=0.5)
+
+
+def test_too_many_steps_at_the_vertical_says_why():
+    # The steering of an old docs example: +1 deg of alpha turns the velocity back up to the
+    # vertical, where the flight-path equations are singular; the error says so (not "try bdf").
+    m = mslv.load_mission(str(DEFAULT_MISSION))
+    m.phases[1].steering = mslv.ExternalSteeringConfig()
+    m.integrator.max_steps = 20000
+    with pytest.raises(mslv.SimulationError, match="turned back to the vertical \\(gamma = 90.000 deg\\)") as e:
+        mslv.simulate(m, steering=lambda inp: (math.radians(1.0) if inp.alt_m > 1000.0 else 0.0, 0.0, 1.0))
+    assert "phase 'S1 turn'" in str(e.value) and "bdf" not in str(e.value)
+    # A tolerance too tight elsewhere keeps the general hint.
+    m2 = mslv.load_mission(str(DEFAULT_MISSION))
+    m2.integrator.max_steps = 300
+    with pytest.raises(mslv.SimulationError, match="tolerance too tight, or a stiff flight; try method"):
+        mslv.simulate(m2)
