@@ -54,8 +54,8 @@ class FrameStream {
   /// so that a display that attaches later learns the columns.
   void frame(const mslv::Simulation& sim) {
     if (fd_ >= 0 && ++frames_ % 100 == 0) send(kFrameColumns);
-    const mslv::NavigationState n = sim.navigation();
-    const mslv::FlightConditions fc = sim.flight_conditions();
+    const mslv::FlightConditions fc = sim.flight_conditions();  // once: navigation_state reads it too
+    const mslv::NavigationState n = mslv::navigation_state(fc, sim.mission().earth.rotation_radps);
     constexpr double d = mslv::kRadToDeg;
     char line[640];
     std::snprintf(line, sizeof line,
