@@ -29,17 +29,20 @@ def _parser() -> argparse.ArgumentParser:
 
     r = sub.add_parser("run", help="simulate a mission file: trajectory/events CSV, summary JSON, plots",
                        description="Simulates MISSION and writes DIR/trajectory.csv, DIR/events.csv, "
-                                   "DIR/summary.json (the same bytes as mslv-run) and DIR/plots/.")
+                                   "DIR/summary.json (the same bytes as mslv-run), DIR/ground_track.kml and "
+                                   "DIR/ground_track.geojson (for Google Earth, QGIS) and DIR/plots/.")
     r.add_argument("mission", help="mission file (TOML, docs/mission-format.md)")
     r.add_argument("-o", "--output", default="out", metavar="DIR", help="output folder (default: out)")
     r.add_argument("--dt", type=float, default=None, metavar="SECONDS", help="output grid spacing (overrides output.dt_s)")
     r.add_argument("--format", choices=("png", "svg", "pdf"), default="png", help="plot file format (default png)")
-    r.add_argument("--no-plots", action="store_true", help="write only the CSV and JSON files")
+    r.add_argument("--no-plots", action="store_true", help="write no plots (the CSV, JSON, KML and GeoJSON files only)")
     r.add_argument("-q", "--quiet", action="store_true", help="do not print the summary line")
     r.add_argument("--untrusted", action="store_true", help="the mission comes from an untrusted source: its table files must lie inside its folder")
 
     pl = sub.add_parser("plot", help="plot a saved trajectory CSV",
-                        description="Plots TRAJ.csv (events from --events, or events.csv beside it).")
+                        description="Plots TRAJ.csv (events from --events, or events.csv beside it; dropped "
+                                    "bodies' impacts from the same events file) into DIR, with "
+                                    "DIR/ground_track.kml and DIR/ground_track.geojson.")
     pl.add_argument("trajectory", help="trajectory CSV written by mslv-run or mslv run")
     pl.add_argument("-o", "--output", default="plots", metavar="DIR", help="output folder (default: plots)")
     pl.add_argument("--events", default=None, metavar="CSV", help="events CSV for the stage-event markers")
@@ -103,6 +106,7 @@ def _err(msg: str) -> None:
 
 def _run(args: argparse.Namespace) -> int:
     from . import ConfigError, Error, SimulationError, Simulation, load_mission
+    from .plotting import plot_all
     from .result import Result
     if args.dt is not None and not args.dt > 0:
         _err(f"error: --dt must be > 0 (got {args.dt})")
@@ -129,9 +133,11 @@ def _run(args: argparse.Namespace) -> int:
         return EXIT_SIMULATION_FAILED
     try:
         written = result.write(args.output)
+        written.update(_write_maps(result, args.output))
         if not args.no_plots:
             t0 = time.perf_counter()
-            plots = result.plot(os.path.join(args.output, "plots"), fmt=args.format)
+            plots = plot_all(result, os.path.join(args.output, "plots"), fmt=args.format,
+                             progress=None if args.quiet else _plot_progress)
             written["plots"] = f"{len(plots)} files in {os.path.join(args.output, 'plots')}"
             plot_s = time.perf_counter() - t0
     except (Error, OSError) as e:
@@ -149,7 +155,7 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def _plot(args: argparse.Namespace) -> int:
-    from .plotting import load_events_csv, plot_all
+    from .plotting import load_drops_csv, load_events_csv, plot_all
     from .result import Trajectory
     try:
         traj = Trajectory.from_csv(args.trajectory)
@@ -164,12 +170,32 @@ def _plot(args: argparse.Namespace) -> int:
         if missing:
             _err(f"error: {args.trajectory}: not an mslv trajectory CSV (missing columns {', '.join(missing)})")
             return EXIT_BAD_INPUT
-        paths = plot_all(traj, args.output, fmt=args.format, events=events)
+        drops = load_drops_csv(ev_path) if ev_path is not None else []
+        paths = plot_all(traj, args.output, fmt=args.format, events=events, drops=drops, progress=_plot_progress)
+        maps = _write_maps(traj, args.output, events, drops)
     except (OSError, ValueError, KeyError) as e:
         _err(f"error: {e}")
         return EXIT_BAD_INPUT
-    print(f"mslv: wrote {len(paths)} plots into {args.output}", file=sys.stderr)
+    print(f"mslv: wrote {len(paths)} plots and {', '.join(os.path.basename(m) for m in maps.values())} into "
+          f"{args.output}", file=sys.stderr)
     return EXIT_OK
+
+
+def _write_maps(source: object, directory: str, events: Optional[list] = None, drops: Optional[list] = None) -> dict:
+    """DIR/ground_track.kml and DIR/ground_track.geojson (mslv.export)."""
+    from .export import write_geojson, write_kml
+    os.makedirs(directory, exist_ok=True)
+    return {"kml": write_kml(source, os.path.join(directory, "ground_track.kml"), events, drops),
+            "geojson": write_geojson(source, os.path.join(directory, "ground_track.geojson"), events, drops)}
+
+
+def _plot_progress(i: int, n: int, name: str) -> None:
+    """One line on stderr, rewritten per plot on a terminal; elsewhere a line at the start only."""
+    if sys.stderr.isatty():
+        end = "\n" if i == n else ""
+        print(f"\rmslv: plotting {i}/{n}: {name:<20}", end=end, file=sys.stderr, flush=True)
+    elif i == 1:
+        print(f"mslv: plotting {n} figures ...", file=sys.stderr, flush=True)
 
 
 def _info(args: argparse.Namespace) -> int:

@@ -26,11 +26,24 @@ _FORMATS = ("png", "svg", "pdf")
 
 # ---- data -------------------------------------------------------------------------------------
 def load_events_csv(path: "os.PathLike[str] | str") -> List[Event]:
-    """(t_s, name, alt_m) of each row of an events CSV written by mslv-run / ``mslv run``."""
+    """(t_s, name, alt_m) of each flight event of an events CSV written by mslv-run / ``mslv run``
+    (the dropped bodies' impact rows at its end are not the vehicle's: see :func:`load_drops_csv`)."""
     out: List[Event] = []
     with open(path, newline="", encoding="utf-8") as f:
         for row in csv.DictReader(f):
-            out.append((float(row["t_s"]), row["name"], float(row["alt_m"])))
+            if row.get("trigger") != "drop_impact":
+                out.append((float(row["t_s"]), row["name"], float(row["alt_m"])))
+    return out
+
+
+def load_drops_csv(path: "os.PathLike[str] | str") -> List["Drop"]:
+    """(name, lat_deg, lon_deg) of the dropped bodies' impact rows of an events CSV."""
+    out: List[Drop] = []
+    with open(path, newline="", encoding="utf-8") as f:
+        for row in csv.DictReader(f):
+            if row.get("trigger") == "drop_impact" and row.get("lat_deg") and row.get("lon_deg"):
+                name = row["name"][len("impact "):] if row["name"].startswith("impact ") else row["name"]
+                out.append((name, float(row["lat_deg"]), float(row["lon_deg"])))
     return out
 
 
@@ -75,6 +88,26 @@ def _short(label: str) -> str:
     return parts[-1] if len(parts) > 1 else label
 
 
+Drop = Tuple[str, float, float]  # (name, lat_deg, lon_deg) of a dropped body's impact
+
+
+def _drops(source: Any) -> List[Drop]:
+    """The impact points of the dropped bodies: from a Result's summary, or from events.csv
+    beside a trajectory CSV; none for other sources (or when the falls were not flown)."""
+    summary: Any = None
+    from .result import Result
+    if isinstance(source, Result):
+        summary = source.summary
+    elif isinstance(source, (str, os.PathLike)):
+        sibling = os.path.join(os.path.dirname(os.fspath(source)), "events.csv")
+        return load_drops_csv(sibling) if os.path.exists(sibling) else []
+    out: List[Drop] = []
+    for d in (summary or {}).get("drops", []) or []:
+        if d.get("impacted") and d.get("lat_deg") is not None and d.get("lon_deg") is not None:
+            out.append((str(d["name"]), float(d["lat_deg"]), float(d["lon_deg"])))
+    return out
+
+
 # ---- drawing helpers -----------------------------------------------------------------------------
 def _figure(nrows: int = 1, ncols: int = 1, size: Tuple[float, float] = (8.0, 5.0)) -> Tuple[Any, Any]:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -85,50 +118,253 @@ def _figure(nrows: int = 1, ncols: int = 1, size: Tuple[float, float] = (8.0, 5.
     return fig, axes
 
 
+#: gid of the event numbers and names placed on a plot (the tests look their boxes up by it)
+EVENT_LABEL_GID = "mslv-event-label"
+_LABEL_STYLE = dict(fontsize=7, color="0.2", gid=EVENT_LABEL_GID,
+                    bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="0.6", linewidth=0.5))
+
+# Labels are placed once the figure is laid out (their sizes and the axes' final places are known
+# only then): the drawing functions queue them here and _finish() places them.
+import weakref  # noqa: E402
+
+_PENDING: "weakref.WeakKeyDictionary[Any, List[Tuple[str, Any]]]" = weakref.WeakKeyDictionary()
+
+
 def _mark_events_time(ax: Any, events: Sequence[Event], label: bool = True) -> None:
+    """Dashed lines at the event times and, in a band kept free above the data, each event's
+    number (the key beside the plot names them). Events closer than a label's width share one."""
     ymin, ymax = ax.get_ylim()
-    last_t = None
-    for t, name, _ in events:
+    if label:  # a band for the numbers above the data
+        ymax = ymax + 0.12 * (ymax - ymin)
+    for t, _, _ in events:
         ax.axvline(t, color="0.45", linestyle="--", linewidth=0.8, zorder=0)
-        if label and (last_t is None or t - last_t > 1e-6):
-            ax.text(t, ymax, " " + _short(name), rotation=90, va="top", ha="right", fontsize=7, color="0.3")
-        last_t = t
     ax.set_ylim(ymin, ymax)
+    if label:
+        _PENDING.setdefault(ax, []).append(("time", [(n, t) for n, (t, _, _) in enumerate(events, start=1)]))
 
 
 def _mark_events_at(ax: Any, events: Sequence[Event], x: np.ndarray, y: np.ndarray, t: np.ndarray) -> None:
-    """Marks events as points on a plot that is not against time: at the row of the event's time."""
-    span = max(float(np.nanmax(x) - np.nanmin(x)), 1e-12) if len(x) else 1.0
-    last_x, level = None, 0
-    for t_ev, name, _ in events:
+    """Marks events as numbered points on a plot that is not against time (at the row of the
+    event's time); the numbers are placed where they cover neither each other nor the curves."""
+    items = []
+    for n, (t_ev, _, _) in enumerate(events, start=1):
         i = min(int(np.searchsorted(t, t_ev)), len(t) - 1)  # the first row at the event (before-row)
-        ax.plot([x[i]], [y[i]], marker="o", markersize=4, color="C3", zorder=3)
-        # stagger the labels of events close together so they do not print over each other
-        level = level + 1 if last_x is not None and abs(x[i] - last_x) < 0.08 * span else 0
-        last_x = x[i]
-        ax.annotate(_short(name), (x[i], y[i]), textcoords="offset points", xytext=(4, 4 + 11 * level),
-                    fontsize=7, color="0.3")
+        if np.isfinite(x[i]) and np.isfinite(y[i]):
+            ax.plot([x[i]], [y[i]], marker="o", markersize=4, color="C3", linestyle="none", zorder=3)
+            items.append((float(x[i]), float(y[i]), str(n), {}))
+    _PENDING.setdefault(ax, []).append(("points", items))
+
+
+def _label_points(ax: Any, items: Sequence[Tuple[float, float, str, Dict[str, Any]]]) -> None:
+    """Queues free-standing labels of points (e.g. the dropped bodies' names) for placement."""
+    _PENDING.setdefault(ax, []).append(("points", list(items)))
+
+
+def _overlaps(box: Any, others: Sequence[Any]) -> int:
+    return sum(1 for o in others if box.overlaps(o))
+
+
+def _label(ax: Any, text: str, xy: Tuple[float, float], offset: Tuple[float, float], **kw: Any) -> Any:
+    """An annotation of `ax` that is not one of its children (the placer draws it)."""
+    from matplotlib.text import Annotation
+    style = dict(_LABEL_STYLE)
+    style.update(kw)
+    label = Annotation(text, xy, xytext=offset, textcoords="offset points", **style)
+    label.axes = ax
+    label.set_figure(ax.figure)
+    label.set_in_layout(False)
+    label.set_clip_on(False)
+    return label
+
+
+def _place_time_numbers(ax: Any, numbered: Sequence[Tuple[int, float]], renderer: Any, placed: List[Any]) -> List[Any]:
+    """The numbers of the events along the top of a time plot: events within a label's width of
+    each other share one ('4,5', '4-6'); a label still touching its left neighbour drops a line."""
+    x0, x1 = ax.get_xlim()
+    inside = sorted((t, n) for n, t in numbered if x0 <= t <= x1)
+    if not inside:
+        return []
+    to_px = ax.transData.transform
+    y_top = ax.get_ylim()[1]
+    width = _label(ax, "00", (x0, 1.0), (0, 0)).get_window_extent(renderer).width
+    frame = ax.get_window_extent(renderer)
+    groups: List[List[Tuple[float, int]]] = []
+    for t, n in inside:  # greedy: an event within a label's width of its group's first joins it
+        px = to_px((t, y_top))[0]
+        if groups and px - to_px((groups[-1][0][0], y_top))[0] < width * (1.0 + 0.45 * len(groups[-1])):
+            groups[-1].append((t, n))
+        else:
+            groups.append([(t, n)])
+    out = []
+    for g in groups:
+        ns = [n for _, n in g]
+        text = str(ns[0]) if len(ns) == 1 else (f"{ns[0]},{ns[1]}" if len(ns) == 2 else f"{ns[0]}-{ns[-1]}")
+        xm = float(np.mean([t for t, _ in g]))
+        label = _label(ax, text, (xm, 1.0), (0, -3), xycoords=("data", "axes fraction"), ha="center", va="top")
+        box = label.get_window_extent(renderer)
+        # an event at either end of the axis: the label slides inside the frame
+        shift_px = max(frame.x0 + 1.0 - box.x0, 0.0) - max(box.x1 - (frame.x1 - 1.0), 0.0)
+        dx = shift_px * 72.0 / ax.figure.dpi
+        if shift_px:
+            label.xyann = (dx, -3)
+            box = label.get_window_extent(renderer)
+        if _overlaps(box, placed):
+            label.xyann = (dx, -3 - 1.3 * box.height * 72.0 / ax.figure.dpi)
+            box = label.get_window_extent(renderer)
+        placed.append(box)
+        out.append(label)
+    return out
+
+
+def _curve_points_px(ax: Any) -> np.ndarray:
+    """Display coordinates of the points of the curves drawn in `ax` (the data labels must not cover)."""
+    pts = []
+    for line in ax.get_lines():
+        xy = np.column_stack([np.asarray(line.get_xdata(), dtype=float), np.asarray(line.get_ydata(), dtype=float)])
+        xy = xy[np.all(np.isfinite(xy), axis=1)]
+        if len(xy) >= 2 and line.get_linestyle() not in ("--", "None", "none", " ", ""):
+            # densify so a label cannot sit across a segment between two rows
+            d = np.diff(xy, axis=0)
+            fine = [xy[:-1] + f * d for f in np.linspace(0.0, 1.0, 6, endpoint=False)]
+            xy = np.vstack(fine + [xy[-1:]])
+        pts.append(xy)
+    if not pts:
+        return np.zeros((0, 2))
+    return ax.transData.transform(np.vstack(pts))
+
+
+_OFFSETS = [(r * np.cos(a), r * np.sin(a)) for r in (7, 13, 22, 34, 48, 64)
+            for a in np.radians([45, 135, -45, -135, 90, -90, 0, 180])]
+
+
+def _place_point_labels(ax: Any, items: Sequence[Tuple[float, float, str, Dict[str, Any]]], renderer: Any,
+                        placed: List[Any]) -> List[Any]:
+    """Each label at the first of a ring of offsets around its point where it covers no placed
+    label, no curve and stays inside the axes; with a leader line when it had to go far."""
+    curve = _curve_points_px(ax)
+    frame = ax.get_window_extent(renderer)
+    x0, x1 = sorted(ax.get_xlim())
+    y0, y1 = sorted(ax.get_ylim())
+    out = []
+    for x, y, text, style in items:
+        if not (x0 <= x <= x1 and y0 <= y <= y1):
+            continue
+        label = _label(ax, text, (x, y), (7, 7), ha="center", va="center", **style)
+        best, best_cost = (7.0, 7.0), None
+        for dx, dy in _OFFSETS:
+            label.xyann = (dx, dy)
+            box = label.get_window_extent(renderer)
+            inside = frame.x0 <= box.x0 and box.x1 <= frame.x1 and frame.y0 <= box.y0 and box.y1 <= frame.y1
+            on_curve = int(np.count_nonzero((curve[:, 0] >= box.x0) & (curve[:, 0] <= box.x1) &
+                                            (curve[:, 1] >= box.y0) & (curve[:, 1] <= box.y1))) if len(curve) else 0
+            cost = (0 if inside else 1000) + 100 * _overlaps(box, placed) + on_curve
+            if best_cost is None or cost < best_cost:
+                best, best_cost = (dx, dy), cost
+            if cost == 0:
+                break
+        label.xyann = best
+        if np.hypot(*best) > 14:
+            out.append(_label(ax, "", (x, y), best, arrowprops=dict(arrowstyle="-", color="0.55", linewidth=0.5,
+                                                                    shrinkA=0, shrinkB=2)))
+        placed.append(label.get_window_extent(renderer))
+        out.append(label)
+    return out
+
+
+_PLACER: Any = None
+
+
+def _placer_class() -> Any:
+    """The artist that places and draws the queued labels when its figure is drawn: after the
+    layout, in the same draw (placing them beforehand would need a second layout pass)."""
+    global _PLACER
+    if _PLACER is None:
+        from matplotlib.artist import Artist
+
+        class LabelPlacer(Artist):
+            def __init__(self, jobs: List[Tuple[Any, List[Tuple[str, Any]]]]) -> None:
+                super().__init__()
+                self.jobs = jobs
+                self.labels: List[Any] = []  # the annotations of the last draw
+                self.set_zorder(10)
+                self.set_in_layout(False)
+
+            def draw(self, renderer: Any) -> None:
+                self.labels = []
+                for ax, jobs in self.jobs:
+                    placed: List[Any] = []
+                    for kind, payload in jobs:
+                        place = _place_time_numbers if kind == "time" else _place_point_labels
+                        self.labels.extend(place(ax, payload, renderer, placed))
+                for label in self.labels:
+                    label.draw(renderer)
+
+        _PLACER = LabelPlacer
+    return _PLACER
+
+
+def _finish(fig: Any) -> Any:
+    """Hands the queued labels of the figure's axes to a placer drawn with the figure."""
+    queued = [(ax, _PENDING.pop(ax)) for ax in fig.axes if ax in _PENDING]
+    if queued:
+        fig.add_artist(_placer_class()(queued))
+    return fig
+
+
+def placed_labels(fig: Any) -> List[Any]:
+    """The event and impact labels placed on `fig` by its last draw (to inspect or restyle)."""
+    cls = _placer_class()
+    return [label for a in fig.artists if isinstance(a, cls) for label in a.labels if label.get_text()]
+
+
+def _event_key(fig: Any, events: Sequence[Event]) -> None:
+    """The key of the event numbers, outside the axes on the right: number, time, name."""
+    if not events:
+        return
+    from matplotlib.lines import Line2D
+    handles = [Line2D([], [], linestyle="none") for _ in events]
+    labels = [f"{n:>2}  {t:8.1f} s  {name}" for n, (t, name, _) in enumerate(events, start=1)]
+    fig.legend(handles, labels, loc="outside right upper", title="events", fontsize=7, title_fontsize=8,
+               handlelength=0, handletextpad=0, frameon=False, alignment="left", prop={"family": "monospace", "size": 7})
 
 
 def _time_plot(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event], series: Sequence[Tuple[str, float, str]],
-               ylabel: str, title: str, label_events: bool = True) -> None:
+               ylabel: str, title: str, label_events: bool = True, until_s: Optional[float] = None) -> None:
     t = np.asarray(cols["t_s"])
+    keep = slice(None) if until_s is None else slice(0, int(np.searchsorted(t, until_s, side="right")))
     for name, scale, legend in series:
-        ax.plot(t, np.asarray(cols[name]) * scale, label=legend, linewidth=1.4)
+        ax.plot(t[keep], np.asarray(cols[name])[keep] * scale, label=legend, linewidth=1.4)
     ax.set_xlabel("time [s]")
     ax.set_ylabel(ylabel)
     ax.set_title(title)
     ax.grid(True, alpha=0.3)
-    ax.set_xlim(t[0], t[-1])
+    ax.set_xlim(t[0], t[-1] if until_s is None else min(until_s, t[-1]))
     if len(series) > 1:
-        ax.legend(fontsize=8, loc="best")
+        ax.legend(fontsize=8, loc="lower right")
     _mark_events_time(ax, events, label_events)
 
 
+def _atmospheric_end_s(cols: Mapping[str, np.ndarray], fraction: float = 1e-3) -> Optional[float]:
+    """The time after which the dynamic pressure stays below `fraction` of its maximum (plus 5 %
+    of that span), for the plots that mean something only in the air; None if it never drops."""
+    t = np.asarray(cols["t_s"])
+    q = np.asarray(cols["q_Pa"])
+    if len(q) == 0 or not np.any(q > 0):
+        return None
+    above = np.flatnonzero(q > fraction * np.max(q))
+    last = int(above[-1])
+    if last >= len(t) - 1:
+        return None
+    return float(t[last] + 0.05 * (t[last] - t[0]))
+
+
 # ---- the plots ---------------------------------------------------------------------------------
-def _simple(col: str, scale: float, ylabel: str, title: str) -> Callable[..., Any]:
+def _simple(col: str, scale: float, ylabel: str, title: str, atmospheric: bool = False) -> Callable[..., Any]:
+    """A column against time; `atmospheric`: only while the air matters (see _atmospheric_end_s)."""
     def draw(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event], label_events: bool = True) -> None:
-        _time_plot(ax, cols, events, [(col, scale, col)], ylabel, title, label_events)
+        until = _atmospheric_end_s(cols) if atmospheric else None
+        shown = title if until is None else f"{title} (in the atmosphere)"
+        _time_plot(ax, cols, events, [(col, scale, col)], ylabel, shown, label_events, until)
     return draw
 
 
@@ -137,13 +373,10 @@ def _speed(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event], lab
                "speed [km/s]", "Speed", label_events)
 
 
-def _q(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event], label_events: bool = True) -> None:
-    _time_plot(ax, cols, events, [("q_Pa", 1e-3, "q")], "dynamic pressure [kPa]", "Dynamic pressure", label_events)
-
-
 def _against_altitude(column: str, scale: float, ylabel: str, title: str, color: str,
-                      events_below_m: float = float("inf")) -> Callable[..., None]:
-    """A quantity plotted against altitude [km], events marked as points (the paper's figs. 14-15)."""
+                      atmospheric: bool = False) -> Callable[..., None]:
+    """A quantity plotted against altitude [km], events marked as numbered points (the paper's
+    figs. 14-15); `atmospheric`: the altitude axis ends where the quantity has died away."""
     def draw(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event], label_events: bool = True) -> None:
         alt = np.asarray(cols["alt_m"]) * 1e-3
         y = np.asarray(cols[column]) * scale
@@ -152,36 +385,97 @@ def _against_altitude(column: str, scale: float, ylabel: str, title: str, color:
         ax.set_ylabel(ylabel)
         ax.set_title(title)
         ax.grid(True, alpha=0.3)
+        if atmospheric and len(y) and np.nanmax(np.abs(y)) > 0:
+            above = np.flatnonzero(np.abs(y) > 5e-3 * np.nanmax(np.abs(y)))
+            top = float(np.nanmax(alt[: above[-1] + 1]))
+            ax.set_xlim(min(0.0, float(np.nanmin(alt))), 1.08 * top)
+            ax.set_title(f"{title} (where drag exceeds 0.5 % of its maximum)")
+        y0, y1 = ax.get_ylim()
+        ax.set_ylim(y0, y1 + 0.1 * (y1 - y0))  # room for the numbers above the curve
         if label_events:
-            _mark_events_at(ax, [e for e in events if e[2] < events_below_m], alt, y, np.asarray(cols["t_s"]))
+            _mark_events_at(ax, events, alt, y, np.asarray(cols["t_s"]))
     return draw
 
 
-def _ground_track(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event], label_events: bool = True) -> None:
-    lon = (np.asarray(cols["lon_deg"]) + 180.0) % 360.0 - 180.0
-    lat = np.asarray(cols["lat_deg"])
-    # break the line where it wraps at +-180 deg
+def _wrapped(lon: np.ndarray, lat: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """Longitudes wrapped to [-180, 180) and a NaN inserted where the line crosses the date line."""
+    lon = (np.asarray(lon, dtype=float) + 180.0) % 360.0 - 180.0
+    lat = np.asarray(lat, dtype=float)
     jumps = np.flatnonzero(np.abs(np.diff(lon)) > 180.0)
-    lon_p, lat_p = lon.astype(float), lat.astype(float)
     if jumps.size:
-        lon_p = np.insert(lon_p, jumps + 1, np.nan)
-        lat_p = np.insert(lat_p, jumps + 1, np.nan)
-    ax.plot(lon_p, lat_p, linewidth=1.6, color="C0")
-    ax.plot([lon[0]], [lat[0]], marker="^", color="k", markersize=7, label="launch")
-    ax.plot([lon[-1]], [lat[-1]], marker="o", color="C3", markersize=6, label="end")
+        lon = np.insert(lon, jumps + 1, np.nan)
+        lat = np.insert(lat, jumps + 1, np.nan)
+    return lon, lat
+
+
+_COASTLINES: Optional[List[np.ndarray]] = None
+
+
+def coastlines() -> List[np.ndarray]:
+    """Natural Earth's 1:110 million coastlines (public domain), shipped with the package: a
+    list of (n, 2) arrays of longitude, latitude [deg] (scripts/make-coastline.py made them)."""
+    global _COASTLINES
+    if _COASTLINES is None:
+        import json
+        path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "coastline_110m.json")
+        with open(path, encoding="utf-8") as f:
+            doc = json.load(f)
+        scale = float(doc["scale"])
+        _COASTLINES = [np.asarray(line, dtype=float).reshape(-1, 2) / scale for line in doc["lines"]]
+    return _COASTLINES
+
+
+def _map_view(lon: np.ndarray, lat: np.ndarray) -> Tuple[float, float, float, float, float]:
+    """Limits (lon0, lon1, lat0, lat1) [deg] of a map of the points, padded, at least 12 deg
+    across and not a sliver, and its aspect scale k = cos(mid-latitude): an equirectangular map
+    in true proportion there. Tracks across more than 150 deg of longitude get the whole world."""
+    lon_lo, lon_hi = float(np.nanmin(lon)), float(np.nanmax(lon))
+    lat_lo, lat_hi = float(np.nanmin(lat)), float(np.nanmax(lat))
+    if lon_hi - lon_lo > 150.0:
+        return -180.0, 180.0, -90.0, 90.0, 1.0
+    c_lat = 0.5 * (lat_lo + lat_hi)
+    k = max(float(np.cos(np.radians(c_lat))), 0.2)
+    half_w = max(0.5 * (lon_hi - lon_lo), 6.0) * 1.15  # deg of longitude
+    half_h = max(0.5 * (lat_hi - lat_lo), 6.0 * k) * 1.15  # deg of latitude
+    half_h = max(half_h, 0.55 * half_w * k)  # at least 0.55 as high as wide, in km
+    half_w = max(half_w, half_h / k / 1.8)  # at most 1.8 times as high as wide
+    c_lon = 0.5 * (lon_lo + lon_hi)
+    y0, y1 = c_lat - half_h, c_lat + half_h
+    if y0 < -90.0:  # slide the window back onto the globe
+        y0, y1 = -90.0, min(y1 - 90.0 - y0, 90.0)
+    if y1 > 90.0:
+        y0, y1 = max(y0 - (y1 - 90.0), -90.0), 90.0
+    return c_lon - half_w, c_lon + half_w, y0, y1, k
+
+
+def _ground_track(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event], label_events: bool = True,
+                  drops: Sequence[Drop] = ()) -> None:
+    lon_p, lat_p = _wrapped(cols["lon_deg"], cols["lat_deg"])
+    lon, lat = lon_p[np.isfinite(lon_p)], lat_p[np.isfinite(lat_p)]
+    pts_lon = np.concatenate([lon, [d[2] for d in drops]])
+    pts_lat = np.concatenate([lat, [d[1] for d in drops]])
+    x0, x1, y0, y1, k = _map_view(pts_lon, pts_lat)
+    from matplotlib.collections import LineCollection
+    ax.add_collection(LineCollection(coastlines(), colors="0.45", linewidths=0.7, zorder=1, gid="mslv-coastline"))
+    ax.set_facecolor("#eef4fa")
+    ax.plot(lon_p, lat_p, linewidth=1.8, color="C0", zorder=2, label="ground track")
+    ax.plot([lon[0]], [lat[0]], marker="^", color="k", markersize=7, linestyle="none", label="launch", zorder=4)
+    ax.plot([lon[-1]], [lat[-1]], marker="o", color="C0", markersize=6, linestyle="none", label="end", zorder=4)
+    if drops:
+        ax.plot([d[2] for d in drops], [d[1] for d in drops], marker="x", color="C3", markersize=7, linestyle="none",
+                label="impact of a dropped body", zorder=4)
+        _label_points(ax, [(dlon, dlat, name, {"color": "C3"}) for name, dlat, dlon in drops])
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    ax.set_aspect(1.0 / k, adjustable="box")
     if label_events:
-        _mark_events_at(ax, events, lon, lat, np.asarray(cols["t_s"]))
+        lon_rows = (np.asarray(cols["lon_deg"], dtype=float) + 180.0) % 360.0 - 180.0  # one per row, as t_s
+        _mark_events_at(ax, events, lon_rows, np.asarray(cols["lat_deg"], dtype=float), np.asarray(cols["t_s"]))
     ax.set_xlabel("longitude [deg]")
     ax.set_ylabel("latitude [deg]")
-    ax.set_title("Ground track")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8, loc="best")
-    span_lon = max(np.nanmax(lon) - np.nanmin(lon), 1.0)
-    span_lat = max(np.nanmax(lat) - np.nanmin(lat), 1.0)
-    pad = 0.1 * max(span_lon, span_lat)
-    ax.set_xlim(np.nanmin(lon) - pad, np.nanmax(lon) + pad)
-    ax.set_ylim(np.nanmin(lat) - pad - 0.5 * max(0.0, span_lon - span_lat),
-                np.nanmax(lat) + pad + 0.5 * max(0.0, span_lon - span_lat))
+    ax.set_title("Ground track (coastlines: Natural Earth 1:110m)")
+    ax.grid(True, alpha=0.3, zorder=0)
+    ax.legend(fontsize=8, loc="lower left")
 
 
 LOSS_COLUMNS = (("loss_gravity_m_s", "gravity"), ("loss_drag_m_s", "drag"), ("loss_steering_m_s", "steering"),
@@ -231,9 +525,9 @@ PLOTS: Dict[str, Callable[..., Any]] = {
     "downrange": _simple("downrange_m", 1e-3, "downrange [km]", "Range vs time"),
     "speed": _speed,
     "flight_path_angle": _simple("gamma_deg", 1.0, "flight-path angle [deg]", "Flight-path angle vs time"),
-    "mach": _simple("mach", 1.0, "Mach number [-]", "Mach number vs time"),
-    "dynamic_pressure": _q,
-    "drag_vs_altitude": _against_altitude("drag_N", 1e-3, "drag [kN]", "Drag vs altitude", "C1", events_below_m=150e3),
+    "mach": _simple("mach", 1.0, "Mach number [-]", "Mach number vs time", atmospheric=True),
+    "dynamic_pressure": _simple("q_Pa", 1e-3, "dynamic pressure [kPa]", "Dynamic pressure", atmospheric=True),
+    "drag_vs_altitude": _against_altitude("drag_N", 1e-3, "drag [kN]", "Drag vs altitude", "C1", atmospheric=True),
     "gravity_vs_altitude": _against_altitude("gravity_m_s2", 1.0, "radial gravity [m/s$^2$]", "Gravity vs altitude", "C2"),
     "mass": _simple("mass_kg", 1.0, "mass [kg]", "Mass vs time"),
     "angle_of_attack": _simple("alpha_deg", 1.0, "angle of attack [deg]", "Angle of attack vs time"),
@@ -246,26 +540,40 @@ _OVERVIEW = ("altitude", "speed", "flight_path_angle", "thrust", "mass", "dynami
              "axial_load", "downrange")
 
 
-def figure(name: str, source: Any, events: Optional[Sequence[Any]] = None) -> Any:
-    """One plot by name (a key of :data:`PLOTS`, or "overview") as a matplotlib Figure."""
+def figure(name: str, source: Any, events: Optional[Sequence[Any]] = None,
+           drops: Optional[Sequence[Drop]] = None) -> Any:
+    """One plot by name (a key of :data:`PLOTS`, or "overview") as a matplotlib Figure.
+
+    Events are numbered in time order, the same on every plot, and named in a key on the right.
+    `drops`, (name, lat_deg, lon_deg) of dropped bodies' impacts for the ground track, default
+    those of `source` (a Result, or summary.json beside a trajectory CSV).
+    """
     if name == "overview":
         return plot_overview(source, events)
     if name not in PLOTS:
         raise ValueError(f"unknown plot {name!r} (known: overview, {', '.join(PLOTS)})")
     cols, evs = _data(source, events)
-    fig, axes = _figure(size=(8.0, 5.0) if name != "ground_track" else (8.0, 6.0))
-    PLOTS[name](axes[0][0], cols, evs)
-    return fig
+    if name == "ground_track":
+        fig, axes = _figure(size=(10.5, 6.5))
+        _ground_track(axes[0][0], cols, evs, drops=_drops(source) if drops is None else drops)
+    else:
+        fig, axes = _figure(size=(10.5, 5.0))
+        PLOTS[name](axes[0][0], cols, evs)
+    if name != "loss_budget":
+        _event_key(fig, evs)
+    return _finish(fig)
 
 
 def plot_overview(source: Any, events: Optional[Sequence[Any]] = None, title: Optional[str] = None) -> Any:
-    """A one-page 3 x 3 overview (altitude, speed, gamma, thrust, mass, q, alpha, g-load, range)."""
+    """A one-page 3 x 3 overview (altitude, speed, gamma, thrust, mass, q, alpha, g-load, range),
+    events numbered on every plot and named in one key."""
     cols, evs = _data(source, events)
-    fig, axes = _figure(3, 3, size=(15.0, 11.0))
+    fig, axes = _figure(3, 3, size=(17.0, 11.0))
     for ax, name in zip(axes.flat, _OVERVIEW):
-        PLOTS[name](ax, cols, evs, label_events=False)
-    fig.suptitle(title or "Trajectory overview (dashed lines: stage events)")
-    return fig
+        PLOTS[name](ax, cols, evs)
+    _event_key(fig, evs)
+    fig.suptitle(title or "Trajectory overview (dashed lines and numbers: the events in the key)")
+    return _finish(fig)
 
 
 def plot_ground_track(source: Any, events: Optional[Sequence[Any]] = None) -> Any:
@@ -293,7 +601,9 @@ def _save(fig: Any, directory: str, name: str, fmt: str, dpi: int = 110) -> str:
 
 
 def plot_all(source: Any, directory: "os.PathLike[str] | str", fmt: str = "png",
-             events: Optional[Sequence[Any]] = None, dpi: int = 110) -> List[str]:
+             events: Optional[Sequence[Any]] = None, dpi: int = 110,
+             progress: Optional[Callable[[int, int, str], None]] = None,
+             drops: Optional[Sequence[Drop]] = None) -> List[str]:
     """Writes every plot of :data:`PLOTS` plus ``overview`` into `directory` as NAME.FMT.
 
     Parameters
@@ -305,6 +615,11 @@ def plot_all(source: Any, directory: "os.PathLike[str] | str", fmt: str = "png",
     fmt : {"png", "svg", "pdf"}
     events : sequence, optional
         EventRecords or (t_s, name[, alt_m]) tuples; default: those of `source`.
+    progress : callable, optional
+        Called as ``progress(i, n, name)`` before plot `i` (1-based) of `n` is drawn.
+    drops : sequence, optional
+        (name, lat_deg, lon_deg) of dropped bodies' impacts for the ground track; default: those
+        of `source` (a Result's summary, or summary.json beside a trajectory CSV).
 
     Returns
     -------
@@ -316,12 +631,16 @@ def plot_all(source: Any, directory: "os.PathLike[str] | str", fmt: str = "png",
         raise ValueError(f"unknown plot format {fmt!r} (allowed: {', '.join(_FORMATS)})")
     cols, evs = _data(source, events)
     ev_tuples = list(evs)
+    drops = _drops(source) if drops is None else drops
     d = os.fspath(directory)
     os.makedirs(d, exist_ok=True)
     paths = []
-    for name in ["overview", *PLOTS]:
+    names = ["overview", *PLOTS]
+    for i, name in enumerate(names, start=1):
+        if progress is not None:
+            progress(i, len(names), name)
         try:
-            fig = figure(name, cols, ev_tuples)
+            fig = figure(name, cols, ev_tuples, drops=drops)
         except KeyError:  # a trajectory recorded with output.columns lacks this plot's columns
             continue
         paths.append(_save(fig, d, name, fmt, dpi))

@@ -54,6 +54,10 @@ def test_run_with_dt_and_plots(tmp_path, mslv_cmd, mslv_run_cmd):
     pngs = sorted(p.name for p in (tmp_path / "plots").glob("*.png"))
     assert "overview.png" in pngs and "ground_track.png" in pngs and "loss_budget.png" in pngs
     assert len(pngs) == 15
+    assert "mslv: plotting 15 figures" in r.stderr  # the progress line (stderr is not a terminal here)
+    track = json.loads((tmp_path / "ground_track.geojson").read_text())
+    assert len(track["features"][0]["geometry"]["coordinates"][0]) == len((tmp_path / "trajectory.csv").read_text().splitlines()) - 1
+    assert (tmp_path / "ground_track.kml").read_text().startswith("<?xml")
     s = json.loads((tmp_path / "summary.json").read_text())
     assert s["status"] == "orbit" and s["orbit"]["perigee_alt_m"] > 100e3
 

@@ -73,3 +73,124 @@ def test_unknown_format_and_plot():
         plotting.plot_all({}, "/tmp/x", fmt="bmp")
     with pytest.raises(ValueError, match="unknown plot 'pie'"):
         plotting.figure("pie", {})
+
+
+# ---- labels, axis ranges, the map ------------------------------------------------------------
+@pytest.fixture(scope="module")
+def vega_result():
+    return mslv.simulate(mslv.data_path("missions", "vega.toml"))
+
+
+def _numbers(text):
+    """'4' -> {4}; '4,5' -> {4, 5}; '4-6' -> {4, 5, 6}."""
+    if "-" in text:
+        a, b = text.split("-")
+        return set(range(int(a), int(b) + 1))
+    return {int(p) for p in text.split(",")}
+
+
+def _data_px(ax):
+    """Display coordinates of the solid curves of `ax` (not the dashed event lines or markers)."""
+    pts = []
+    for line in ax.get_lines():
+        if line.get_linestyle() in ("-",) and len(line.get_xdata()) > 2:
+            xy = np.column_stack([line.get_xdata(), line.get_ydata()]).astype(float)
+            pts.append(ax.transData.transform(xy[np.all(np.isfinite(xy), axis=1)]))
+    return np.vstack(pts) if pts else np.zeros((0, 2))
+
+
+@pytest.mark.parametrize("mission", ["default", "vega"])
+def test_event_labels_overlap_neither_each_other_nor_the_data(mission, default_result, vega_result):
+    result = default_result if mission == "default" else vega_result
+    n_events = len(result.events)
+    for name in ["overview", *plotting.PLOTS]:
+        fig = plotting.figure(name, result)
+        fig.draw_without_rendering()
+        renderer = fig.canvas.get_renderer()
+        labels = plotting.placed_labels(fig)
+        boxes = [lab.get_window_extent(renderer) for lab in labels]
+        for i in range(len(boxes)):
+            for j in range(i + 1, len(boxes)):
+                assert not boxes[i].overlaps(boxes[j]), (mission, name, labels[i].get_text(), labels[j].get_text())
+        for lab, box in zip(labels, boxes):
+            pts = _data_px(lab.axes)
+            inside = (pts[:, 0] > box.x0) & (pts[:, 0] < box.x1) & (pts[:, 1] > box.y0) & (pts[:, 1] < box.y1)
+            assert not inside.any(), (mission, name, lab.get_text(), int(inside.sum()))
+            frame = lab.axes.get_window_extent(renderer)
+            assert frame.x0 - 1 <= box.x0 and box.x1 <= frame.x1 + 1 and frame.y0 - 1 <= box.y0 and box.y1 <= frame.y1 + 1
+        if name == "loss_budget":
+            continue
+        # every event inside a time plot's range is numbered on it, and the key names them all
+        for ax in fig.axes:
+            if ax.get_xlabel() != "time [s]":
+                continue
+            x0, x1 = ax.get_xlim()
+            want = {k for k, e in enumerate(result.events, start=1) if x0 <= e.t_s <= x1}
+            got = set().union(*[_numbers(lab.get_text()) for lab in labels if lab.axes is ax]) if want else set()
+            assert got == want, (mission, name, got, want)
+        key = [t.get_text() for t in fig.legends[0].get_texts()]
+        assert len(key) == n_events
+        for k, (line, e) in enumerate(zip(key, result.events), start=1):
+            assert line.split()[0] == str(k) and e.name in line and f"{e.t_s:.1f} s" in line
+
+
+def test_atmospheric_plots_end_where_the_air_does(vega_result):
+    t = vega_result.trajectory["t_s"]
+    q = vega_result.trajectory["q_Pa"]
+    for name in ("mach", "dynamic_pressure"):
+        ax = plotting.figure(name, vega_result).axes[0]
+        end = ax.get_xlim()[1]
+        assert end < 0.15 * t[-1], (name, end)  # VEGA flies 2974 s; the air matters for about 200 s
+        assert np.all(q[t > end] < 1e-3 * q.max())
+        assert np.any(q[t < end] > 1e-3 * q.max())
+    ax = plotting.figure("drag_vs_altitude", vega_result).axes[0]
+    top_km = ax.get_xlim()[1]
+    drag = vega_result.trajectory["drag_N"]
+    alt = vega_result.trajectory["alt_m"]
+    assert 30 < top_km < 150
+    assert np.all(drag[alt > top_km * 1e3] < 5e-3 * drag.max())
+
+
+def test_coastlines_are_natural_earth_110m():
+    lines = plotting.coastlines()
+    pts = np.vstack(lines)
+    assert 100 < len(lines) < 200 and 4000 < len(pts) < 8000
+    assert pts[:, 0].min() >= -180 and pts[:, 0].max() <= 180 and pts[:, 1].min() >= -90 and pts[:, 1].max() <= 84
+    km_per_deg = 6371.0 * np.pi / 180.0
+
+    def nearest_km(lat, lon):
+        d_lat = pts[:, 1] - lat
+        d_lon = (pts[:, 0] - lon) * np.cos(np.radians(lat))
+        return float(np.min(np.hypot(d_lat, d_lon)) * km_per_deg)
+    # shore points from published coordinates: Kourou (the CSG), Cape Canaveral, Cape Town,
+    # and the middle of the Atlantic, far from any shore (110m data: within a few tens of km)
+    assert nearest_km(5.16, -52.65) < 40
+    assert nearest_km(28.39, -80.60) < 40
+    assert nearest_km(-33.92, 18.42) < 40
+    assert nearest_km(-30.0, -20.0) > 1500
+
+
+def test_ground_track_map_shows_the_track_and_the_impacts(vega_result, default_result):
+    for result in (default_result, vega_result):
+        fig = plotting.figure("ground_track", result)
+        ax = fig.axes[0]
+        assert any(c.get_gid() == "mslv-coastline" for c in ax.collections)
+        x0, x1 = ax.get_xlim()
+        y0, y1 = ax.get_ylim()
+        lon = (result.trajectory["lon_deg"] + 180.0) % 360.0 - 180.0
+        lat = result.trajectory["lat_deg"]
+        assert x0 <= lon.min() and lon.max() <= x1 and y0 <= lat.min() and lat.max() <= y1
+        drops = [d for d in result.summary["drops"] if d["impacted"]]
+        assert drops
+        for d in drops:
+            assert x0 <= d["lon_deg"] <= x1 and y0 <= d["lat_deg"] <= y1
+        fig.draw_without_rendering()
+        texts = {lab.get_text() for lab in plotting.placed_labels(fig)}
+        assert {d["name"] for d in drops} <= texts
+
+
+def test_plot_all_reports_progress(tmp_path, default_result):
+    seen = []
+    paths = plotting.plot_all(default_result, tmp_path, progress=lambda i, n, name: seen.append((i, n, name)))
+    assert [s[0] for s in seen] == list(range(1, 16)) and {s[1] for s in seen} == {15}
+    assert [s[2] for s in seen] == [p.rsplit("/", 1)[-1][:-4] for p in paths]
