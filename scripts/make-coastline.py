@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes python/mslv/data/coastline_110m.json, the coastlines drawn under the ground-track plot.
+"""Writes data/maps/coastline_110m.json, the coastlines drawn under the ground-track plot.
 
 The source is Natural Earth's 1:110 million admin-0 countries (public domain), as shipped in the
 geopandas 0.14 wheel on PyPI (geopandas/datasets/naturalearth_lowres/naturalearth_lowres.shp):
@@ -40,7 +40,7 @@ def main() -> int:
                     pts.extend(p)
             if len(pts) >= 6:
                 lines.append(pts)
-    out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python", "mslv", "data", "coastline_110m.json")
+    out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "maps", "coastline_110m.json")
     doc = {"source": "Natural Earth 1:110m admin-0 countries merged into land (public domain, naturalearthdata.com)",
            "units": f"longitude, latitude pairs in 1/{SCALE} deg, flattened", "scale": SCALE, "lines": lines}
     with open(out, "w", encoding="utf-8") as f:

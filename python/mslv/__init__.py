@@ -64,7 +64,7 @@ __all__ = [
 def data_path(*parts: str) -> str:
     """Path of a file shipped with the package (``data_path("missions", "mslv_default.toml")``).
 
-    The package carries the repository's data/ folder: missions, drag tables.
+    The package carries the repository's data/ folder: missions, drag tables, dispersions, maps.
     """
     return os.path.join(os.path.dirname(__file__), "data", *parts)
 

@@ -413,11 +413,13 @@ _COASTLINES: Optional[List[np.ndarray]] = None
 
 def coastlines() -> List[np.ndarray]:
     """Natural Earth's 1:110 million coastlines (public domain), shipped with the package: a
-    list of (n, 2) arrays of longitude, latitude [deg] (scripts/make-coastline.py made them)."""
+    list of (n, 2) arrays of longitude, latitude [deg] (data/maps/coastline_110m.json, made by
+    scripts/make-coastline.py)."""
     global _COASTLINES
     if _COASTLINES is None:
         import json
-        path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "coastline_110m.json")
+        from . import data_path
+        path = data_path("maps", "coastline_110m.json")
         with open(path, encoding="utf-8") as f:
             doc = json.load(f)
         scale = float(doc["scale"])
