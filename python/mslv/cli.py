@@ -176,14 +176,19 @@ def _plot(args: argparse.Namespace) -> int:
     except (OSError, ValueError, KeyError) as e:
         _err(f"error: {e}")
         return EXIT_BAD_INPUT
-    print(f"mslv: wrote {len(paths)} plots and {', '.join(os.path.basename(m) for m in maps.values())} into "
-          f"{args.output}", file=sys.stderr)
+    maps_text = "".join(f" and {os.path.basename(m)}" for m in maps.values())
+    print(f"mslv: wrote {len(paths)} plots{maps_text} into {args.output}", file=sys.stderr)
     return EXIT_OK
 
 
 def _write_maps(source: object, directory: str, events: Optional[list] = None, drops: Optional[list] = None) -> dict:
-    """DIR/ground_track.kml and DIR/ground_track.geojson (mslv.export)."""
-    from .export import write_geojson, write_kml
+    """DIR/ground_track.kml and DIR/ground_track.geojson (mslv.export); none, with a note, for a
+    trajectory recorded without rows or without the position columns (output.columns)."""
+    from .export import MAP_COLUMNS, has_map_columns, write_geojson, write_kml
+    if not has_map_columns(source):
+        print(f"mslv: no ground_track.kml/.geojson: the trajectory has no rows or lacks one of {', '.join(MAP_COLUMNS)}",
+              file=sys.stderr)
+        return {}
     os.makedirs(directory, exist_ok=True)
     return {"kml": write_kml(source, os.path.join(directory, "ground_track.kml"), events, drops),
             "geojson": write_geojson(source, os.path.join(directory, "ground_track.geojson"), events, drops)}

@@ -1,12 +1,14 @@
 """The ground track and the events for map tools: KML (Google Earth) and GeoJSON (QGIS, web maps).
 
 Each takes what the plots take (a :class:`~mslv.Result`, a :class:`~mslv.Trajectory`, a
-mapping of column name -> array, or a trajectory CSV path, which picks up events.csv and
-summary.json beside it) and holds:
+mapping of column name -> array, or a trajectory CSV path, which picks up the events and the
+impacts from events.csv beside it) and needs the columns ``t_s``, ``lon_deg``, ``lat_deg`` and
+``alt_m`` (:func:`has_map_columns`). It holds:
 
 - the flight path: longitude, latitude [deg] and altitude above the surface [m] of every output
-  row, split where it crosses the date line (GeoJSON: a MultiLineString; KML: one LineString per
-  piece, drawn at altitude, and its shadow on the ground);
+  row, split where it crosses the date line, with the crossing point (interpolated) ending one
+  piece and starting the next (GeoJSON: a MultiLineString; KML: one LineString per piece, drawn
+  at altitude, and its shadow on the ground); rows with a non-finite value are left out;
 - one point per event, numbered as on the plots, at the trajectory row of the event;
 - one point per dropped body's impact, when the falls were flown (``output.drop_impacts``).
 
@@ -27,18 +29,40 @@ import numpy as np
 
 from .plotting import Drop, Event, _data, _drops
 
-__all__ = ["geojson", "write_geojson", "write_kml"]
+__all__ = ["geojson", "has_map_columns", "write_geojson", "write_kml"]
+
+MAP_COLUMNS = ("t_s", "lon_deg", "lat_deg", "alt_m")
+
+
+def has_map_columns(source: Any) -> bool:
+    """Whether `source` (a Result, Trajectory or mapping) has the columns of a map and a row."""
+    cols = getattr(source, "trajectory", source)
+    return all(c in cols for c in MAP_COLUMNS) and len(cols["t_s"]) > 0
 
 
 def _pieces(cols: Any) -> List[np.ndarray]:
-    """(n, 3) arrays of lon, lat, alt of the rows, one per piece between date-line crossings."""
+    """(n, 3) arrays of lon, lat, alt of the finite rows, one per piece between date-line
+    crossings; each crossing point, interpolated on the segment across the line, ends one piece
+    (at +-180) and starts the next (at -+180). Pieces of fewer than two points are dropped."""
     lon = (np.asarray(cols["lon_deg"], dtype=float) + 180.0) % 360.0 - 180.0
     lat = np.asarray(cols["lat_deg"], dtype=float)
     alt = np.asarray(cols["alt_m"], dtype=float)
     pts = np.column_stack([lon, lat, alt])
     pts = pts[np.all(np.isfinite(pts), axis=1)]
-    cuts = np.flatnonzero(np.abs(np.diff(pts[:, 0])) > 180.0) + 1
-    return [p for p in np.split(pts, cuts) if len(p) >= 1]
+    if len(pts) == 0:
+        raise ValueError("the trajectory has no finite rows to map")
+    pieces: List[List[np.ndarray]] = [[pts[0]]]
+    for a, b in zip(pts[:-1], pts[1:]):
+        d = b[0] - a[0]
+        if abs(d) > 180.0:  # across the date line: unwrap b next to a, cut at the edge
+            edge = 180.0 if d < 0 else -180.0
+            b_lon = b[0] + (360.0 if d < 0 else -360.0)
+            f = (edge - a[0]) / (b_lon - a[0])
+            cross = a[1:] + f * (b[1:] - a[1:])
+            pieces[-1].append(np.array([edge, *cross]))
+            pieces.append([np.array([-edge, *cross])])
+        pieces[-1].append(b)
+    return [np.array(p) for p in pieces if len(p) >= 2]
 
 
 def _event_points(cols: Any, events: Sequence[Event]) -> List[Tuple[int, str, float, float, float, float]]:
@@ -48,7 +72,9 @@ def _event_points(cols: Any, events: Sequence[Event]) -> List[Tuple[int, str, fl
     for n, (t_ev, name, _) in enumerate(events, start=1):
         i = min(int(np.searchsorted(t, t_ev)), len(t) - 1)
         lon = (float(cols["lon_deg"][i]) + 180.0) % 360.0 - 180.0
-        out.append((n, name, float(t_ev), lon, float(cols["lat_deg"][i]), float(cols["alt_m"][i])))
+        lat, alt = float(cols["lat_deg"][i]), float(cols["alt_m"][i])
+        if np.isfinite(lon) and np.isfinite(lat) and np.isfinite(alt):
+            out.append((n, name, float(t_ev), lon, lat, alt))
     return out
 
 
@@ -102,7 +128,7 @@ def _write_whole(path: "os.PathLike[str] | str", text: str) -> str:
 def write_geojson(source: Any, path: "os.PathLike[str] | str", events: Optional[Sequence[Any]] = None,
                   drops: Optional[Sequence[Drop]] = None) -> str:
     """Writes :func:`geojson` of `source` to `path` (whole or not at all); returns the path."""
-    return _write_whole(path, json.dumps(geojson(source, events, drops), separators=(",", ":")) + "\n")
+    return _write_whole(path, json.dumps(geojson(source, events, drops), separators=(",", ":"), allow_nan=False) + "\n")
 
 
 def _coords(p: np.ndarray, alt: bool = True) -> str:
@@ -130,8 +156,8 @@ def write_kml(source: Any, path: "os.PathLike[str] | str", events: Optional[Sequ
         out.append("</MultiGeometry></Placemark>")
     out.append("<Folder><name>events</name>")
     for n, ev_name, t_s, lon, lat, alt in _event_points(cols, evs):
-        out.append(f"<Placemark><name>{n} {escape(ev_name)}</name><styleUrl>#event</styleUrl>"
-                   f"<description>t = {t_s:.3f} s, altitude {alt / 1e3:.3f} km</description>"
+        out.append(f"<Placemark><name>{n} {escape(ev_name)}</name>"
+                   f"<description>t = {t_s:.3f} s, altitude {alt / 1e3:.3f} km</description><styleUrl>#event</styleUrl>"
                    f"<Point><altitudeMode>absolute</altitudeMode><coordinates>{lon:.7f},{lat:.7f},{alt:.2f}</coordinates></Point>"
                    "</Placemark>")
     out.append("</Folder>")

@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import csv
 import os
+import threading
+import weakref
 from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
@@ -79,13 +81,8 @@ def _data(source: Any, events: Optional[Sequence[Any]] = None) -> Tuple[Mapping[
             if k not in seen:
                 seen.add(k)
                 evs.append((float(t[i]), f"event {k}", float(alt[i])))
+    evs.sort(key=lambda e: e[0])  # numbered in time order on every plot (a stable sort keeps ties)
     return cols, evs
-
-
-def _short(label: str) -> str:
-    """'S1 turn end, S1 separation' -> 'S1 separation'; 'jettison fairing' stays."""
-    parts = [p.strip() for p in label.split(",")]
-    return parts[-1] if len(parts) > 1 else label
 
 
 Drop = Tuple[str, float, float]  # (name, lat_deg, lon_deg) of a dropped body's impact
@@ -124,9 +121,7 @@ _LABEL_STYLE = dict(fontsize=7, color="0.2", gid=EVENT_LABEL_GID,
                     bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="0.6", linewidth=0.5))
 
 # Labels are placed once the figure is laid out (their sizes and the axes' final places are known
-# only then): the drawing functions queue them here and _finish() places them.
-import weakref  # noqa: E402
-
+# only then): the drawing functions queue them here and _finish() hands them to a placer.
 _PENDING: "weakref.WeakKeyDictionary[Any, List[Tuple[str, Any]]]" = weakref.WeakKeyDictionary()
 
 
@@ -197,8 +192,11 @@ def _place_time_numbers(ax: Any, numbered: Sequence[Tuple[int, float]], renderer
             groups.append([(t, n)])
     out = []
     for g in groups:
-        ns = [n for _, n in g]
-        text = str(ns[0]) if len(ns) == 1 else (f"{ns[0]},{ns[1]}" if len(ns) == 2 else f"{ns[0]}-{ns[-1]}")
+        ns = sorted(n for _, n in g)
+        if len(ns) > 2 and ns == list(range(ns[0], ns[-1] + 1)):
+            text = f"{ns[0]}-{ns[-1]}"
+        else:
+            text = ",".join(map(str, ns))
         xm = float(np.mean([t for t, _ in g]))
         label = _label(ax, text, (xm, 1.0), (0, -3), xycoords=("data", "axes fraction"), ha="center", va="top")
         box = label.get_window_extent(renderer)
@@ -272,35 +270,38 @@ def _place_point_labels(ax: Any, items: Sequence[Tuple[float, float, str, Dict[s
 
 
 _PLACER: Any = None
+_PLACER_LOCK = threading.Lock()
 
 
 def _placer_class() -> Any:
-    """The artist that places and draws the queued labels when its figure is drawn: after the
-    layout, in the same draw (placing them beforehand would need a second layout pass)."""
+    """The artist class that places and draws the queued labels when its figure is drawn: after
+    the layout, in the same draw (placing them beforehand would need a second layout pass).
+    Made once, on first use (matplotlib is imported only when plotting), under a lock."""
     global _PLACER
-    if _PLACER is None:
-        from matplotlib.artist import Artist
+    with _PLACER_LOCK:
+        if _PLACER is None:
+            from matplotlib.artist import Artist
 
-        class LabelPlacer(Artist):
-            def __init__(self, jobs: List[Tuple[Any, List[Tuple[str, Any]]]]) -> None:
-                super().__init__()
-                self.jobs = jobs
-                self.labels: List[Any] = []  # the annotations of the last draw
-                self.set_zorder(10)
-                self.set_in_layout(False)
+            class LabelPlacer(Artist):
+                def __init__(self, jobs: List[Tuple[Any, List[Tuple[str, Any]]]]) -> None:
+                    super().__init__()
+                    self.jobs = jobs
+                    self.labels: List[Any] = []  # the annotations of the last draw
+                    self.set_zorder(10)
+                    self.set_in_layout(False)
 
-            def draw(self, renderer: Any) -> None:
-                self.labels = []
-                for ax, jobs in self.jobs:
-                    placed: List[Any] = []
-                    for kind, payload in jobs:
-                        place = _place_time_numbers if kind == "time" else _place_point_labels
-                        self.labels.extend(place(ax, payload, renderer, placed))
-                for label in self.labels:
-                    label.draw(renderer)
+                def draw(self, renderer: Any) -> None:
+                    self.labels = []
+                    for ax, jobs in self.jobs:
+                        placed: List[Any] = []
+                        for kind, payload in jobs:
+                            place = _place_time_numbers if kind == "time" else _place_point_labels
+                            self.labels.extend(place(ax, payload, renderer, placed))
+                    for label in self.labels:
+                        label.draw(renderer)
 
-        _PLACER = LabelPlacer
-    return _PLACER
+            _PLACER = LabelPlacer
+        return _PLACER
 
 
 def _finish(fig: Any) -> Any:
@@ -347,6 +348,8 @@ def _time_plot(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event],
 def _atmospheric_end_s(cols: Mapping[str, np.ndarray], fraction: float = 1e-3) -> Optional[float]:
     """The time after which the dynamic pressure stays below `fraction` of its maximum (plus 5 %
     of that span), for the plots that mean something only in the air; None if it never drops."""
+    if "q_Pa" not in cols:  # recorded without it (output.columns): the whole flight
+        return None
     t = np.asarray(cols["t_s"])
     q = np.asarray(cols["q_Pa"])
     if len(q) == 0 or not np.any(q > 0):
@@ -397,15 +400,29 @@ def _against_altitude(column: str, scale: float, ylabel: str, title: str, color:
     return draw
 
 
-def _wrapped(lon: np.ndarray, lat: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
-    """Longitudes wrapped to [-180, 180) and a NaN inserted where the line crosses the date line."""
-    lon = (np.asarray(lon, dtype=float) + 180.0) % 360.0 - 180.0
+def _wrapped(lon: np.ndarray, lat: np.ndarray, centre_deg: float = 0.0) -> Tuple[np.ndarray, np.ndarray]:
+    """Longitudes wrapped to [centre - 180, centre + 180) and a NaN inserted where the line
+    crosses the edge of that range."""
+    lon = (np.asarray(lon, dtype=float) - centre_deg + 180.0) % 360.0 - 180.0 + centre_deg
     lat = np.asarray(lat, dtype=float)
     jumps = np.flatnonzero(np.abs(np.diff(lon)) > 180.0)
     if jumps.size:
         lon = np.insert(lon, jumps + 1, np.nan)
         lat = np.insert(lat, jumps + 1, np.nan)
     return lon, lat
+
+
+def _centre_lon(lon: np.ndarray) -> float:
+    """The middle of the shortest arc of longitude [deg] that holds all the points: the circle
+    minus its widest empty gap (a track across the date line is centred near 180, not 0)."""
+    x = np.sort((np.asarray(lon, dtype=float)[np.isfinite(lon)] + 180.0) % 360.0 - 180.0)
+    if len(x) == 0:
+        return 0.0
+    gaps = np.diff(np.concatenate([x, [x[0] + 360.0]]))
+    g = int(np.argmax(gaps))  # the widest gap runs from x[g] to x[g + 1] (around the circle)
+    start = x[(g + 1) % len(x)]
+    span = 360.0 - gaps[g]
+    return float((start + 0.5 * span + 180.0) % 360.0 - 180.0)
 
 
 _COASTLINES: Optional[List[np.ndarray]] = None
@@ -428,13 +445,15 @@ def coastlines() -> List[np.ndarray]:
 
 
 def _map_view(lon: np.ndarray, lat: np.ndarray) -> Tuple[float, float, float, float, float]:
-    """Limits (lon0, lon1, lat0, lat1) [deg] of a map of the points, padded, at least 12 deg
-    across and not a sliver, and its aspect scale k = cos(mid-latitude): an equirectangular map
-    in true proportion there. Tracks across more than 150 deg of longitude get the whole world."""
+    """Limits (lon0, lon1, lat0, lat1) [deg] of a map of the points (longitudes unwrapped around
+    their centre, see _centre_lon), padded, at least 12 deg across and not a sliver, and its
+    aspect scale k = cos(mid-latitude): an equirectangular map in true proportion there. Points
+    across more than 150 deg of longitude get the whole world."""
     lon_lo, lon_hi = float(np.nanmin(lon)), float(np.nanmax(lon))
     lat_lo, lat_hi = float(np.nanmin(lat)), float(np.nanmax(lat))
     if lon_hi - lon_lo > 150.0:
-        return -180.0, 180.0, -90.0, 90.0, 1.0
+        c = 0.5 * (lon_lo + lon_hi)
+        return c - 180.0, c + 180.0, -90.0, 90.0, 1.0
     c_lat = 0.5 * (lat_lo + lat_hi)
     k = max(float(np.cos(np.radians(c_lat))), 0.2)
     half_w = max(0.5 * (lon_hi - lon_lo), 6.0) * 1.15  # deg of longitude
@@ -452,13 +471,21 @@ def _map_view(lon: np.ndarray, lat: np.ndarray) -> Tuple[float, float, float, fl
 
 def _ground_track(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Event], label_events: bool = True,
                   drops: Sequence[Drop] = ()) -> None:
-    lon_p, lat_p = _wrapped(cols["lon_deg"], cols["lat_deg"])
+    centre = _centre_lon(np.concatenate([np.asarray(cols["lon_deg"], dtype=float), [d[2] for d in drops]]))
+
+    def unwrap(x: Any) -> np.ndarray:  # longitudes into [centre - 180, centre + 180)
+        return (np.asarray(x, dtype=float) - centre + 180.0) % 360.0 - 180.0 + centre
+    lon_p, lat_p = _wrapped(cols["lon_deg"], cols["lat_deg"], centre)
     lon, lat = lon_p[np.isfinite(lon_p)], lat_p[np.isfinite(lat_p)]
-    pts_lon = np.concatenate([lon, [d[2] for d in drops]])
-    pts_lat = np.concatenate([lat, [d[1] for d in drops]])
-    x0, x1, y0, y1, k = _map_view(pts_lon, pts_lat)
+    drops = [(name, dlat, float(unwrap(dlon))) for name, dlat, dlon in drops]
+    x0, x1, y0, y1, k = _map_view(np.concatenate([lon, [d[2] for d in drops]]),
+                                  np.concatenate([lat, [d[1] for d in drops]]))
     from matplotlib.collections import LineCollection
-    ax.add_collection(LineCollection(coastlines(), colors="0.45", linewidths=0.7, zorder=1, gid="mslv-coastline"))
+    from matplotlib.ticker import FuncFormatter
+    shores = [line + np.array([shift, 0.0]) for shift in (-360.0, 0.0, 360.0) for line in coastlines()
+              if np.max(line[:, 0]) + shift >= x0 and np.min(line[:, 0]) + shift <= x1]
+    ax.add_collection(LineCollection(shores, colors="0.45", linewidths=0.7, zorder=1, gid="mslv-coastline"))
+    ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{(v + 180.0) % 360.0 - 180.0:g}"))
     ax.set_facecolor("#eef4fa")
     ax.plot(lon_p, lat_p, linewidth=1.8, color="C0", zorder=2, label="ground track")
     ax.plot([lon[0]], [lat[0]], marker="^", color="k", markersize=7, linestyle="none", label="launch", zorder=4)
@@ -471,7 +498,7 @@ def _ground_track(ax: Any, cols: Mapping[str, np.ndarray], events: Sequence[Even
     ax.set_ylim(y0, y1)
     ax.set_aspect(1.0 / k, adjustable="box")
     if label_events:
-        lon_rows = (np.asarray(cols["lon_deg"], dtype=float) + 180.0) % 360.0 - 180.0  # one per row, as t_s
+        lon_rows = unwrap(cols["lon_deg"])  # one per row, as t_s
         _mark_events_at(ax, events, lon_rows, np.asarray(cols["lat_deg"], dtype=float), np.asarray(cols["t_s"]))
     ax.set_xlabel("longitude [deg]")
     ax.set_ylabel("latitude [deg]")
@@ -548,7 +575,7 @@ def figure(name: str, source: Any, events: Optional[Sequence[Any]] = None,
 
     Events are numbered in time order, the same on every plot, and named in a key on the right.
     `drops`, (name, lat_deg, lon_deg) of dropped bodies' impacts for the ground track, default
-    those of `source` (a Result, or summary.json beside a trajectory CSV).
+    those of `source` (a Result, or the impact rows of events.csv beside a trajectory CSV).
     """
     if name == "overview":
         return plot_overview(source, events)
@@ -621,7 +648,7 @@ def plot_all(source: Any, directory: "os.PathLike[str] | str", fmt: str = "png",
         Called as ``progress(i, n, name)`` before plot `i` (1-based) of `n` is drawn.
     drops : sequence, optional
         (name, lat_deg, lon_deg) of dropped bodies' impacts for the ground track; default: those
-        of `source` (a Result's summary, or summary.json beside a trajectory CSV).
+        of `source` (a Result's summary, or the impact rows of events.csv beside a trajectory CSV).
 
     Returns
     -------

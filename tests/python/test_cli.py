@@ -62,6 +62,21 @@ def test_run_with_dt_and_plots(tmp_path, mslv_cmd, mslv_run_cmd):
     assert s["status"] == "orbit" and s["orbit"]["perigee_alt_m"] > 100e3
 
 
+def test_run_and_plot_a_trajectory_without_positions(tmp_path, mslv_cmd):
+    # output.columns without lon/lat: the runs succeed, the map files are skipped with a note
+    text = open(DEFAULT_MISSION).read().replace('"../aero/', f'"{DATA / "aero"}/')  # its tables, from here
+    assert text.count("\n[output]\n") == 1
+    mission = tmp_path / "few.toml"
+    mission.write_text(text.replace("\n[output]\n", '\n[output]\ncolumns = ["t_s", "alt_m", "stage", "speed_m_s", "mach"]\n'))
+    r = _run([mslv_cmd, "run", mission, "-o", tmp_path / "out"])
+    assert r.returncode == 0, r.stderr
+    assert "no ground_track.kml/.geojson" in r.stderr and not (tmp_path / "out" / "ground_track.kml").exists()
+    assert (tmp_path / "out" / "plots" / "altitude.png").exists()
+    p = _run([mslv_cmd, "plot", tmp_path / "out" / "trajectory.csv", "-o", tmp_path / "p"])
+    assert p.returncode == 0, p.stderr
+    assert "no ground_track.kml/.geojson" in p.stderr and (tmp_path / "p" / "mach.png").exists()
+
+
 def test_plot_a_saved_run(tmp_path, mslv_cmd, mslv_run_cmd):
     c = _run([mslv_run_cmd, DEFAULT_MISSION, "-o", tmp_path / "trajectory.csv", "--events", tmp_path / "events.csv"])
     assert c.returncode == 0

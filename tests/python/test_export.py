@@ -26,7 +26,12 @@ def test_geojson_holds_the_rows_events_and_impacts(tmp_path, vega):
     assert doc["type"] == "FeatureCollection" and doc["name"] == "vega"
     track, *rest = doc["features"]
     assert track["geometry"]["type"] == "MultiLineString"
-    coords = np.vstack([np.asarray(p) for p in track["geometry"]["coordinates"]])
+    pieces = [np.asarray(p) for p in track["geometry"]["coordinates"]]
+    assert len(pieces) == 2  # VEGA's coast crosses the date line once (at 80 N)
+    for a, b in zip(pieces[:-1], pieces[1:]):  # the crossing point ends one piece and starts the next
+        assert abs(a[-1, 0]) == 180.0 and b[0, 0] == -a[-1, 0] and np.all(a[-1, 1:] == b[0, 1:])
+    rows = [p[(1 if k else 0):(len(p) - 1 if k < len(pieces) - 1 else len(p))] for k, p in enumerate(pieces)]
+    coords = np.vstack(rows)
     t = vega.trajectory
     assert len(coords) == t.rows
     lon = (t["lon_deg"] + 180.0) % 360.0 - 180.0
@@ -60,6 +65,7 @@ def test_kml_is_valid_xml_with_the_path_and_its_shadow(tmp_path, vega):
         lines = marks[name].findall(f"{KML}MultiGeometry/{KML}LineString")
         assert lines and all(ls.findtext(KML + "altitudeMode") == mode for ls in lines)
         pts = [tuple(map(float, c.split(","))) for ls in lines for c in ls.findtext(KML + "coordinates").split()]
+        pts = [p for p in pts if abs(p[0]) != 180.0]  # the interpolated date-line crossing
         assert len(pts) == vega.trajectory.rows and all(len(p) == n_values for p in pts)
         if n_values == 3:
             np.testing.assert_allclose([p[2] for p in pts], vega.trajectory["alt_m"], atol=6e-3)
@@ -71,22 +77,49 @@ def test_kml_is_valid_xml_with_the_path_and_its_shadow(tmp_path, vega):
 def test_the_date_line_splits_the_path(tmp_path):
     # a track from 170 E eastwards to 170 W (lon_deg as the engine writes it, wrapped to [-180, 180])
     lon = np.array([170.0, 175.0, 179.5, -179.5, -175.0, -170.0])
-    cols = {"t_s": np.arange(6.0), "lon_deg": lon, "lat_deg": np.linspace(0.0, 5.0, 6), "alt_m": np.full(6, 1e5)}
+    lat = np.linspace(0.0, 5.0, 6)
+    cols = {"t_s": np.arange(6.0), "lon_deg": lon, "lat_deg": lat, "alt_m": np.linspace(1e5, 2e5, 6)}
     doc = export.geojson(cols)
     pieces = doc["features"][0]["geometry"]["coordinates"]
-    assert [len(p) for p in pieces] == [3, 3]
+    assert [len(p) for p in pieces] == [4, 4]
     for p in pieces:
         assert np.all(np.abs(np.diff(np.asarray(p)[:, 0])) < 180.0)
+    # the crossing, halfway between 179.5 and 180.5 (= -179.5): both pieces meet there
+    assert pieces[0][-1] == pytest.approx([180.0, 0.5 * (lat[2] + lat[3]), 1.5e5], abs=1e-6)
+    assert pieces[1][0] == pytest.approx([-180.0, 0.5 * (lat[2] + lat[3]), 1.5e5], abs=1e-6)
     root = ET.parse(mslv.write_kml(cols, tmp_path / "d.kml")).getroot()
     assert len(list(root.iter(KML + "LineString"))) == 4  # two pieces, at altitude and on the ground
 
 
-def test_a_failed_export_leaves_no_file(tmp_path):
-    with pytest.raises(KeyError):
-        mslv.write_kml({"t_s": np.arange(3.0)}, tmp_path / "x.kml")
-    with pytest.raises(KeyError):
-        mslv.write_geojson({"t_s": np.arange(3.0)}, tmp_path / "x.geojson")
-    assert list(tmp_path.iterdir()) == []
+def test_a_failed_export_leaves_no_file(tmp_path, monkeypatch, vega):
+    # the write fails at its last step (the rename into place): neither the file nor its
+    # temporary is left, and an earlier file of that name is untouched
+    (tmp_path / "old.kml").write_text("old")
+
+    def refuse(src, dst):
+        raise OSError(28, "No space left on device")
+    monkeypatch.setattr(export.os, "replace", refuse)
+    with pytest.raises(OSError, match="No space"):
+        mslv.write_kml(vega, tmp_path / "old.kml")
+    with pytest.raises(OSError, match="No space"):
+        mslv.write_geojson(vega, tmp_path / "x.geojson")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["old.kml"]
+    assert (tmp_path / "old.kml").read_text() == "old"
+
+
+def test_non_finite_rows_and_lone_points_are_left_out():
+    nan = float("nan")
+    cols = {"t_s": np.arange(5.0), "lon_deg": np.array([10.0, 10.1, nan, 10.3, 10.4]),
+            "lat_deg": np.array([1.0, 1.1, 1.2, 1.3, 1.4]), "alt_m": np.array([0.0, 1.0, 2.0, 3.0, 4.0])}
+    doc = export.geojson(cols, events=[(2.0, "at the NaN row", 2.0), (3.0, "fine", 3.0)])
+    assert [len(p) for p in doc["features"][0]["geometry"]["coordinates"]] == [4]
+    assert [f["properties"]["name"] for f in doc["features"][1:]] == ["fine"]
+    json.dumps(doc, allow_nan=False)  # strict JSON
+    # a track that ends one row past the date line: that row joins the piece through the crossing
+    one = {"t_s": np.arange(3.0), "lon_deg": np.array([179.0, 179.8, -179.9]), "lat_deg": np.zeros(3), "alt_m": np.zeros(3)}
+    assert [len(p) for p in export.geojson(one)["features"][0]["geometry"]["coordinates"]] == [3, 2]
+    single = {"t_s": np.array([0.0]), "lon_deg": np.array([5.0]), "lat_deg": np.array([5.0]), "alt_m": np.array([0.0])}
+    assert export.geojson(single)["features"][0]["geometry"]["coordinates"] == []
 
 
 def test_names_are_escaped_in_kml(tmp_path):

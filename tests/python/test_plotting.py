@@ -177,13 +177,13 @@ def test_ground_track_map_shows_the_track_and_the_impacts(vega_result, default_r
         assert any(c.get_gid() == "mslv-coastline" for c in ax.collections)
         x0, x1 = ax.get_xlim()
         y0, y1 = ax.get_ylim()
-        lon = (result.trajectory["lon_deg"] + 180.0) % 360.0 - 180.0
+        lon = (result.trajectory["lon_deg"] - x0) % 360.0 + x0  # the map's own longitude range
         lat = result.trajectory["lat_deg"]
         assert x0 <= lon.min() and lon.max() <= x1 and y0 <= lat.min() and lat.max() <= y1
         drops = [d for d in result.summary["drops"] if d["impacted"]]
         assert drops
         for d in drops:
-            assert x0 <= d["lon_deg"] <= x1 and y0 <= d["lat_deg"] <= y1
+            assert x0 <= (d["lon_deg"] - x0) % 360.0 + x0 <= x1 and y0 <= d["lat_deg"] <= y1
         fig.draw_without_rendering()
         texts = {lab.get_text() for lab in plotting.placed_labels(fig)}
         assert {d["name"] for d in drops} <= texts
@@ -194,3 +194,44 @@ def test_plot_all_reports_progress(tmp_path, default_result):
     paths = plotting.plot_all(default_result, tmp_path, progress=lambda i, n, name: seen.append((i, n, name)))
     assert [s[0] for s in seen] == list(range(1, 16)) and {s[1] for s in seen} == {15}
     assert [s[2] for s in seen] == [p.rsplit("/", 1)[-1][:-4] for p in paths]
+
+
+def test_a_track_across_the_date_line_gets_a_map_of_its_own_size():
+    # 170 E eastwards to 170 W at 10-20 N: 20 deg of longitude, not the whole world
+    lon = np.concatenate([np.linspace(170.0, 180.0, 20, endpoint=False), np.linspace(-180.0, -170.0, 20)])
+    cols = {"t_s": np.arange(40.0), "lon_deg": lon, "lat_deg": np.linspace(10.0, 20.0, 40), "alt_m": np.full(40, 1e5)}
+    fig = plotting.figure("ground_track", cols, events=[(5.0, "a", 0.0), (30.0, "b", 0.0)])
+    ax = fig.axes[0]
+    x0, x1 = ax.get_xlim()
+    assert 20.0 < x1 - x0 < 60.0
+    assert abs((0.5 * (x0 + x1)) % 360.0 - 180.0) < 5.0  # centred near the date line
+    track = ax.get_lines()[0].get_xdata()
+    assert np.all(np.abs(np.diff(track[np.isfinite(track)])) < 1.0)  # drawn in one piece
+    shores = next(c for c in ax.collections if c.get_gid() == "mslv-coastline")
+    assert len(shores.get_segments()) > 0  # Fiji and its neighbours lie here
+    fig.draw_without_rendering()
+    ticks = [t.get_text() for t in ax.get_xticklabels() if t.get_text()]
+    assert all(-180.0 <= float(t.replace("\u2212", "-")) <= 180.0 for t in ticks)
+
+
+def test_events_are_numbered_in_time_order_whatever_order_they_come_in():
+    cols = {"t_s": np.linspace(0.0, 300.0, 301), "alt_m": np.linspace(0.0, 3e5, 301),
+            "thrust_N": np.full(301, 1e5)}
+    events = [(50.0, "a", 0.0), (50.6, "c", 0.0), (50.3, "b", 0.0), (200.0, "d", 0.0)]
+    fig = plotting.figure("thrust", cols, events=events)
+    fig.draw_without_rendering()
+    texts = [lab.get_text() for lab in plotting.placed_labels(fig)]
+    assert set().union(*[_numbers(t) for t in texts]) == {1, 2, 3, 4}
+    key = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert [k.split()[-1] for k in key] == ["a", "b", "c", "d"]
+
+
+def test_plots_of_a_trajectory_with_few_columns(tmp_path):
+    # output.columns without q_Pa: the Mach plot spans the flight instead of being left out
+    m = mslv.load_mission(mslv.data_path("missions", "mslv_default.toml"))
+    m.output.columns = ["t_s", "alt_m", "stage", "mach", "speed_m_s"]
+    r = mslv.simulate(m)
+    names = {p.rsplit("/", 1)[-1] for p in plotting.plot_all(r, tmp_path)}
+    assert {"mach.png", "altitude.png"} <= names and "ground_track.png" not in names
+    ax = plotting.figure("mach", r).axes[0]
+    assert ax.get_xlim()[1] == pytest.approx(r.trajectory["t_s"][-1])
