@@ -28,6 +28,9 @@ option(MSLV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 # target (library, tests, CLI, fuzzers) and compiles toml++ into the loader from its headers, so
 # that the parser is instrumented too.
 set(MSLV_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
+# toml++ compiled into the loader from its headers instead of linked as libtomlplusplus: one
+# runtime dependency fewer (scripts/build-wheel.sh uses it; sanitizer and fuzzer builds imply it).
+option(MSLV_TOML_HEADER_ONLY "Compile toml++ from its headers (no libtomlplusplus at run time)" OFF)
 option(MSLV_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 if(MSLV_BUILD_FUZZERS)
   add_compile_options(-fsanitize=fuzzer-no-link)  # coverage feedback from the library, not only the targets
@@ -110,7 +113,7 @@ endif()
 target_link_libraries(mslv
   PUBLIC Eigen3::Eigen
   PRIVATE ${MSLV_SUNDIALS_LIBS})
-if(MSLV_SANITIZE OR MSLV_BUILD_FUZZERS)
+if(MSLV_SANITIZE OR MSLV_BUILD_FUZZERS OR MSLV_TOML_HEADER_ONLY)
   # toml++ from its headers (TOML_HEADER_ONLY defaults to 1), instrumented with the rest.
   get_target_property(MSLV_TOML_INCLUDES tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
   target_include_directories(mslv SYSTEM PRIVATE ${MSLV_TOML_INCLUDES})

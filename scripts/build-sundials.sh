@@ -7,9 +7,9 @@
 #   scripts/build-sundials.sh [--source DIR] [--prefix DIR] [--enable-deb-src] [--jobs N]
 #
 # --source DIR      a SUNDIALS source tree (any 6.x or 7.x release: the folder holding its
-#                   top-level CMakeLists.txt). Without it, the source of the installed Debian
-#                   package (same version as the headers mslv is otherwise built with) is fetched
-#                   with `apt-get source sundials`, which needs deb-src entries in the apt sources.
+#                   top-level CMakeLists.txt). Without it, the source of the Debian package (the
+#                   installed libsundials-dev's version, else apt's candidate) is fetched with
+#                   `apt-get source sundials`, which needs deb-src entries in the apt sources.
 # --enable-deb-src  explicit consent to add them: writes /etc/apt/sources.list.d/mslv-deb-src.sources
 #                   (a deb-src copy of the Debian entries already configured) and runs
 #                   apt-get update. Without this flag the apt sources are never changed.
@@ -44,8 +44,14 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 mkdir -p "$WORK"
 
 if [ -z "$SOURCE" ]; then
+  # The version of the installed libsundials-dev (its headers match), else the one apt would
+  # install (the lean path, scripts/setup.sh --lean-sundials, never installs it).
   version="$(dpkg-query -W -f='${Version}' libsundials-dev 2>/dev/null || true)"
-  [ -n "$version" ] || { echo "build-sundials.sh: libsundials-dev is not installed (scripts/setup.sh --packages-only), or pass --source DIR" >&2; exit 2; }
+  if [ -z "$version" ]; then
+    version="$(apt-cache policy libsundials-dev 2>/dev/null | awk '/Candidate:/ { print $2 }')"
+    [ "$version" != "(none)" ] || version=""
+  fi
+  [ -n "$version" ] || { echo "build-sundials.sh: apt knows no libsundials-dev (run apt-get update), or pass --source DIR" >&2; exit 2; }
   SOURCE="$(find "$WORK/debian" -mindepth 2 -maxdepth 2 -name CMakeLists.txt -printf '%h\n' 2>/dev/null | head -n1 || true)"
   if [ -z "$SOURCE" ] || [ "$(cat "$WORK/debian/.version" 2>/dev/null)" != "$version" ]; then
     # deb-src entries in the apt sources (enabled ones, in the files apt reads).

@@ -2,10 +2,10 @@
 # All tests: build (installing missing packages), every C++ test through ctest (C++ tests, CLI
 # tests, the hostile corpus, valgrind on the shipped missions, the find_package consumer), the
 # same under ASan + UBSan (scripts/sanitize.sh), a short run of each fuzzer (scripts/fuzz.sh;
-# MSLV_FUZZ_SECONDS per target, default 15), then the Python tests: a fresh venv (in a temporary
-# folder) gets the package pip-installed with its test extras, and pytest runs tests/python and
-# tests/bench (the scipy baseline's agreement) against it; tests/python/test_docs.py runs every
-# code block of README.md and docs/.
+# MSLV_FUZZ_SECONDS per target, default 15), then the Python tests: the wheel is built
+# (scripts/build-wheel.sh), a fresh venv (in a temporary folder) gets it pip-installed with its
+# test extras, and pytest runs tests/python and tests/bench (the scipy baseline's agreement)
+# against it; tests/python/test_docs.py runs every code block of README.md and docs/.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${MSLV_BUILD_DIR:-$ROOT/build}"
@@ -17,6 +17,12 @@ ctest --test-dir "$BUILD_DIR" --output-on-failure
 
 WORK="$(mktemp -d "${TMPDIR:-/tmp}/mslv-pytest.XXXXXX")"
 trap 'rm -rf "$WORK"' EXIT
-"$ROOT/scripts/setup.sh" --packages-only --venv "$WORK/venv" --extras "test,pandas,campaign,dask"
+# The Python tests run against the wheel users install: built and repaired by build-wheel.sh,
+# then pip-installed into a fresh venv with the test extras (tests/python/test_wheel.py checks
+# that it carries its libraries).
+WHEEL="$("$ROOT/scripts/build-wheel.sh" --out "$WORK/dist")"
+"${MSLV_PYTHON:-python3}" -m venv "$WORK/venv"
+"$WORK/venv/bin/python" -m pip install -q --disable-pip-version-check "$WHEEL[test,pandas,campaign,dask]"
 cd "$ROOT"
-MSLV_BUILD_DIR="$BUILD_DIR" MSLV_CPP_RUN="$BUILD_DIR/mslv-run" "$WORK/venv/bin/python" -m pytest -p no:cacheprovider -q -rs tests/python tests/bench
+MSLV_WHEEL="$WHEEL" MSLV_BUILD_DIR="$BUILD_DIR" MSLV_CPP_RUN="$BUILD_DIR/mslv-run" \
+  "$WORK/venv/bin/python" -m pytest -p no:cacheprovider -q -rs tests/python tests/bench

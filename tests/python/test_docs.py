@@ -39,7 +39,9 @@ NOT_RUN = {
     ("README.md", "find_package(mslv REQUIRED)"): "CMake fragment: tests/consumer builds it against the installed package",
     ("README.md", "#include <mslv/io/mission_loader.hpp>"): "C++ fragment: tests/consumer/main.cpp is the program",
     ("performance.md", "scripts/build-sundials.sh --enable-deb-src"): "the benchmark set-up (minutes)",
-    ("python.md", "python3 -m venv .venv"): "installs the package: what the README's commands do",
+    ("python.md", '".[pandas]" for to_pandas()'): "installs the package: what the README's commands do",
+    ("python.md", "pip install dist/mslv-0.1.0-*.whl"): "installs the wheel: scripts/test.sh installs it and runs "
+                                                        "these tests against it",
     ("python.md", "--config-settings=cmake.define.SUNDIALS_DIR"): "installs the package against a local SUNDIALS",
     ("testbed.md", "guidance_pitch(sim.state(), sim.time_s())"): "C++ fragment (the host's guidance is the reader's): "
                                                                  "examples/testbed_loop is the complete program, run by ctest",
