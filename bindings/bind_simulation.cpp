@@ -5,6 +5,7 @@
 #include <cstring>
 #include <sstream>
 
+#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 
 #include "bindings.hpp"
@@ -351,6 +352,45 @@ void bind_simulation(py::module_& m) {
            "FlightConditions at time_s (calls the steering law once).")
       .def("navigation", [](PySimulation& s) { return checked(s).navigation(); },
            "NavigationState at time_s: geodetic, ECI/ECEF/NED position and velocity, attitude, specific force.")
+      .def(
+          "linearise",
+          [](PySimulation& s, std::optional<std::vector<double>> x, std::optional<std::vector<double>> u) {
+            const Simulation& sim = checked(s);
+            StateVector xs = sim.state();
+            if (x) {
+              if (x->size() != kStateSize)
+                throw ConfigError("linearise: x must have " + std::to_string(kStateSize) + " values (mslv.STATE_NAMES), got " +
+                                  std::to_string(x->size()));
+              std::copy(x->begin(), x->end(), xs.begin());
+            }
+            std::array<double, kInputSize> us{};
+            if (u) {
+              if (u->size() != kInputSize)
+                throw ConfigError("linearise: u must have 3 values (alpha_rad, beta_rad, throttle), got " + std::to_string(u->size()));
+              std::copy(u->begin(), u->end(), us.begin());
+            }
+            const Linearisation L = sim.linearisation(xs, u ? &us : nullptr);
+            py::dict d;
+            d["t_s"] = L.t_s;
+            d["phase_index"] = L.phase_index;
+            d["stage_index"] = L.stage_index;
+            d["mode"] = L.mode == SteeringMode::kHold ? "hold" : "attitude";
+            d["x"] = to_array(std::vector<double>(L.x.begin(), L.x.end()));
+            d["xdot"] = to_array(std::vector<double>(L.xdot.begin(), L.xdot.end()));
+            d["u"] = to_array(std::vector<double>(L.u.begin(), L.u.end()));
+            d["A"] = Eigen::MatrixXd(L.A);
+            d["B"] = Eigen::MatrixXd(L.B);
+            d["A_closed"] = Eigen::MatrixXd(L.A_closed);
+            d["closed_loop"] = L.closed_loop;
+            return d;
+          },
+          py::arg("x") = py::none(), py::arg("u") = py::none(),
+          "The equations of motion linearised at time_s (docs/linearisation.md): a dict with A = df/dx\n"
+          "(14 x 14, the order of mslv.STATE_NAMES) and B = df/du (14 x 3, u = alpha_rad,\n"
+          "beta_rad, throttle) with the command held, A_closed with the phase's steering law feeding\n"
+          "back (NaN unless closed_loop), x, xdot = f(t, x, u), u, mode ('attitude' or 'hold'),\n"
+          "phase_index, stage_index. x: another state to linearise about (same time and segment);\n"
+          "u: the command to hold (default: the one realised at x). Exact (automatic differentiation).")
       .def("save_state", [](PySimulation& s) { return PySnapshot{s.sim->save_state(), s.failure}; },
            "Snapshot of the flight at time_s (cheap: no copy of the trajectory).")
       .def(

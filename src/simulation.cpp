@@ -143,6 +143,7 @@ struct Simulation::Impl final : OdeSystem {
   double hold_heading = 0.0;  // heading held by the current vertical-rise phase
   bool holding = false;       // the current phase is a vertical rise
   bool zero_attitude = false; // the current law flies alpha = beta = 0 (gravity turn, or the plan is over)
+  bool plan_finished = false; // finish_plan() ran: a gravity turn with the engine off flies on
   enum class Pending { kNone, kRoot, kStop } pending = Pending::kNone;
 
   std::vector<RootSpec> roots_spec;
@@ -658,6 +659,87 @@ struct Simulation::Impl final : OdeSystem {
     return compute_flight_conditions(kinematic_state(tt, y.data()), book.seg, env);
   }
 
+  /// A = df/dx, B = df/du and the closed-loop A at (t, xs) in the current segment, by one
+  /// AutoDiff evaluation each of the right-hand side the integrator flies (analysis/
+  /// linearisation.hpp). `u_held`: the command held open loop (default: the one realised at xs).
+  Linearisation linearise(const StateVector& xs, const std::array<double, kInputSize>* u_held) const {
+    Linearisation L;
+    L.t_s = t;
+    L.phase_index = phase;
+    L.stage_index = stage;
+    L.x = xs;
+    const FlightConditions fc = conditions(t, xs);
+    L.mode = fc.mode == SteeringMode::kHold ? SteeringMode::kHold : SteeringMode::kAttitude;
+    L.u = u_held ? *u_held : std::array<double, kInputSize>{fc.alpha_rad, fc.beta_rad, fc.throttle};
+    // The segment with constant AutoDiff numbers (no parameter directions: the derivative
+    // directions are the state's and the inputs').
+    const VehicleT<AutoDiff> vehicle_c = make_vehicle(mission.vehicle, ParameterSeeds{});
+    FlightSegmentT<AutoDiff> seg;
+    seg.stage = &vehicle_c.stages[static_cast<std::size_t>(stage)];
+    seg.thrusting = book.seg.thrusting;
+    seg.ignition_time_s = AutoDiff(book.seg.ignition_time_s);
+    seg.stage_ignition_mass_kg = AutoDiff(book.seg.stage_ignition_mass_kg);
+    seg.burnout_mass_kg = AutoDiff(book.seg.burnout_mass_kg);
+    seg.phase_start_time_s = AutoDiff(book.seg.phase_start_time_s);
+    seg.max_thrust_accel_mps2 = book.seg.max_thrust_accel_mps2;
+    seg.throttle_curve = book.seg.throttle_curve;
+
+    struct Held final : SteeringT<AutoDiff> {  // the open-loop command: u, seeded or not
+      SteeringCommandT<AutoDiff> c;
+      SteeringCommandT<AutoDiff> command(const SteeringInputT<AutoDiff>&) const override { return c; }
+    };
+    // One evaluation with the law `law`: the state seeded in directions 0..6 (r .. m) when
+    // `seed_x`; a held command seeds the inputs in directions 0..2 (8 directions do not hold both).
+    auto evaluate = [&](bool seed_x, const SteeringT<AutoDiff>& law, std::array<AutoDiff, kStateSize>& xd) {
+      std::array<AutoDiff, kStateSize> xa;
+      for (std::size_t i = 0; i < kStateSize; ++i)
+        xa[i] = AutoDiff(xs[i], seed_x && i <= kMass ? derivative_direction(static_cast<int>(i), 1.0) : derivative_zeros(0));
+      FlightSegmentT<AutoDiff> sg = seg;
+      sg.steering = &law;
+      const FlightConditionsT<AutoDiff> f = compute_flight_conditions(kinematic_state(AutoDiff(t), xa.data()), sg, env);
+      flight_path_derivatives(f, env, xd.data());
+    };
+    auto held = [&](bool seed_u) {
+      Held h;
+      h.c.mode = L.mode;
+      for (int k = 0; k < kInputSize; ++k) {
+        const AutoDiff v(L.u[static_cast<std::size_t>(k)], seed_u ? derivative_direction(k, 1.0) : derivative_zeros(0));
+        (k == 0 ? h.c.alpha_rad : k == 1 ? h.c.beta_rad : h.c.throttle) = v;
+      }
+      return h;
+    };
+    std::array<AutoDiff, kStateSize> xd;
+    const Held fixed = held(false), seeded = held(true);
+    evaluate(true, fixed, xd);
+    for (std::size_t i = 0; i < kStateSize; ++i) {
+      L.xdot[i] = xd[i].value();
+      for (int j = 0; j <= static_cast<int>(kMass); ++j) L.A(static_cast<Eigen::Index>(i), j) = derivative_of(xd[i], j);
+    }
+    evaluate(false, seeded, xd);
+    for (std::size_t i = 0; i < kStateSize; ++i)
+      for (int k = 0; k < kInputSize; ++k) L.B(static_cast<Eigen::Index>(i), k) = derivative_of(xd[i], k);
+    // Closed loop: the phase's law (a gravity turn once the plan is over), rebuilt in AutoDiff
+    // from the start it was built with. Python and host-sampled laws cannot be differentiated.
+    std::unique_ptr<SteeringT<AutoDiff>> law;
+    const SteeringStartT<AutoDiff> start{AutoDiff(steering_start.t_s), AutoDiff(steering_start.gamma_rad), nullptr,
+                                         nullptr, steering_start.branch};
+    try {
+      law = plan_finished ? make_steering(GravityTurnConfig{}, start, ParameterSeeds{})
+                          : make_steering(phase_cfg().steering, start, ParameterSeeds{});
+    } catch (const ConfigError&) {
+      law.reset();
+    }
+    if (law) {
+      evaluate(true, *law, xd);
+      for (std::size_t i = 0; i < kStateSize; ++i)
+        for (int j = 0; j <= static_cast<int>(kMass); ++j) L.A_closed(static_cast<Eigen::Index>(i), j) = derivative_of(xd[i], j);
+      L.closed_loop = true;
+    } else {
+      L.A_closed.setConstant(std::numeric_limits<double>::quiet_NaN());
+    }
+    return L;
+  }
+
   /// The first quantity of the right-hand side at (tt, x) [flight-path state] that is not finite,
   /// as "name = value", or "" when all are (or when evaluating them fails): what a failed step
   /// reports instead of CVODE's flag. Steering laws are pure functions of their input (an
@@ -863,6 +945,7 @@ struct Simulation::Impl final : OdeSystem {
 
   void finish_plan() {
     // The flight plan is over: engine off, no steering, the stack as it now is (final rows).
+    plan_finished = true;
     book.seg.thrusting = false;
     book.seg.stage = &vehicle.stages[static_cast<std::size_t>(stage)];
     steering = make_steering(GravityTurnConfig{}, {t, x[kFlightPathAngle], nullptr});
@@ -1513,6 +1596,10 @@ const StateVector& Simulation::state() const { return impl_->x; }
 FlightConditions Simulation::flight_conditions() const { return impl_->conditions(impl_->t, impl_->x); }
 NavigationState Simulation::navigation() const {
   return navigation_state(flight_conditions(), impl_->env.earth.rotation_radps);
+}
+Linearisation Simulation::linearisation() const { return impl_->linearise(impl_->x, nullptr); }
+Linearisation Simulation::linearisation(const StateVector& x, const std::array<double, kInputSize>* u) const {
+  return impl_->linearise(x, u);
 }
 int Simulation::phase_index() const { return impl_->phase; }
 const std::string& Simulation::phase_name() const { return impl_->phase_cfg().name; }

@@ -2992,6 +2992,15 @@ class Simulation:
         """
         FlightConditions at time_s (calls the steering law once).
         """
+    def linearise(self, x: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] | None = None, u: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] | None = None) -> dict:
+        """
+        The equations of motion linearised at time_s (docs/linearisation.md): a dict with A = df/dx
+        (14 x 14, the order of mslv.STATE_NAMES) and B = df/du (14 x 3, u = alpha_rad,
+        beta_rad, throttle) with the command held, A_closed with the phase's steering law feeding
+        back (NaN unless closed_loop), x, xdot = f(t, x, u), u, mode ('attitude' or 'hold'),
+        phase_index, stage_index. x: another state to linearise about (same time and segment);
+        u: the command to hold (default: the one realised at x). Exact (automatic differentiation).
+        """
     def navigation(self) -> NavigationState:
         """
         NavigationState at time_s: geodetic, ECI/ECEF/NED position and velocity, attitude, specific force.

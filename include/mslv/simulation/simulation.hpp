@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "mslv/analysis/linearisation.hpp"
 #include "mslv/analysis/navigation_state.hpp"
 #include "mslv/core/state.hpp"
 #include "mslv/dynamics/flight_conditions.hpp"
@@ -88,6 +89,12 @@ class Simulation {
   /// Position, velocity, attitude and specific force at time_s() in the frames a testbed reads
   /// (geodetic, ECI, ECEF, NED, body; analysis/navigation_state.hpp).
   NavigationState navigation() const;
+  /// The equations of motion linearised at time_s() about state(): A = df/dx and B = df/du
+  /// open loop, and A with the phase's law feeding back (analysis/linearisation.hpp).
+  Linearisation linearisation() const;
+  /// The same about another state `x` at time_s() in the current segment, with the command `u`
+  /// (alpha, beta, throttle) held, or the one realised at `x` when `u` is null.
+  Linearisation linearisation(const StateVector& x, const std::array<double, kInputSize>* u = nullptr) const;
   int phase_index() const;            ///< 0-based into mission().flight.phases
   const std::string& phase_name() const;
   int stage_index() const;            ///< 0-based lowest attached stage

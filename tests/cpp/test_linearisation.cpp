@@ -1,0 +1,132 @@
+// The linearised equations of motion (analysis/linearisation.hpp) against central finite
+// differences of the right-hand side's values at neighbouring states and commands, taken here,
+// outside the code under test: open loop (command held) and closed loop (the phase's law
+// feeding back), in every phase of two shipped missions; and the structure physics dictates.
+#include <cmath>
+#include <string>
+
+#include "catch_compat.hpp"
+#include "mslv/io/mission_loader.hpp"
+#include "mslv/simulation/simulation.hpp"
+#include "test_support.hpp"
+
+using namespace mslv;
+
+namespace {
+
+constexpr int kN = static_cast<int>(kStateSize);
+
+Mission load(const std::string& name) { return load_mission(mslv_test::source_path("data/missions/" + name)); }
+
+/// Steps of the central differences: relative to the state's size, absolute for angles.
+double step(int j, double xj) {
+  switch (j) {
+    case kRadius: return 1.0;                   // m
+    case kLongitude: case kLatitude: case kFlightPathAngle: case kHeading: return 1e-6;  // rad
+    case kSpeed: return 1e-6 * std::max(1.0, std::abs(xj));  // m/s
+    default: return 1e-6 * std::abs(xj);       // mass
+  }
+}
+
+/// |ad - fd| within 2e-5 of the element, `row_tol` of the row's largest entry (rows have units), and
+/// three times the difference's own error, estimated by its change between steps h and 2h
+/// (truncation and the rounding of values that cancel).
+void check_close(const Eigen::MatrixXd& ad, const Eigen::MatrixXd& fd, const Eigen::MatrixXd& fd2,
+                 const std::string& what, double row_tol = 1e-7) {
+  for (Eigen::Index i = 0; i < fd.rows(); ++i) {
+    const double row = fd.row(i).cwiseAbs().maxCoeff();
+    for (Eigen::Index j = 0; j < fd.cols(); ++j) {
+      const double tol = 2e-5 * std::abs(fd(i, j)) + row_tol * row + 3.0 * std::abs(fd(i, j) - fd2(i, j)) + 1e-12;
+      INFO(what << ": row " << kStateNames[i] << ", column " << j << ": AD " << ad(i, j) << ", FD " << fd(i, j)
+                << " (at 2h " << fd2(i, j) << ")");
+      CHECK(std::abs(ad(i, j) - fd(i, j)) <= tol);
+    }
+  }
+}
+
+/// At the simulation's time: A, A_closed and B against central differences at steps h and 2h.
+void check_at(const Simulation& sim, const std::string& where) {
+  const Linearisation L = sim.linearisation();
+  const StateVector x = sim.state();
+  std::array<Eigen::MatrixXd, 2> fd_open, fd_closed, fd_b;
+  for (int s = 0; s < 2; ++s) {
+    fd_open[s].resize(kN, 7);
+    fd_closed[s].resize(kN, 7);
+    fd_b[s].resize(kN, kInputSize);
+    for (int j = 0; j < 7; ++j) {
+      const double h = step(j, x[j]) * (s + 1);
+      StateVector xp = x, xm = x;
+      xp[j] += h;
+      xm[j] -= h;
+      const Linearisation p = sim.linearisation(xp, &L.u), m = sim.linearisation(xm, &L.u);
+      const Linearisation pc = sim.linearisation(xp), mc = sim.linearisation(xm);
+      for (int i = 0; i < kN; ++i) {
+        fd_open[s](i, j) = (p.xdot[i] - m.xdot[i]) / (2.0 * h);
+        fd_closed[s](i, j) = (pc.xdot[i] - mc.xdot[i]) / (2.0 * h);
+      }
+    }
+    for (int k = 0; k < kInputSize; ++k) {
+      // At full throttle a throttle above 1 is clamped: the one-sided difference from below,
+      // which is what B's throttle column is (analysis/linearisation.hpp).
+      const bool full = k == 2 && L.u[2] >= 1.0;
+      const double h = (k < 2 ? 1e-5 : 1e-6) * (s + 1);  // rad, or of the throttle
+      std::array<double, kInputSize> up = L.u, um = L.u;
+      if (!full) up[k] += h;
+      um[k] -= h;
+      const Linearisation p = sim.linearisation(x, &up), m = sim.linearisation(x, &um);
+      for (int i = 0; i < kN; ++i) fd_b[s](i, k) = (p.xdot[i] - m.xdot[i]) / ((full ? 1.0 : 2.0) * h);
+    }
+  }
+  check_close(L.A.leftCols(7), fd_open[0], fd_open[1], where + " A");
+  check_close(L.B, fd_b[0], fd_b[1], where + " B");
+  REQUIRE(L.closed_loop);
+  // A flight-path-rate law's alpha comes from an iterative solve whose implicit derivative uses
+  // a numerical slope (flight_conditions.hpp, solve_alpha_general): 1e-6 of the row there.
+  check_close(L.A_closed.leftCols(7), fd_closed[0], fd_closed[1], where + " A_closed", 1e-6);
+  // the running integrals never feed back; the value is the integrator's right-hand side
+  CHECK(L.A.rightCols(kN - 7).cwiseAbs().maxCoeff() == 0.0);
+  CHECK(L.A_closed.rightCols(kN - 7).cwiseAbs().maxCoeff() == 0.0);
+  for (int i = 0; i < kN; ++i) CHECK(std::isfinite(L.xdot[i]));
+}
+
+}  // namespace
+
+TEST_CASE("Jacobians agree with central differences in every phase of the default mission and VEGA",
+          "[linearisation]") {
+  for (const char* name : {"mslv_default.toml", "vega.toml"}) {
+    const Mission m = load(name);
+    Simulation probe(m);
+    probe.run();
+    std::vector<double> times;
+    for (const EventRecord& e : probe.events()) times.push_back(e.t_s);
+    Simulation sim(m);
+    double last = 0.0;
+    for (double te : times) {  // the middle of each segment between events
+      const double tm = 0.5 * (last + te);
+      last = te;
+      if (tm <= sim.time_s()) continue;
+      sim.advance_to(tm);
+      if (sim.finished()) break;
+      INFO(name << " at t = " << sim.time_s() << " s, phase '" << sim.phase_name() << "'");
+      check_at(sim, std::string(name) + " t=" + std::to_string(sim.time_s()));
+    }
+  }
+}
+
+TEST_CASE("Jacobian structure: a vertical rise holds gamma and chi, mass flow is the stage's", "[linearisation]") {
+  const Mission m = load("mslv_default.toml");
+  Simulation sim(m);
+  sim.advance_to(3.0);  // in the vertical rise
+  const Linearisation L = sim.linearisation();
+  REQUIRE(L.mode == SteeringMode::kHold);
+  for (int j = 0; j < kN; ++j) {
+    CHECK(L.A(kFlightPathAngle, j) == 0.0);
+    CHECK(L.A(kHeading, j) == 0.0);
+  }
+  CHECK(L.B(kFlightPathAngle, 0) == 0.0);
+  CHECK(L.B(kHeading, 1) == 0.0);
+  // dr/dt = V sin(gamma): d/dV = sin(gamma) = 1 at the vertical
+  CHECK_THAT(L.A(kRadius, kSpeed), Catch::Matchers::WithinAbs(std::sin(sim.state()[kFlightPathAngle]), 1e-15));
+  // dm/dt = -mdot(throttle): d/dthrottle = -mdot at full throttle = xdot_m / 1
+  CHECK_THAT(L.B(kMass, 2), Catch::Matchers::WithinRel(L.xdot[kMass] / L.u[2], 1e-12));
+}

@@ -1,0 +1,112 @@
+"""mslv.linearise: the kinematic rows of A against the flight-path equations (theory.md section
+3: r' = V sin(gamma), lambda' = V cos(gamma) sin(chi) / (r cos(phi)), phi' = V cos(gamma)
+cos(chi) / r), differentiated by hand here; B against central differences through the API;
+exports; what cannot be differentiated."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import mslv
+from conftest import DEFAULT_MISSION
+
+
+@pytest.fixture(scope="module")
+def lin():
+    return mslv.linearise(DEFAULT_MISSION, times=[3.0, 30.0, 120.0, 300.0, 520.0])
+
+
+def test_shapes_names_and_times(lin):
+    assert len(lin) == 5 and lin.A.shape == (5, 14, 14) and lin.B.shape == (5, 14, 3)
+    assert list(lin.t_s) == [3.0, 30.0, 120.0, 300.0, 520.0]
+    assert lin.mode[0] == "hold" and lin.mode[1] == "attitude"
+    assert lin.index("gamma_rad") == 4 and lin.index("throttle") == 2
+    with pytest.raises(KeyError, match="unknown state or input 'gama'"):
+        lin.index("gama")
+    assert np.all(lin.closed_loop)
+    assert np.all(lin.A[:, :, 7:] == 0.0)  # the running integrals never feed back
+
+
+def test_kinematic_rows_are_the_flight_path_equations_differentiated_by_hand(lin):
+    r, lon, lat, v, g, chi = (lin.x[:, k] for k in range(6))
+    i = {n: lin.index(n) for n in ("r_m", "lon_rad", "lat_rad", "speed_m_s", "gamma_rad", "chi_rad")}
+    for k in range(len(lin)):
+        A = lin.A[k]
+        # r' = V sin(gamma)
+        assert A[i["r_m"], i["speed_m_s"]] == pytest.approx(math.sin(g[k]), rel=1e-14, abs=1e-16)
+        assert A[i["r_m"], i["gamma_rad"]] == pytest.approx(v[k] * math.cos(g[k]), rel=1e-13, abs=1e-12)
+        assert A[i["r_m"], i["r_m"]] == 0.0 and A[i["r_m"], i["chi_rad"]] == 0.0
+        # phi' = V cos(gamma) cos(chi) / r
+        assert A[i["lat_rad"], i["r_m"]] == pytest.approx(-v[k] * math.cos(g[k]) * math.cos(chi[k]) / r[k] ** 2,
+                                                          rel=1e-12, abs=1e-25)
+        assert A[i["lat_rad"], i["chi_rad"]] == pytest.approx(-v[k] * math.cos(g[k]) * math.sin(chi[k]) / r[k],
+                                                              rel=1e-12, abs=1e-20)
+        # lambda' = V cos(gamma) sin(chi) / (r cos(phi))
+        assert A[i["lon_rad"], i["lat_rad"]] == pytest.approx(
+            v[k] * math.cos(g[k]) * math.sin(chi[k]) * math.sin(lat[k]) / (r[k] * math.cos(lat[k]) ** 2),
+            rel=1e-12, abs=1e-20)
+        assert A[i["lon_rad"], i["speed_m_s"]] == pytest.approx(
+            math.cos(g[k]) * math.sin(chi[k]) / (r[k] * math.cos(lat[k])), rel=1e-12, abs=1e-22)
+        # the kinematics do not depend on the command
+        assert np.all(lin.B[k, :3, :] == 0.0)
+
+
+def test_b_against_central_differences_through_the_api():
+    sim = mslv.Simulation(mslv.load_mission(DEFAULT_MISSION))
+    sim.advance_to(60.0)
+    d = sim.linearise()
+    u = np.asarray(d["u"])
+    for k, h in ((0, 1e-5), (1, 1e-5)):  # alpha, beta (the throttle is at its limit: one-sided)
+        up, um = u.copy(), u.copy()
+        up[k] += h
+        um[k] -= h
+        fd = (np.asarray(sim.linearise(u=list(up))["xdot"]) - np.asarray(sim.linearise(u=list(um))["xdot"])) / (2 * h)
+        scale = np.abs(fd[:7]).max()
+        np.testing.assert_allclose(d["B"][:7, k], fd[:7], rtol=2e-5, atol=1e-8 * scale)
+    # linearising about a neighbouring state: its xdot is the model's there
+    x = np.asarray(d["x"])
+    x2 = x.copy()
+    x2[3] += 1.0
+    d2 = sim.linearise(x=list(x2))
+    assert np.asarray(d2["x"])[3] == x[3] + 1.0 and not np.array_equal(d2["xdot"], d["xdot"])
+    with pytest.raises(mslv.ConfigError, match="x must have 14 values"):
+        sim.linearise(x=[1.0, 2.0])
+    with pytest.raises(mslv.ConfigError, match="u must have 3 values"):
+        sim.linearise(u=[0.0])
+
+
+def test_eigenvalues_and_npz(lin, tmp_path):
+    ev = lin.eigenvalues()
+    assert ev.shape == (5, 7)
+    for k in range(5):  # the eigenvalues of the flight-state block, by an independent solver
+        ref = np.linalg.eigvals(lin.A[k, :7, :7])
+        assert sorted(np.round(ref, 12), key=lambda z: (z.real, z.imag)) == \
+            sorted(np.round(ev[k], 12), key=lambda z: (z.real, z.imag))
+    p = lin.to_npz(tmp_path / "lin.npz")
+    back = np.load(p)
+    np.testing.assert_array_equal(back["A"], lin.A)
+    assert list(back["state_names"]) == list(mslv.STATE_NAMES) and list(back["input_names"]) == list(mslv.INPUT_NAMES)
+    assert [f.name for f in tmp_path.iterdir()] == ["lin.npz"]
+
+
+def test_python_steering_has_no_closed_loop():
+    m = mslv.load_mission(DEFAULT_MISSION)
+
+    def steer(inp):
+        return mslv.SteeringCommand(alpha_rad=math.radians(-3.0) if inp.phase_time_s < 4.0 else 0.0, beta_rad=0.0,
+                                    throttle=1.0)
+    assert m.phases[1].name == "S1 turn"
+    m.phases[1].steering = mslv.ExternalSteeringConfig()
+    lin = mslv.linearise(m, times=[10.0, 40.0], steering=steer)
+    assert not lin.closed_loop[1] and np.all(np.isnan(lin.A_closed[1]))
+    assert np.all(np.isfinite(lin.A[1])) and np.all(np.isfinite(lin.B[1]))
+
+
+def test_default_times_are_the_rows_without_events(default_result):
+    lin = mslv.linearise(default_result)
+    t = default_result.trajectory["t_s"]
+    ev = default_result.trajectory["event"]
+    assert list(lin.t_s) == sorted(set(t[ev == 0].tolist()))
