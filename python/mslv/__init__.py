@@ -40,7 +40,7 @@ from .design import (  # noqa: F401
 )
 from .result import Result, Trajectory
 from .export import write_geojson, write_kml
-from .linearisation import INPUT_NAMES, Linearisation, linearise
+from .linearisation import INPUT_NAMES, LinearAnalysis, Linearisation, linear_analysis, linearise
 from .batch import BatchResult, run_batch
 from .campaign import (  # noqa: F401
     campaign_statistics, drop_ellipses, load_dispersions, monte_carlo, plot_campaign, read_campaign, with_dispersions,
@@ -58,7 +58,7 @@ __all__ = [
     "sensitivities", "target", "optimise", "OptimiseResult", "parameters", "get_parameter", "set_parameter", "outputs", "save_mission",
     "Sensitivities", "TargetResult", "OUTPUT_NAMES", "STATE_NAMES", "run_batch", "BatchResult", "__version__",
     "monte_carlo", "with_dispersions", "load_dispersions", "campaign_statistics", "drop_ellipses", "read_campaign", "plot_campaign",
-    "write_kml", "write_geojson", "linearise", "Linearisation", "INPUT_NAMES",
+    "write_kml", "write_geojson", "linearise", "Linearisation", "INPUT_NAMES", "linear_analysis", "LinearAnalysis",
 ]
 
 

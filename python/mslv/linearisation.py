@@ -11,14 +11,15 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass, field
-from typing import Any, Dict, List, Optional, Sequence, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
 from . import _core
 from .design import STATE_NAMES
 
-__all__ = ["INPUT_NAMES", "FLIGHT_STATE", "Linearisation", "linearise"]
+__all__ = ["INPUT_NAMES", "FLIGHT_STATE", "DEFAULT_SCALES", "GramianReport", "LinearAnalysis", "Linearisation",
+           "linear_analysis", "linearise"]
 
 #: The inputs u, the columns of B.
 INPUT_NAMES = ("alpha_rad", "beta_rad", "throttle")
@@ -164,3 +165,141 @@ def linearise(source: Any, times: Optional[Sequence[float]] = None, *, steering:
         stage_index=np.asarray([r["stage_index"] for r in rows], dtype=int),
         mode=[str(r["mode"]) for r in rows], closed_loop=np.asarray([bool(r["closed_loop"]) for r in rows]),
         phase_names=phases)
+
+
+# ---- state-transition matrix and Gramians ---------------------------------------------------
+
+#: Default scales of the flight state and the inputs for the Gramians (what counts as "one unit"
+#: of each, so that ranks and condition numbers compare like with like): 1 km, 1 mrad (about
+#: 6 km on the ground), 10 m/s, 1 mrad, 10 kg; 1 deg of alpha and beta, 0.1 of throttle.
+DEFAULT_SCALES: Dict[str, float] = {
+    "r_m": 1000.0, "lon_rad": 1e-3, "lat_rad": 1e-3, "speed_m_s": 10.0, "gamma_rad": 1e-3, "chi_rad": 1e-3,
+    "mass_kg": 10.0, "alpha_rad": float(np.radians(1.0)), "beta_rad": float(np.radians(1.0)), "throttle": 0.1,
+}
+
+
+@dataclass
+class GramianReport:
+    """Singular values (largest first), numerical rank, condition number and weakest direction
+    (unit vector over :data:`FLIGHT_STATE`, in scaled units) of a Gramian."""
+
+    gramian: np.ndarray
+    singular_values: np.ndarray
+    rank: int
+    condition: float
+    weakest_direction: np.ndarray
+
+    @staticmethod
+    def of(w: np.ndarray, rank_tol: float) -> "GramianReport":
+        w = 0.5 * (w + w.T)
+        u, s, _ = np.linalg.svd(w)
+        rank = int(np.sum(s > rank_tol * s[0])) if s[0] > 0 else 0
+        cond = float(s[0] / s[-1]) if s[-1] > 0 else float("inf")
+        return GramianReport(w, s, rank, cond, u[:, -1])
+
+
+@dataclass
+class LinearAnalysis:
+    """The linear model of the flight over a window [t0, t1] inside one segment.
+
+    ``Phi[k]`` = Phi(t_s[k], t0) is the state-transition matrix of the 7 flight-state variables
+    (r .. m; the running integrals do not feed back), from dPhi/dt = A(t) Phi, Phi(t0) = I, in SI
+    units. The Gramians are in scaled units (``scales``): controllability
+    W_c = int Phi(t1, tau) B B^T Phi(t1, tau)^T dtau over the chosen inputs, observability
+    W_o = int Phi(tau, t0)^T C^T C Phi(tau, t0) dtau over the chosen sensors.
+    """
+
+    t_s: np.ndarray
+    Phi: np.ndarray
+    linearisation: Linearisation
+    inputs: List[str]
+    sensors: List[str]
+    closed_loop: bool
+    scales: Dict[str, float]
+    controllability: GramianReport
+    observability: GramianReport
+    state_names: Sequence[str] = FLIGHT_STATE
+
+    def __repr__(self) -> str:
+        return (f"LinearAnalysis({self.t_s[0]:.3f}-{self.t_s[-1]:.3f} s, controllability rank "
+                f"{self.controllability.rank}/7 with {', '.join(self.inputs)}, observability rank "
+                f"{self.observability.rank}/7 from {', '.join(self.sensors)})")
+
+
+def linear_analysis(source: Any, t0_s: float, t1_s: float, *, dt_s: float = 0.5,
+                    inputs: Sequence[str] = INPUT_NAMES, sensors: Sequence[str] = ("r_m", "speed_m_s"),
+                    closed_loop: bool = False, scales: Optional[Mapping[str, float]] = None,
+                    rank_tol: float = 1e-10, steering: Any = None) -> LinearAnalysis:
+    """State-transition matrix and Gramians of the flight of `source` over [t0_s, t1_s].
+
+    The window must lie inside one segment (no event in its interior: the linear model does not
+    cross a staging or a phase switch). Phi is integrated by the classical Runge-Kutta method on
+    steps of at most `dt_s` with A at the step ends and middles, taken on the nominal; the
+    Gramians by Simpson's rule on the same steps. `inputs`: columns of B (names of
+    :data:`INPUT_NAMES`); `sensors`: the state variables measured (names of
+    :data:`FLIGHT_STATE`, e.g. ("r_m", "speed_m_s") for altitude and speed, all six of position
+    and velocity for GNSS). `closed_loop`: use A_closed (the phase's law feeding back).
+    """
+    if not (np.isfinite(t0_s) and np.isfinite(t1_s) and t1_s > t0_s):
+        raise ValueError(f"linear_analysis: need t0_s < t1_s (got {t0_s}, {t1_s})")
+    if not dt_s > 0:
+        raise ValueError(f"linear_analysis: dt_s must be > 0 (got {dt_s})")
+    for name in inputs:
+        if name not in INPUT_NAMES:
+            raise ValueError(f"linear_analysis: unknown input {name!r} (inputs: {', '.join(INPUT_NAMES)})")
+    for name in sensors:
+        if name not in FLIGHT_STATE:
+            raise ValueError(f"linear_analysis: unknown sensor {name!r} (measurable: {', '.join(FLIGHT_STATE)})")
+    sc = dict(DEFAULT_SCALES)
+    sc.update(scales or {})
+    steps = 2 * int(np.ceil((t1_s - t0_s) / dt_s / 2.0))  # even, for Simpson's rule
+    h = (t1_s - t0_s) / steps
+    nodes = t0_s + 0.5 * h * np.arange(2 * steps + 1)  # step ends and middles
+    lin = linearise(source, nodes, steering=steering)
+    if len(lin) != len(nodes):
+        raise ValueError(f"linear_analysis: the flight ended at {lin.t_s[-1] if len(lin) else 0:.3f} s, before t1_s = {t1_s}")
+    moved = np.flatnonzero((lin.phase_index != lin.phase_index[0]) | (lin.stage_index != lin.stage_index[0]))
+    if moved.size:
+        k = int(moved[0])
+        raise ValueError(f"linear_analysis: the window [{t0_s}, {t1_s}] s crosses an event between "
+                         f"{lin.t_s[k - 1]:.3f} and {lin.t_s[k]:.3f} s (phase "
+                         f"'{lin.phase_names[lin.phase_index[k - 1]]}' -> '{lin.phase_names[lin.phase_index[k]]}'); "
+                         "choose a window inside one segment (ending before the event)")
+    A_all = (lin.A_closed if closed_loop else lin.A)[:, :7, :7]
+    if not np.all(np.isfinite(A_all)):
+        raise ValueError("linear_analysis: closed_loop=True needs a steering law that can be differentiated "
+                         "(not Python or sampled steering) over the window")
+    dx = np.array([sc[n] for n in FLIGHT_STATE])
+    du = np.array([sc[n] for n in inputs])
+    cols = [INPUT_NAMES.index(n) for n in inputs]
+    rows = [FLIGHT_STATE.index(n) for n in sensors]
+    # scaled: x~ = x / dx, u~ = u / du, y~ = y / dy (a sensor's unit: its state's scale)
+    At = A_all / dx[:, None] * dx[None, :]
+    Bt = lin.B[:, :7, :][:, :, cols] / dx[None, :, None] * du[None, None, :]
+    Ct = np.zeros((len(rows), 7))
+    for i, j in enumerate(rows):
+        Ct[i, j] = 1.0
+    Phi = np.empty((steps + 1, 7, 7))  # scaled Phi at the step ends
+    Phi[0] = np.eye(7)
+    for k in range(steps):
+        a0, am, a1 = At[2 * k], At[2 * k + 1], At[2 * k + 2]
+        p = Phi[k]
+        k1 = a0 @ p
+        k2 = am @ (p + 0.5 * h * k1)
+        k3 = am @ (p + 0.5 * h * k2)
+        k4 = a1 @ (p + h * k3)
+        Phi[k + 1] = p + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    # Simpson on the step ends: weights h/3 (1, 4, 2, 4, ..., 4, 1)
+    w = np.full(steps + 1, 2.0)
+    w[1::2] = 4.0
+    w[0] = w[-1] = 1.0
+    w *= h / 3.0
+    Bn = Bt[0::2]
+    inv = np.linalg.inv(Phi)
+    Wc_inner = sum(w[k] * inv[k] @ Bn[k] @ Bn[k].T @ inv[k].T for k in range(steps + 1))
+    Wc = Phi[-1] @ Wc_inner @ Phi[-1].T
+    Wo = sum(w[k] * Phi[k].T @ Ct.T @ Ct @ Phi[k] for k in range(steps + 1))
+    Phi_si = Phi * dx[None, :, None] / dx[None, None, :]  # back to SI: Phi = D Phi~ D^-1
+    return LinearAnalysis(t_s=nodes[0::2], Phi=Phi_si, linearisation=lin, inputs=list(inputs), sensors=list(sensors),
+                          closed_loop=closed_loop, scales=sc, controllability=GramianReport.of(Wc, rank_tol),
+                          observability=GramianReport.of(Wo, rank_tol))

@@ -110,3 +110,87 @@ def test_default_times_are_the_rows_without_events(default_result):
     t = default_result.trajectory["t_s"]
     ev = default_result.trajectory["event"]
     assert list(lin.t_s) == sorted(set(t[ev == 0].tolist()))
+
+
+# ---- state-transition matrix and Gramians -------------------------------------------------------
+def _planar_mission():
+    """The default mission on a non-rotating Earth from the equator due east: the flight stays in
+    the equatorial plane, and J2 is symmetric about it, so the out-of-plane motion (latitude,
+    heading) decouples from the in-plane one, and nothing depends on longitude."""
+    m = mslv.load_mission(DEFAULT_MISSION)
+    m.earth.rotation_radps = 0.0
+    m.launch.latitude_deg = 0.0
+    m.launch.azimuth_deg = 90.0
+    return m
+
+
+def _reference_phi(m, t0, t1, t_eval):
+    """Phi by another method: A on a fine grid (2401 times), splined, and dPhi/dt = A Phi by an
+    adaptive Dormand-Prince 8(5,3) (scipy) at tight tolerances."""
+    scipy = pytest.importorskip("scipy.integrate")
+    from scipy.interpolate import CubicSpline
+    fine = mslv.linearise(m, times=np.linspace(t0, t1, 2401))
+    spline = CubicSpline(fine.t_s, fine.A[:, :7, :7], axis=0)
+    sol = scipy.solve_ivp(lambda t, y: (spline(t) @ y.reshape(7, 7)).ravel(), (t0, t1), np.eye(7).ravel(),
+                          method="DOP853", rtol=1e-12, atol=1e-15, t_eval=t_eval)
+    assert sol.success
+    return sol.y.T.reshape(-1, 7, 7)
+
+
+def _worst_relative(phi, ref):
+    """Largest difference, element by element in the Gramians' scaled units, against the size
+    of the matrix, over the times."""
+    d = np.array([mslv.linearisation.DEFAULT_SCALES[n] for n in mslv.linearisation.FLIGHT_STATE])
+    scaled = lambda p: p / d[:, None] * d[None, :]  # noqa: E731
+    return max(np.abs(scaled(a) - scaled(b)).max() / np.abs(scaled(b)).max() for a, b in zip(phi, ref))
+
+
+def test_phi_against_an_independent_variational_integration():
+    m = mslv.load_mission(DEFAULT_MISSION)
+    # the coast between S2 and S3 (no thrust, no air worth the name): A is smooth
+    la = mslv.linear_analysis(m, 200.0, 400.0, dt_s=0.5)
+    assert np.allclose(la.Phi[0], np.eye(7), rtol=0, atol=0)
+    assert _worst_relative(la.Phi, _reference_phi(m, 200.0, 400.0, la.t_s)) < 1e-9
+    # in a burn through the air A jumps where the Mach number crosses a node of the drag table
+    # (dCd/dMach is piecewise constant) and kinks at the thrust curve's: both methods step over
+    # them, so they agree to first order in the step only (docs/linearisation.md, section 5)
+    la = mslv.linear_analysis(m, 20.0, 80.0, dt_s=0.5)
+    assert _worst_relative(la.Phi, _reference_phi(m, 20.0, 80.0, la.t_s)) < 2e-3
+
+
+def test_gramian_ranks_of_a_planar_flight():
+    m = _planar_mission()
+    lat, chi = 2, 5  # FLIGHT_STATE indices
+    # alpha and throttle act in the plane: latitude and heading cannot be reached
+    c = mslv.linear_analysis(m, 20.0, 80.0, inputs=("alpha_rad", "throttle")).controllability
+    assert c.rank == 5
+    assert np.abs(c.weakest_direction[[lat, chi]]).sum() > 0.999  # the uncontrollable pair
+    assert c.singular_values[5] < 1e-15 * c.singular_values[0]
+    # beta alone reaches the out-of-plane pair only; all three inputs reach everything
+    assert mslv.linear_analysis(m, 20.0, 80.0, inputs=("beta_rad",)).controllability.rank == 2
+    assert mslv.linear_analysis(m, 20.0, 80.0).controllability.rank == 7
+    # an altimeter sees the in-plane motion but not the longitude (nothing depends on it) nor the
+    # out-of-plane pair; adding longitude, then latitude, makes it 5, then 7
+    assert mslv.linear_analysis(m, 20.0, 80.0, sensors=("r_m",)).observability.rank == 4
+    assert mslv.linear_analysis(m, 20.0, 80.0, sensors=("r_m", "lon_rad")).observability.rank == 5
+    assert mslv.linear_analysis(m, 20.0, 80.0, sensors=("r_m", "lon_rad", "lat_rad")).observability.rank == 7
+
+
+def test_a_vertical_rise_is_not_controllable_by_alpha_or_beta():
+    # gamma and chi are held in a vertical rise: the attitude angles do nothing there
+    m = mslv.load_mission(DEFAULT_MISSION)
+    c = mslv.linear_analysis(m, 1.0, 7.0, inputs=("alpha_rad", "beta_rad")).controllability
+    assert c.rank == 0 and c.singular_values[0] == 0.0
+    assert mslv.linear_analysis(m, 1.0, 7.0, inputs=("throttle",)).controllability.rank >= 1
+
+
+def test_linear_analysis_refuses_windows_across_events_and_bad_names():
+    m = mslv.load_mission(DEFAULT_MISSION)
+    with pytest.raises(ValueError, match="crosses an event .* 'S1 turn' -> 'S2 burn'"):
+        mslv.linear_analysis(m, 80.0, 100.0)
+    with pytest.raises(ValueError, match="unknown input 'pitch'"):
+        mslv.linear_analysis(m, 20.0, 30.0, inputs=("pitch",))
+    with pytest.raises(ValueError, match="unknown sensor 'alt_m'"):
+        mslv.linear_analysis(m, 20.0, 30.0, sensors=("alt_m",))
+    with pytest.raises(ValueError, match="need t0_s < t1_s"):
+        mslv.linear_analysis(m, 30.0, 20.0)
