@@ -303,3 +303,96 @@ def linear_analysis(source: Any, t0_s: float, t1_s: float, *, dt_s: float = 0.5,
     return LinearAnalysis(t_s=nodes[0::2], Phi=Phi_si, linearisation=lin, inputs=list(inputs), sensors=list(sensors),
                           closed_loop=closed_loop, scales=sc, controllability=GramianReport.of(Wc, rank_tol),
                           observability=GramianReport.of(Wo, rank_tol))
+
+
+# ---- the linear model against the nonlinear one ---------------------------------------------------
+
+#: Mission fields whose change is a change of one initial state variable (the mass: the payload's),
+#: (key path, mission-file units per state unit)
+_INITIAL_STATE_KEY = {"r_m": ("launch.altitude_m", 1.0), "lon_rad": ("launch.longitude_deg", float(np.degrees(1.0))),
+                      "lat_rad": ("launch.latitude_deg", float(np.degrees(1.0))), "speed_m_s": ("launch.speed_m_s", 1.0),
+                      "gamma_rad": ("launch.flight_path_angle_deg", float(np.degrees(1.0))),
+                      "chi_rad": ("launch.azimuth_deg", float(np.degrees(1.0))), "mass_kg": ("vehicle.payload_mass_kg", 1.0)}
+
+
+@dataclass
+class LinearityReport:
+    """How well Phi predicts the nonlinear flight. ``error[i, j, k]``: for a change of initial
+    state variable ``variables[j]`` by ``sizes[i]`` of its scale, the relative error
+    |dx_nl - Phi dx0| / |dx_nl| at ``t_s[k]`` (norms in scaled units), where dx_nl is the
+    difference of two nonlinear flights and Phi dx0 the linear prediction."""
+
+    sizes: np.ndarray
+    variables: List[str]
+    t_s: np.ndarray
+    error: np.ndarray
+    scales: Dict[str, float]
+
+    def plot(self, path: "Union[str, os.PathLike[str]]") -> str:
+        """Relative error against time for each size (worst variable), and against size at the
+        window's end for each variable: a PNG (or SVG/PDF by the extension)."""
+        from .plotting import _figure, _save
+        fig, axes = _figure(1, 2, (11.0, 4.5))
+        ax = axes[0][0]
+        for i, s in enumerate(self.sizes):
+            ax.semilogy(self.t_s[1:], np.nanmax(self.error[i, :, 1:], axis=0), label=f"{s:g} x scale")
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("relative error of the linear prediction (worst variable)")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+        ax = axes[0][1]
+        for j, name in enumerate(self.variables):
+            ax.loglog(self.sizes, self.error[:, j, -1], marker="o", label=name)
+        ax.set_xlabel("initial change [scales]")
+        ax.set_ylabel(f"relative error at t = {self.t_s[-1]:.1f} s")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+        fig.suptitle("Linear against nonlinear model: the state-transition matrix's prediction")
+        d, name = os.path.split(os.fspath(path))
+        stem, ext = os.path.splitext(name)
+        return _save(fig, d or ".", stem, (ext[1:] or "png"))
+
+
+def compare_with_nonlinear(source: Any, t1_s: float, *, sizes: Sequence[float] = (1e-3, 1e-2, 1e-1, 1.0),
+                           variables: Sequence[str] = FLIGHT_STATE, dt_s: float = 0.5,
+                           scales: Optional[Mapping[str, float]] = None) -> LinearityReport:
+    """Flies the mission with each initial state variable changed by each size (times its scale)
+    and compares the change at every step end up to `t1_s` with Phi(t, 0) dx0 (closed loop: the
+    phase's law keeps steering in both). The initial state is set through the launch fields
+    (altitude, longitude, latitude, speed, flight-path angle, azimuth) and the payload mass, so the
+    flight's first segment must start the window: a first phase that is not a vertical rise (an
+    air launch), and no event before `t1_s`."""
+    mission = _mission(source)
+    sc = dict(DEFAULT_SCALES)
+    sc.update(scales or {})
+    la = linear_analysis(mission, 0.0, t1_s, dt_s=dt_s, closed_loop=True, scales=sc)
+    if la.linearisation.mode[0] == "hold":
+        raise ValueError("compare_with_nonlinear: the first phase is a vertical rise (gamma and chi held): "
+                         "start the flight in a steered phase (an air launch)")
+    times = la.t_s
+
+    def fly(m: "_core.Mission") -> np.ndarray:
+        sim = _core.Simulation(m)
+        out = [np.asarray(sim.state.to_numpy())[:7]]
+        for t in times[1:]:
+            sim.advance_to(float(t))
+            out.append(np.asarray(sim.state.to_numpy())[:7])
+        return np.asarray(out)
+    nominal = fly(mission)
+    d = np.array([sc[n] for n in FLIGHT_STATE])
+    err = np.full((len(sizes), len(variables), len(times)), np.nan)
+    from . import get_parameter, set_parameter
+    for j, name in enumerate(variables):
+        if name not in FLIGHT_STATE:
+            raise ValueError(f"compare_with_nonlinear: unknown variable {name!r} (of {', '.join(FLIGHT_STATE)})")
+        for i, size in enumerate(sizes):
+            m = mission.copy()
+            key, per_unit = _INITIAL_STATE_KEY[name]
+            set_parameter(m, key, get_parameter(m, key) + float(size) * sc[name] * per_unit)
+            dx_nl = fly(m) - nominal
+            dx0 = dx_nl[0]  # the initial change as the engine set it up
+            pred = np.einsum("kab,b->ka", la.Phi, dx0)
+            num = np.linalg.norm((dx_nl - pred) / d, axis=1)
+            den = np.linalg.norm(dx_nl / d, axis=1)
+            err[i, j] = np.where(den > 0, num / np.where(den > 0, den, 1.0), np.nan)
+    return LinearityReport(np.asarray(sizes, dtype=float), list(variables), times, err, sc)

@@ -194,3 +194,36 @@ def test_linear_analysis_refuses_windows_across_events_and_bad_names():
         mslv.linear_analysis(m, 20.0, 30.0, sensors=("alt_m",))
     with pytest.raises(ValueError, match="need t0_s < t1_s"):
         mslv.linear_analysis(m, 30.0, 20.0)
+
+
+def _air_launch():
+    """The default vehicle launched at 10 km, 300 m/s, 40 deg, in a gravity turn from t = 0
+    (no vertical rise): the initial state is the launch fields, and 0-60 s is one segment."""
+    m = mslv.load_mission(DEFAULT_MISSION)
+    m.flight.phases = m.flight.phases[1:]
+    m.phases[0].steering = mslv.GravityTurnConfig()
+    m.launch.altitude_m = 10000.0
+    m.launch.speed_mps = 300.0
+    m.launch.flight_path_angle_deg = 40.0
+    return m
+
+
+def test_phi_predicts_the_nonlinear_flight_to_first_order(tmp_path):
+    rep = mslv.linearisation.compare_with_nonlinear(_air_launch(), 60.0, sizes=(1e-2, 1e-1, 1.0))
+    assert rep.error.shape == (3, 7, len(rep.t_s))
+    assert np.all(rep.error[:, :, 0] == 0.0)  # at t0 the prediction is the change itself
+    # every column of Phi predicts its nonlinear change to 0.1 % at some size, 60 s later
+    assert np.all(np.nanmin(rep.error[:, :, -1], axis=0) < 1e-3), rep.error[:, :, -1]
+    # and where the flight is nonlinear (altitude, speed), the error grows with the change, like
+    # the second-order term it is: about ten times for ten times the change
+    for name in ("r_m", "speed_m_s"):
+        j = rep.variables.index(name)
+        ratio = rep.error[2, j, -1] / rep.error[1, j, -1]
+        assert 5.0 < ratio < 20.0, (name, ratio)
+    png = rep.plot(tmp_path / "linearity.png")
+    assert open(png, "rb").read(8) == b"\x89PNG\r\n\x1a\n"
+
+
+def test_compare_with_nonlinear_refuses_a_vertical_start():
+    with pytest.raises(ValueError, match="vertical rise"):
+        mslv.linearisation.compare_with_nonlinear(mslv.load_mission(DEFAULT_MISSION), 5.0)
