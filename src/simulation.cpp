@@ -144,6 +144,7 @@ struct Simulation::Impl final : OdeSystem {
   bool holding = false;       // the current phase is a vertical rise
   bool zero_attitude = false; // the current law flies alpha = beta = 0 (gravity turn, or the plan is over)
   bool plan_finished = false; // finish_plan() ran: a gravity turn with the engine off flies on
+  mutable std::unique_ptr<VehicleT<AutoDiff>> vehicle_lin;  // the vehicle in constant AutoDiff (linearise)
   enum class Pending { kNone, kRoot, kStop } pending = Pending::kNone;
 
   std::vector<RootSpec> roots_spec;
@@ -670,12 +671,15 @@ struct Simulation::Impl final : OdeSystem {
     L.x = xs;
     const FlightConditions fc = conditions(t, xs);
     L.mode = fc.mode == SteeringMode::kHold ? SteeringMode::kHold : SteeringMode::kAttitude;
-    L.u = u_held ? *u_held : std::array<double, kInputSize>{fc.alpha_rad, fc.beta_rad, fc.throttle};
+    // The law's own throttle is held, not the realised one: the phase's schedule and
+    // thrust-acceleration limit then act inside the evaluation (with the limit's dependence on
+    // mass and pressure in A), as they do in flight.
+    L.u = u_held ? *u_held : std::array<double, kInputSize>{fc.alpha_rad, fc.beta_rad, fc.commanded_throttle};
     // The segment with constant AutoDiff numbers (no parameter directions: the derivative
-    // directions are the state's and the inputs').
-    const VehicleT<AutoDiff> vehicle_c = make_vehicle(mission.vehicle, ParameterSeeds{});
+    // directions are the state's and the inputs'); the vehicle in AutoDiff is made once.
+    if (!vehicle_lin) vehicle_lin = std::make_unique<VehicleT<AutoDiff>>(make_vehicle(mission.vehicle, ParameterSeeds{}));
     FlightSegmentT<AutoDiff> seg;
-    seg.stage = &vehicle_c.stages[static_cast<std::size_t>(stage)];
+    seg.stage = &vehicle_lin->stages[static_cast<std::size_t>(stage)];
     seg.thrusting = book.seg.thrusting;
     seg.ignition_time_s = AutoDiff(book.seg.ignition_time_s);
     seg.stage_ignition_mass_kg = AutoDiff(book.seg.stage_ignition_mass_kg);

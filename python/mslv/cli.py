@@ -25,7 +25,7 @@ def _parser() -> argparse.ArgumentParser:
         description="Launch-vehicle trajectory simulation (mslv). Exit codes: 0 ok, 2 bad input, "
                     "3 the simulation failed numerically.")
     p.add_argument("--version", action="version", version=f"mslv {__version__}")
-    sub = p.add_subparsers(dest="command", required=True, metavar="{run,plot,info,target,optimise,montecarlo}")
+    sub = p.add_subparsers(dest="command", required=True, metavar="{run,plot,info,target,optimise,montecarlo,linearise}")
 
     r = sub.add_parser("run", help="simulate a mission file: trajectory/events CSV, summary JSON, plots",
                        description="Simulates MISSION and writes DIR/trajectory.csv, DIR/events.csv, "
@@ -90,6 +90,22 @@ def _parser() -> argparse.ArgumentParser:
     mc.add_argument("--no-plots", action="store_true", help="write no plots")
     mc.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     mc.add_argument("--untrusted", action="store_true", help="the mission comes from an untrusted source: its table files must lie inside its folder")
+
+    li = sub.add_parser("linearise", help="linearise the flight: A(t), B(t), eigenvalues, Gramians per segment",
+                        description="Linearises the flight of MISSION every DT seconds (docs/linearisation.md) and "
+                                    "writes DIR/linearisation.npz, DIR/jacobians.csv, DIR/eigenvalues.csv, "
+                                    "DIR/gramians.csv (state-transition matrix and Gramians over each segment) "
+                                    "and DIR/plots/.")
+    li.add_argument("mission", help="mission file (TOML)")
+    li.add_argument("-o", "--output", default="linearisation", metavar="DIR", help="output folder (default: linearisation)")
+    li.add_argument("--dt", type=float, default=1.0, metavar="SECONDS", help="spacing of the linearisations (default 1)")
+    li.add_argument("--inputs", default="alpha_rad,beta_rad,throttle", metavar="U1,U2",
+                    help="inputs of the controllability Gramian (default all three)")
+    li.add_argument("--sensors", default="r_m,speed_m_s", metavar="X1,X2",
+                    help="state variables measured, for the observability Gramian (default r_m,speed_m_s)")
+    li.add_argument("--no-plots", action="store_true", help="write only the NPZ and CSV files")
+    li.add_argument("-q", "--quiet", action="store_true", help="no progress lines")
+    li.add_argument("--untrusted", action="store_true", help="the mission comes from an untrusted source: its table files must lie inside its folder")
 
     i = sub.add_parser("info", help="print the validated vehicle: masses, T/W, ideal delta-v planned and flown",
                        description="Validates MISSION and prints stage masses, T/W and ideal delta-v per stage: as "
@@ -201,6 +217,29 @@ def _plot_progress(i: int, n: int, name: str) -> None:
         print(f"\rmslv: plotting {i}/{n}: {name:<20}", end=end, file=sys.stderr, flush=True)
     elif i == 1:
         print(f"mslv: plotting {n} figures ...", file=sys.stderr, flush=True)
+
+
+def _linearise(args: argparse.Namespace) -> int:
+    from . import ConfigError, Error, SimulationError, load_mission
+    from .linearisation import write_report
+    if not (args.dt > 0):
+        _err(f"error: --dt must be a positive number of seconds (got {args.dt})")
+        return EXIT_BAD_INPUT
+    say = None if args.quiet else (lambda msg: print(f"mslv: {msg}", file=sys.stderr, flush=True))
+    try:
+        mission = load_mission(args.mission, confine_tables=args.untrusted)
+        paths = write_report(mission, args.output, dt_s=args.dt, inputs=[s for s in args.inputs.split(",") if s],
+                             sensors=[s for s in args.sensors.split(",") if s], plots=not args.no_plots, progress=say)
+    except SimulationError as e:
+        _err(f"simulation failed: {e}")
+        return EXIT_SIMULATION_FAILED
+    except (ConfigError, Error, OSError, ValueError) as e:
+        _err(f"error: {e}")
+        return EXIT_BAD_INPUT
+    if not args.quiet:
+        for k, v in paths.items():
+            print(f"mslv: wrote {k}: {v}", file=sys.stderr)
+    return EXIT_OK
 
 
 def _info(args: argparse.Namespace) -> int:
@@ -336,7 +375,7 @@ def main(argv: Optional[List[str]] = None) -> int:
         previous = (signal.signal(signal.SIGINT, signal.default_int_handler), signal.signal(signal.SIGTERM, _on_sigterm))
     try:
         return {"run": _run, "plot": _plot, "info": _info, "target": _design, "optimise": _design,
-                "montecarlo": _montecarlo}[args.command](args)
+                "montecarlo": _montecarlo, "linearise": _linearise}[args.command](args)
     except KeyboardInterrupt:
         _err("interrupted (SIGINT); no output file was left half-written")
         return 130

@@ -54,6 +54,8 @@ class Linearisation:
     mode: List[str]
     closed_loop: np.ndarray
     phase_names: List[str] = field(default_factory=list)
+    #: (t_s, name) of the flight's events up to the last time (the linear model does not cross them)
+    events: List[tuple] = field(default_factory=list)
     state_names: Sequence[str] = STATE_NAMES
     input_names: Sequence[str] = INPUT_NAMES
 
@@ -88,6 +90,7 @@ class Linearisation:
                 np.savez(f, t_s=self.t_s, A=self.A, B=self.B, A_closed=self.A_closed, x=self.x, xdot=self.xdot,
                          u=self.u, phase_index=self.phase_index, stage_index=self.stage_index,
                          mode=np.asarray(self.mode), closed_loop=self.closed_loop,
+                         phase_names=np.asarray(self.phase_names),
                          state_names=np.asarray(self.state_names), input_names=np.asarray(self.input_names))
             os.replace(part, p)
         finally:
@@ -126,9 +129,10 @@ def linearise(source: Any, times: Optional[Sequence[float]] = None, *, steering:
     source : Mission, Result, mission dict or mission file path
         The flight (a Result: the mission it flew, flown again).
     times : sequence of float, optional
-        Times [s], in any order (they are flown in increasing order). Default: the output rows'
-        times, event rows left out. A time at an event gives the segment after it; times after
-        the flight ended are left out.
+        Times [s] >= 0, in any order: the result holds them sorted, each once. Default: the
+        output rows' times, event rows left out (the mission is then flown once more to find
+        them). A time at an event gives the segment after it; times after the flight ended are
+        left out.
     steering : callable, optional
         A Python steering function for ``law = "external"`` phases (A_closed is then NaN there).
     """
@@ -145,6 +149,8 @@ def linearise(source: Any, times: Optional[Sequence[float]] = None, *, steering:
     order = np.unique(np.asarray(list(times), dtype=float))
     if not np.all(np.isfinite(order)):
         raise ValueError("linearise: times must be finite numbers")
+    if len(order) and order[0] < 0.0:
+        raise ValueError(f"linearise: times must be >= 0 (the launch), got {order[0]}")
     sim = _core.Simulation(mission, steering) if steering is not None else _core.Simulation(mission)
     rows: List[Dict[str, Any]] = []
     for t in order:
@@ -164,7 +170,7 @@ def linearise(source: Any, times: Optional[Sequence[float]] = None, *, steering:
         phase_index=np.asarray([r["phase_index"] for r in rows], dtype=int),
         stage_index=np.asarray([r["stage_index"] for r in rows], dtype=int),
         mode=[str(r["mode"]) for r in rows], closed_loop=np.asarray([bool(r["closed_loop"]) for r in rows]),
-        phase_names=phases)
+        phase_names=phases, events=[(float(e.t_s), str(e.name)) for e in sim.events])
 
 
 # ---- state-transition matrix and Gramians ---------------------------------------------------
@@ -258,12 +264,13 @@ def linear_analysis(source: Any, t0_s: float, t1_s: float, *, dt_s: float = 0.5,
     lin = linearise(source, nodes, steering=steering)
     if len(lin) != len(nodes):
         raise ValueError(f"linear_analysis: the flight ended at {lin.t_s[-1] if len(lin) else 0:.3f} s, before t1_s = {t1_s}")
-    moved = np.flatnonzero((lin.phase_index != lin.phase_index[0]) | (lin.stage_index != lin.stage_index[0]))
-    if moved.size:
-        k = int(moved[0])
-        raise ValueError(f"linear_analysis: the window [{t0_s}, {t1_s}] s crosses an event between "
-                         f"{lin.t_s[k - 1]:.3f} and {lin.t_s[k]:.3f} s (phase "
-                         f"'{lin.phase_names[lin.phase_index[k - 1]]}' -> '{lin.phase_names[lin.phase_index[k]]}'); "
+    inside = [(t, name) for t, name in lin.events if t0_s < t <= t1_s]
+    if inside:
+        t, name = inside[0]
+        k = int(np.searchsorted(lin.t_s, t))
+        raise ValueError(f"linear_analysis: the window [{t0_s}, {t1_s}] s crosses the event '{name}' at {t:.3f} s "
+                         f"(phase '{lin.phase_names[lin.phase_index[max(k - 1, 0)]]}' -> "
+                         f"'{lin.phase_names[lin.phase_index[min(k, len(lin) - 1)]]}'); "
                          "choose a window inside one segment (ending before the event)")
     A_all = (lin.A_closed if closed_loop else lin.A)[:, :7, :7]
     if not np.all(np.isfinite(A_all)):
@@ -396,3 +403,114 @@ def compare_with_nonlinear(source: Any, t1_s: float, *, sizes: Sequence[float] =
             den = np.linalg.norm(dx_nl / d, axis=1)
             err[i, j] = np.where(den > 0, num / np.where(den > 0, den, 1.0), np.nan)
     return LinearityReport(np.asarray(sizes, dtype=float), list(variables), times, err, sc)
+
+
+# ---- the report the command writes ----------------------------------------------------------------
+
+def segment_windows(events: Sequence[Any], t_end_s: float, inset_s: float = 1.0, min_s: float = 4.0) -> List[tuple]:
+    """(t0, t1, phase name) of each segment of a flight between its events (EventRecords, in
+    time order) and `t_end_s`, inset by `inset_s` at both ends (clear of the events) and kept
+    if at least `min_s` long."""
+    bounds = [0.0] + [float(e.t_s) for e in events] + [float(t_end_s)]
+    names = [events[0].phase_before if events else ""] + [e.phase_after for e in events]
+    out = []
+    for k in range(len(bounds) - 1):
+        t0, t1 = bounds[k] + inset_s, bounds[k + 1] - inset_s
+        if t1 - t0 >= min_s:
+            out.append((t0, t1, names[k]))
+    return out
+
+
+def _csv_text(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
+    import csv
+    import io
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(header)
+    for r in rows:
+        w.writerow([repr(float(v)) if isinstance(v, (float, np.floating)) else v for v in r])
+    return buf.getvalue()
+
+
+def write_report(source: Any, directory: "Union[str, os.PathLike[str]]", *, dt_s: float = 1.0,
+                 inputs: Sequence[str] = INPUT_NAMES, sensors: Sequence[str] = ("r_m", "speed_m_s"),
+                 plots: bool = True, progress: Any = None) -> Dict[str, str]:
+    """What ``mslv linearise`` writes into `directory` (docs/linearisation.md section 6):
+    linearisation.npz, jacobians.csv, eigenvalues.csv, gramians.csv (one row per segment of the
+    flight) and, with `plots`, plots/eigenvalues.png, plots/gramian_singular_values.png and, for a
+    flight that starts in a steered phase, plots/linearity.png. Returns name -> path."""
+    from .export import _write_whole
+    mission = _mission(source)
+    d = os.fspath(directory)
+    os.makedirs(d, exist_ok=True)
+    say = progress or (lambda msg: None)
+    probe = _core.Simulation(mission)
+    probe.run()
+    t_end = probe.time_s
+    times = np.arange(0.0, t_end, dt_s)
+    lin = linearise(mission, times)
+    say(f"linearised at {len(lin)} times")
+    paths: Dict[str, str] = {"npz": lin.to_npz(os.path.join(d, "linearisation.npz"))}
+    fs = list(FLIGHT_STATE)
+    head = ["t_s", "phase", "mode"]
+    head += [f"A[{a},{b}]" for a in fs for b in fs] + [f"B[{a},{u}]" for a in fs for u in INPUT_NAMES]
+    head += [f"A_closed[{a},{b}]" for a in fs for b in fs]
+    rows = [[lin.t_s[k], lin.phase_names[lin.phase_index[k]], lin.mode[k], *lin.A[k, :7, :7].ravel(),
+             *lin.B[k, :7, :].ravel(), *lin.A_closed[k, :7, :7].ravel()] for k in range(len(lin))]
+    paths["jacobians"] = _write_whole(os.path.join(d, "jacobians.csv"), _csv_text(head, rows))
+    ev_open, ev_closed = lin.eigenvalues(), lin.eigenvalues(closed_loop=True)
+    head = ["t_s", "phase"] + [f"{w}_{part}{i + 1}_per_s" for w in ("open", "closed") for i in range(7)
+                               for part in ("re", "im")]
+    rows = [[lin.t_s[k], lin.phase_names[lin.phase_index[k]],
+             *[v for e in (ev_open[k], ev_closed[k]) for z in e for v in (z.real, z.imag)]] for k in range(len(lin))]
+    paths["eigenvalues"] = _write_whole(os.path.join(d, "eigenvalues.csv"), _csv_text(head, rows))
+    windows = segment_windows(probe.events, t_end)
+    results = []
+    for t0, t1, name in windows:
+        la = linear_analysis(mission, t0, t1, inputs=inputs, sensors=sensors)
+        results.append((t0, t1, name, la))
+        say(f"window {t0:.1f}-{t1:.1f} s ({name}): controllability rank {la.controllability.rank}, "
+            f"observability rank {la.observability.rank}")
+    head = ["t0_s", "t1_s", "phase", "controllability_rank", "controllability_condition"]
+    head += [f"controllability_sv{i + 1}" for i in range(7)] + ["observability_rank", "observability_condition"]
+    head += [f"observability_sv{i + 1}" for i in range(7)]
+    rows = [[t0, t1, name, la.controllability.rank, la.controllability.condition, *la.controllability.singular_values,
+             la.observability.rank, la.observability.condition, *la.observability.singular_values]
+            for t0, t1, name, la in results]
+    paths["gramians"] = _write_whole(os.path.join(d, "gramians.csv"), _csv_text(head, rows))
+    if plots:
+        from .plotting import _figure, _save
+        pd = os.path.join(d, "plots")
+        os.makedirs(pd, exist_ok=True)
+        fig, axes = _figure(2, 1, (10.0, 7.0))
+        for ax, ev, title in ((axes[0][0], ev_open, "open loop (command held)"),
+                              (axes[1][0], ev_closed, "closed loop (the phase's law)")):
+            for i in range(7):
+                ax.plot(lin.t_s, ev[:, i].real, ".", markersize=2)
+            ax.set_yscale("symlog", linthresh=1e-4)
+            ax.set_ylabel("Re(eigenvalue) [1/s]")
+            ax.set_title(f"Frozen-time eigenvalues of the flight-state block, {title}")
+            ax.grid(True, alpha=0.3)
+            for t0, t1, name, _ in results:
+                ax.axvspan(t0, t1, color="0.9", zorder=0)
+        axes[1][0].set_xlabel("time [s]")
+        paths["plot_eigenvalues"] = _save(fig, pd, "eigenvalues", "png")
+        fig, axes = _figure(1, 2, (11.0, 4.5))
+        for ax, which, label in ((axes[0][0], "controllability", f"controllability ({', '.join(inputs)})"),
+                                 (axes[0][1], "observability", f"observability ({', '.join(sensors)})")):
+            for k, (t0, t1, name, la) in enumerate(results):
+                sv = getattr(la, which).singular_values
+                ax.semilogy(np.full(7, k), np.where(sv > 0, sv, np.nan), "o", markersize=4)
+            ax.set_xticks(range(len(results)))
+            ax.set_xticklabels([f"{name}\n{t0:.0f}-{t1:.0f} s" for t0, t1, name, _ in results], fontsize=7, rotation=30)
+            ax.set_ylabel("Gramian singular values (scaled units)")
+            ax.set_title(label, fontsize=9)
+            ax.grid(True, which="both", alpha=0.3)
+        paths["plot_gramians"] = _save(fig, pd, "gramian_singular_values", "png")
+        if len(lin) and lin.mode[0] != "hold" and windows:
+            first_end = min(windows[0][1], 60.0)
+            rep = compare_with_nonlinear(mission, first_end)
+            paths["plot_linearity"] = rep.plot(os.path.join(pd, "linearity.png"))
+        else:
+            say("no linearity plot: the flight starts with a vertical rise (the comparison needs an air launch)")
+    return paths

@@ -258,3 +258,30 @@ def test_stream_frames_over_udp(mslv_run_cmd):
     assert 1100 <= len(times) <= 1148  # 573.4 s at 2 Hz, and the t = 0 line
     last = dict(zip(header[0].split(","), frames[-1].split(",")))
     assert float(last["alt_m"]) > 400e3
+
+
+def test_linearise_writes_the_jacobians_eigenvalues_gramians_and_plots(tmp_path, mslv_cmd):
+    import csv
+    import numpy as np
+    out = tmp_path / "lin"
+    r = _run([mslv_cmd, "linearise", DEFAULT_MISSION, "-o", out, "--dt", "5"])
+    assert r.returncode == 0, r.stderr
+    assert "controllability rank" in r.stderr
+    lin = np.load(out / "linearisation.npz")
+    t = lin["t_s"]
+    assert t[0] == 0.0 and np.all(np.diff(t) == 5.0)
+    # dr/dt = V sin(gamma): its derivative by V is sin(gamma) at every time (theory eq. 3b)
+    np.testing.assert_allclose(lin["A"][:, 0, 3], np.sin(lin["x"][:, 4]), rtol=1e-14, atol=1e-16)
+    rows = list(csv.DictReader(open(out / "jacobians.csv")))
+    assert len(rows) == len(t) and len(rows[0]) == 3 + 49 + 21 + 49
+    assert float(rows[3]["A[r_m,speed_m_s]"]) == lin["A"][3, 0, 3]
+    ev = list(csv.DictReader(open(out / "eigenvalues.csv")))
+    assert len(ev) == len(t) and "closed_re7_per_s" in ev[0]
+    g = list(csv.DictReader(open(out / "gramians.csv")))
+    # the segments between events: the fairing's jettison splits the second stage's burn
+    assert [row["phase"] for row in g] == ["vertical rise", "S1 turn", "S2 burn", "S2 burn", "coast to apogee",
+                                           "S3 circularisation"]
+    assert int(g[0]["controllability_rank"]) < 7 and int(g[1]["controllability_rank"]) == 7
+    assert sorted(p.name for p in (out / "plots").iterdir()) == ["eigenvalues.png", "gramian_singular_values.png"]
+    bad = _run([mslv_cmd, "linearise", DEFAULT_MISSION, "-o", tmp_path / "x", "--sensors", "alt_m"])
+    assert bad.returncode == 2 and "unknown sensor 'alt_m'" in bad.stderr

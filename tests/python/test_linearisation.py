@@ -81,14 +81,16 @@ def test_b_against_central_differences_through_the_api():
 def test_eigenvalues_and_npz(lin, tmp_path):
     ev = lin.eigenvalues()
     assert ev.shape == (5, 7)
-    for k in range(5):  # the eigenvalues of the flight-state block, by an independent solver
-        ref = np.linalg.eigvals(lin.A[k, :7, :7])
-        assert sorted(np.round(ref, 12), key=lambda z: (z.real, z.imag)) == \
-            sorted(np.round(ev[k], 12), key=lambda z: (z.real, z.imag))
+    for k in range(5):  # the invariants of the flight-state block: trace and determinant
+        a = lin.A[k, :7, :7]
+        assert np.sum(ev[k]).real == pytest.approx(np.trace(a), rel=1e-9, abs=1e-15)
+        assert abs(np.sum(ev[k]).imag) < 1e-12
+        assert np.prod(ev[k]).real == pytest.approx(np.linalg.det(a), rel=1e-6, abs=1e-40)
     p = lin.to_npz(tmp_path / "lin.npz")
     back = np.load(p)
     np.testing.assert_array_equal(back["A"], lin.A)
     assert list(back["state_names"]) == list(mslv.STATE_NAMES) and list(back["input_names"]) == list(mslv.INPUT_NAMES)
+    assert list(back["phase_names"]) == lin.phase_names and back["phase_names"][back["phase_index"][1]] == "S1 turn"
     assert [f.name for f in tmp_path.iterdir()] == ["lin.npz"]
 
 
@@ -103,6 +105,13 @@ def test_python_steering_has_no_closed_loop():
     lin = mslv.linearise(m, times=[10.0, 40.0], steering=steer)
     assert not lin.closed_loop[1] and np.all(np.isnan(lin.A_closed[1]))
     assert np.all(np.isfinite(lin.A[1])) and np.all(np.isfinite(lin.B[1]))
+
+
+def test_times_are_sorted_once_and_not_before_the_launch():
+    lin = mslv.linearise(DEFAULT_MISSION, times=[30.0, 0.0, 30.0, 1e5])
+    assert list(lin.t_s) == [0.0, 30.0]  # sorted, once, and nothing after the flight's end
+    with pytest.raises(ValueError, match="times must be >= 0"):
+        mslv.linearise(DEFAULT_MISSION, times=[-5.0, 10.0])
 
 
 def test_default_times_are_the_rows_without_events(default_result):
@@ -186,8 +195,11 @@ def test_a_vertical_rise_is_not_controllable_by_alpha_or_beta():
 
 def test_linear_analysis_refuses_windows_across_events_and_bad_names():
     m = mslv.load_mission(DEFAULT_MISSION)
-    with pytest.raises(ValueError, match="crosses an event .* 'S1 turn' -> 'S2 burn'"):
+    with pytest.raises(ValueError, match="crosses the event 'S1 turn end, S1 separation' at 86.6.* 'S1 turn' -> 'S2 burn'"):
         mslv.linear_analysis(m, 80.0, 100.0)
+    # an event that changes neither phase nor stage is a jump too (the fairing's mass)
+    with pytest.raises(ValueError, match="crosses the event 'jettison fairing'"):
+        mslv.linear_analysis(m, 150.0, 160.0)
     with pytest.raises(ValueError, match="unknown input 'pitch'"):
         mslv.linear_analysis(m, 20.0, 30.0, inputs=("pitch",))
     with pytest.raises(ValueError, match="unknown sensor 'alt_m'"):

@@ -5,8 +5,12 @@
 ///
 /// x is the whole state vector (core/state.hpp): r, longitude, latitude, V, gamma, chi, m, then
 /// the running integrals (downrange, the losses, ideal and frame delta-v), which never feed back:
-/// their columns of A are zero. u = (alpha [rad], beta [rad], throttle [-]) is the command as
-/// realised at the state (the steering law's, solved for alpha under a flight-path-rate law).
+/// their columns of A are zero. u = (alpha [rad], beta [rad], throttle [-]) is the command held:
+/// the angles as realised at the state (alpha solved under a flight-path-rate law) and the
+/// steering law's throttle, on which the phase's throttle schedule and thrust-acceleration limit
+/// act as in flight (where the limit binds, B's throttle column is zero and A carries the
+/// limit's dependence on mass). The equations are the flight-path ones whatever the
+/// integrator's formulation (the inertial form flies the same dynamics in other variables).
 ///
 /// Two linearisations are given:
 ///  - open loop, A and B: the command held (u an input): what a controller that sets alpha, beta
@@ -37,7 +41,7 @@ struct Linearisation {
   int stage_index = 0;                  ///< 0-based lowest attached stage
   StateVector x{};                      ///< the state linearised about
   StateVector xdot{};                   ///< f(t, x, u) there
-  std::array<double, kInputSize> u{};   ///< alpha [rad], beta [rad], throttle [-]
+  std::array<double, kInputSize> u{};   ///< held: alpha [rad], beta [rad], the law's throttle [-]
   SteeringMode mode = SteeringMode::kAttitude;  ///< kHold in a vertical rise, else kAttitude
   Eigen::Matrix<double, kStateSize, kStateSize> A = Eigen::Matrix<double, kStateSize, kStateSize>::Zero();
   Eigen::Matrix<double, kStateSize, kInputSize> B = Eigen::Matrix<double, kStateSize, kInputSize>::Zero();

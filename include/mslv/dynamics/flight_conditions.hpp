@@ -53,6 +53,9 @@ struct FlightConditionsT {
   T mach = 0.0, q_Pa = 0.0, heat_flux_Wpm2 = 0.0;  ///< on the airspeed; heat flux: free-molecular rho V_a^3 / 2
   GravitySampleT<T> gravity;
   T thrust_vac_N = 0.0, thrust_N = 0.0, mass_flow_kgps = 0.0, throttle = 0.0;
+  /// The steering law's throttle, clamped to [0, 1], before the phase's schedule and
+  /// thrust-acceleration limit (throttle is the lower of the two).
+  T commanded_throttle = 0.0;
   T mass_fraction = 0.0;
   SteeringMode mode = SteeringMode::kAttitude;
   T alpha_rad = 0.0, beta_rad = 0.0;
@@ -398,6 +401,7 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
 
   fc.mode = cmd.mode;
   fc.throttle = cmd.throttle < 0.0 ? T(0.0) : cmd.throttle > 1.0 ? T(1.0) : cmd.throttle;
+  fc.commanded_throttle = fc.throttle;
   if (phase_throttle < fc.throttle || !seg.thrusting) fc.throttle = phase_throttle;
   fc.thrust_vac_N = fc.throttle * t_vac_full;
   fc.mass_flow_kgps = fc.throttle * mdot_full;
