@@ -381,6 +381,11 @@ void bind_simulation(py::module_& m) {
             d["A"] = Eigen::MatrixXd(L.A);
             d["B"] = Eigen::MatrixXd(L.B);
             d["A_closed"] = Eigen::MatrixXd(L.A_closed);
+            d["specific_force_body_mps2"] = to_array({L.specific_force_body_mps2.x(), L.specific_force_body_mps2.y(),
+                                                      L.specific_force_body_mps2.z()});
+            d["C_imu"] = Eigen::MatrixXd(L.C_imu);
+            d["D_imu"] = Eigen::MatrixXd(L.D_imu);
+            d["C_imu_closed"] = Eigen::MatrixXd(L.C_imu_closed);
             d["closed_loop"] = L.closed_loop;
             return d;
           },
@@ -389,6 +394,8 @@ void bind_simulation(py::module_& m) {
           "(14 x 14, the order of mslv.STATE_NAMES) and B = df/du (14 x 3, u = alpha_rad,\n"
           "beta_rad, throttle) with the command held, A_closed with the phase's steering law feeding\n"
           "back (NaN unless closed_loop), x, xdot = f(t, x, u), u, mode ('attitude' or 'hold'),\n"
+          "specific_force_body_mps2 (an IMU's output) with C_imu = its d/dx (3 x 14), D_imu = d/du and\n"
+          "C_imu_closed,\n"
           "phase_index, stage_index. x: another state to linearise about (same time and segment);\n"
           "u: the command to hold (default: the one realised at x). Exact (automatic differentiation).")
       .def("save_state", [](PySimulation& s) { return PySnapshot{s.sim->save_state(), s.failure}; },

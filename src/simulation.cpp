@@ -694,6 +694,7 @@ struct Simulation::Impl final : OdeSystem {
     };
     // One evaluation with the law `law`: the state seeded in directions 0..6 (r .. m) when
     // `seed_x`; a held command seeds the inputs in directions 0..2 (8 directions do not hold both).
+    Eigen::Matrix<AutoDiff, 3, 1> fb;  // the specific force in body axes (an IMU's output)
     auto evaluate = [&](bool seed_x, const SteeringT<AutoDiff>& law, std::array<AutoDiff, kStateSize>& xd) {
       std::array<AutoDiff, kStateSize> xa;
       for (std::size_t i = 0; i < kStateSize; ++i)
@@ -702,6 +703,7 @@ struct Simulation::Impl final : OdeSystem {
       sg.steering = &law;
       const FlightConditionsT<AutoDiff> f = compute_flight_conditions(kinematic_state(AutoDiff(t), xa.data()), sg, env);
       flight_path_derivatives(f, env, xd.data());
+      fb = specific_force_body(f);
     };
     auto held = [&](bool seed_u) {
       Held h;
@@ -719,9 +721,15 @@ struct Simulation::Impl final : OdeSystem {
       L.xdot[i] = xd[i].value();
       for (int j = 0; j <= static_cast<int>(kMass); ++j) L.A(static_cast<Eigen::Index>(i), j) = derivative_of(xd[i], j);
     }
+    for (int i = 0; i < 3; ++i) {
+      L.specific_force_body_mps2(i) = fb(i).value();
+      for (int j = 0; j <= static_cast<int>(kMass); ++j) L.C_imu(i, j) = derivative_of(fb(i), j);
+    }
     evaluate(false, seeded, xd);
     for (std::size_t i = 0; i < kStateSize; ++i)
       for (int k = 0; k < kInputSize; ++k) L.B(static_cast<Eigen::Index>(i), k) = derivative_of(xd[i], k);
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < kInputSize; ++k) L.D_imu(i, k) = derivative_of(fb(i), k);
     // Closed loop: the phase's law (a gravity turn once the plan is over), rebuilt in AutoDiff
     // from the start it was built with. Python and host-sampled laws cannot be differentiated.
     std::unique_ptr<SteeringT<AutoDiff>> law;
@@ -737,9 +745,12 @@ struct Simulation::Impl final : OdeSystem {
       evaluate(true, *law, xd);
       for (std::size_t i = 0; i < kStateSize; ++i)
         for (int j = 0; j <= static_cast<int>(kMass); ++j) L.A_closed(static_cast<Eigen::Index>(i), j) = derivative_of(xd[i], j);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j <= static_cast<int>(kMass); ++j) L.C_imu_closed(i, j) = derivative_of(fb(i), j);
       L.closed_loop = true;
     } else {
       L.A_closed.setConstant(std::numeric_limits<double>::quiet_NaN());
+      L.C_imu_closed.setConstant(std::numeric_limits<double>::quiet_NaN());
     }
     return L;
   }

@@ -2998,6 +2998,8 @@ class Simulation:
         (14 x 14, the order of mslv.STATE_NAMES) and B = df/du (14 x 3, u = alpha_rad,
         beta_rad, throttle) with the command held, A_closed with the phase's steering law feeding
         back (NaN unless closed_loop), x, xdot = f(t, x, u), u, mode ('attitude' or 'hold'),
+        specific_force_body_mps2 (an IMU's output) with C_imu = its d/dx (3 x 14), D_imu = d/du and
+        C_imu_closed,
         phase_index, stage_index. x: another state to linearise about (same time and segment);
         u: the command to hold (default: the one realised at x). Exact (automatic differentiation).
         """

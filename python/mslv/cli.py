@@ -102,7 +102,8 @@ def _parser() -> argparse.ArgumentParser:
     li.add_argument("--inputs", default="alpha_rad,beta_rad,throttle", metavar="U1,U2",
                     help="inputs of the controllability Gramian (default all three)")
     li.add_argument("--sensors", default="r_m,speed_m_s", metavar="X1,X2",
-                    help="state variables measured, for the observability Gramian (default r_m,speed_m_s)")
+                    help="what is measured, for the observability Gramian: state variables, or imu (an "
+                         "accelerometer's specific force; imu_x, imu_y, imu_z for one axis) (default r_m,speed_m_s)")
     li.add_argument("--no-plots", action="store_true", help="write only the NPZ and CSV files")
     li.add_argument("-q", "--quiet", action="store_true", help="no progress lines")
     li.add_argument("--untrusted", action="store_true", help="the mission comes from an untrusted source: its table files must lie inside its folder")

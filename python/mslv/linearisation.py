@@ -18,7 +18,7 @@ import numpy as np
 from . import _core
 from .design import STATE_NAMES
 
-__all__ = ["INPUT_NAMES", "FLIGHT_STATE", "DEFAULT_SCALES", "GramianReport", "LinearAnalysis", "Linearisation",
+__all__ = ["INPUT_NAMES", "FLIGHT_STATE", "IMU_SENSORS", "DEFAULT_SCALES", "GramianReport", "LinearAnalysis", "Linearisation",
            "linear_analysis", "linearise"]
 
 #: The inputs u, the columns of B.
@@ -53,6 +53,12 @@ class Linearisation:
     stage_index: np.ndarray
     mode: List[str]
     closed_loop: np.ndarray
+    #: an IMU's output, the specific force in body axes [m/s^2] (n, 3), and its Jacobians:
+    #: C_imu = dy/dx (n, 3, 14) with the command held, D_imu = dy/du (n, 3, 3), C_imu_closed
+    specific_force_body_mps2: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    C_imu: np.ndarray = field(default_factory=lambda: np.zeros((0, 3, 14)))
+    D_imu: np.ndarray = field(default_factory=lambda: np.zeros((0, 3, 3)))
+    C_imu_closed: np.ndarray = field(default_factory=lambda: np.zeros((0, 3, 14)))
     phase_names: List[str] = field(default_factory=list)
     #: (t_s, name) of the flight's events up to the last time (the linear model does not cross them)
     events: List[tuple] = field(default_factory=list)
@@ -91,6 +97,8 @@ class Linearisation:
                          u=self.u, phase_index=self.phase_index, stage_index=self.stage_index,
                          mode=np.asarray(self.mode), closed_loop=self.closed_loop,
                          phase_names=np.asarray(self.phase_names),
+                         specific_force_body_mps2=self.specific_force_body_mps2, C_imu=self.C_imu, D_imu=self.D_imu,
+                         C_imu_closed=self.C_imu_closed,
                          state_names=np.asarray(self.state_names), input_names=np.asarray(self.input_names))
             os.replace(part, p)
         finally:
@@ -170,6 +178,8 @@ def linearise(source: Any, times: Optional[Sequence[float]] = None, *, steering:
         phase_index=np.asarray([r["phase_index"] for r in rows], dtype=int),
         stage_index=np.asarray([r["stage_index"] for r in rows], dtype=int),
         mode=[str(r["mode"]) for r in rows], closed_loop=np.asarray([bool(r["closed_loop"]) for r in rows]),
+        specific_force_body_mps2=stack("specific_force_body_mps2", (3,)), C_imu=stack("C_imu", (3, 14)),
+        D_imu=stack("D_imu", (3, 3)), C_imu_closed=stack("C_imu_closed", (3, 14)),
         phase_names=phases, events=[(float(e.t_s), str(e.name)) for e in sim.events])
 
 
@@ -181,7 +191,10 @@ def linearise(source: Any, times: Optional[Sequence[float]] = None, *, steering:
 DEFAULT_SCALES: Dict[str, float] = {
     "r_m": 1000.0, "lon_rad": 1e-3, "lat_rad": 1e-3, "speed_m_s": 10.0, "gamma_rad": 1e-3, "chi_rad": 1e-3,
     "mass_kg": 10.0, "alpha_rad": float(np.radians(1.0)), "beta_rad": float(np.radians(1.0)), "throttle": 0.1,
+    "imu_mps2": 0.01,
 }
+#: Sensor names besides the state variables: an IMU's specific force, one body axis or all three.
+IMU_SENSORS = {"imu": (0, 1, 2), "imu_x": (0,), "imu_y": (1,), "imu_z": (2,)}
 
 
 @dataclass
@@ -244,7 +257,9 @@ def linear_analysis(source: Any, t0_s: float, t1_s: float, *, dt_s: float = 0.5,
     Gramians by Simpson's rule on the same steps. `inputs`: columns of B (names of
     :data:`INPUT_NAMES`); `sensors`: the state variables measured (names of
     :data:`FLIGHT_STATE`, e.g. ("r_m", "speed_m_s") for altitude and speed, all six of position
-    and velocity for GNSS). `closed_loop`: use A_closed (the phase's law feeding back).
+    and velocity for GNSS; ``"imu"``, or ``"imu_x"`` ... ``"imu_z"``, for an accelerometer's
+    specific force in body axes, whose output matrix varies along the flight). `closed_loop`:
+    use A_closed (the phase's law feeding back).
     """
     if not (np.isfinite(t0_s) and np.isfinite(t1_s) and t1_s > t0_s):
         raise ValueError(f"linear_analysis: need t0_s < t1_s (got {t0_s}, {t1_s})")
@@ -254,8 +269,9 @@ def linear_analysis(source: Any, t0_s: float, t1_s: float, *, dt_s: float = 0.5,
         if name not in INPUT_NAMES:
             raise ValueError(f"linear_analysis: unknown input {name!r} (inputs: {', '.join(INPUT_NAMES)})")
     for name in sensors:
-        if name not in FLIGHT_STATE:
-            raise ValueError(f"linear_analysis: unknown sensor {name!r} (measurable: {', '.join(FLIGHT_STATE)})")
+        if name not in FLIGHT_STATE and name not in IMU_SENSORS:
+            raise ValueError(f"linear_analysis: unknown sensor {name!r} (measurable: {', '.join(FLIGHT_STATE)}, "
+                             f"{', '.join(IMU_SENSORS)})")
     sc = dict(DEFAULT_SCALES)
     sc.update(scales or {})
     steps = 2 * int(np.ceil((t1_s - t0_s) / dt_s / 2.0))  # even, for Simpson's rule
@@ -279,13 +295,20 @@ def linear_analysis(source: Any, t0_s: float, t1_s: float, *, dt_s: float = 0.5,
     dx = np.array([sc[n] for n in FLIGHT_STATE])
     du = np.array([sc[n] for n in inputs])
     cols = [INPUT_NAMES.index(n) for n in inputs]
-    rows = [FLIGHT_STATE.index(n) for n in sensors]
-    # scaled: x~ = x / dx, u~ = u / du, y~ = y / dy (a sensor's unit: its state's scale)
+    # scaled: x~ = x / dx, u~ = u / du, y~ = y / dy (a state sensor's unit: its state's scale; an
+    # accelerometer's: scales["imu_mps2"])
     At = A_all / dx[:, None] * dx[None, :]
     Bt = lin.B[:, :7, :][:, :, cols] / dx[None, :, None] * du[None, None, :]
-    Ct = np.zeros((len(rows), 7))
-    for i, j in enumerate(rows):
-        Ct[i, j] = 1.0
+    C_imu = (lin.C_imu_closed if closed_loop else lin.C_imu)[:, :, :7] / sc["imu_mps2"] * dx[None, None, :]
+    c_rows = []
+    for name in sensors:
+        if name in IMU_SENSORS:
+            c_rows += [C_imu[:, a, :] for a in IMU_SENSORS[name]]
+        else:
+            e = np.zeros((len(nodes), 7))
+            e[:, FLIGHT_STATE.index(name)] = 1.0
+            c_rows.append(e)
+    Ct_all = np.stack(c_rows, axis=1)  # (nodes, sensors, 7)
     Phi = np.empty((steps + 1, 7, 7))  # scaled Phi at the step ends
     Phi[0] = np.eye(7)
     for k in range(steps):
@@ -305,7 +328,8 @@ def linear_analysis(source: Any, t0_s: float, t1_s: float, *, dt_s: float = 0.5,
     inv = np.linalg.inv(Phi)
     Wc_inner = sum(w[k] * inv[k] @ Bn[k] @ Bn[k].T @ inv[k].T for k in range(steps + 1))
     Wc = Phi[-1] @ Wc_inner @ Phi[-1].T
-    Wo = sum(w[k] * Phi[k].T @ Ct.T @ Ct @ Phi[k] for k in range(steps + 1))
+    Cn = Ct_all[0::2]
+    Wo = sum(w[k] * Phi[k].T @ Cn[k].T @ Cn[k] @ Phi[k] for k in range(steps + 1))
     Phi_si = Phi * dx[None, :, None] / dx[None, None, :]  # back to SI: Phi = D Phi~ D^-1
     return LinearAnalysis(t_s=nodes[0::2], Phi=Phi_si, linearisation=lin, inputs=list(inputs), sensors=list(sensors),
                           closed_loop=closed_loop, scales=sc, controllability=GramianReport.of(Wc, rank_tol),

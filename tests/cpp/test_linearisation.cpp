@@ -54,11 +54,14 @@ void check_close(const Eigen::MatrixXd& ad, const Eigen::MatrixXd& fd, const Eig
 void check_at(const Simulation& sim, const std::string& where) {
   const Linearisation L = sim.linearisation();
   const StateVector x = sim.state();
-  std::array<Eigen::MatrixXd, 2> fd_open, fd_closed, fd_b;
+  std::array<Eigen::MatrixXd, 2> fd_open, fd_closed, fd_b, fd_c, fd_c_closed, fd_d;
   for (int s = 0; s < 2; ++s) {
     fd_open[s].resize(kN, 7);
     fd_closed[s].resize(kN, 7);
     fd_b[s].resize(kN, kInputSize);
+    fd_c[s].resize(3, 7);
+    fd_c_closed[s].resize(3, 7);
+    fd_d[s].resize(3, kInputSize);
     for (int j = 0; j < 7; ++j) {
       const double h = step(j, x[j]) * (s + 1);
       StateVector xp = x, xm = x;
@@ -70,6 +73,8 @@ void check_at(const Simulation& sim, const std::string& where) {
         fd_open[s](i, j) = (p.xdot[i] - m.xdot[i]) / (2.0 * h);
         fd_closed[s](i, j) = (pc.xdot[i] - mc.xdot[i]) / (2.0 * h);
       }
+      fd_c[s].col(j) = (p.specific_force_body_mps2 - m.specific_force_body_mps2) / (2.0 * h);
+      fd_c_closed[s].col(j) = (pc.specific_force_body_mps2 - mc.specific_force_body_mps2) / (2.0 * h);
     }
     for (int k = 0; k < kInputSize; ++k) {
       // At full throttle a throttle above 1 is clamped: the one-sided difference from below,
@@ -81,6 +86,7 @@ void check_at(const Simulation& sim, const std::string& where) {
       um[k] -= h;
       const Linearisation p = sim.linearisation(x, &up), m = sim.linearisation(x, &um);
       for (int i = 0; i < kN; ++i) fd_b[s](i, k) = (p.xdot[i] - m.xdot[i]) / ((full ? 1.0 : 2.0) * h);
+      fd_d[s].col(k) = (p.specific_force_body_mps2 - m.specific_force_body_mps2) / ((full ? 1.0 : 2.0) * h);
     }
   }
   Eigen::VectorXd floor = Eigen::VectorXd::Zero(kN), x_steps(7), u_steps(kInputSize);
@@ -93,6 +99,15 @@ void check_at(const Simulation& sim, const std::string& where) {
   // A flight-path-rate law's alpha comes from an iterative solve whose implicit derivative uses
   // a numerical slope (flight_conditions.hpp, solve_alpha_general): 1e-6 of the row there.
   check_close(L.A_closed.leftCols(7), fd_closed[0], fd_closed[1], where + " A_closed", floor, x_steps, 1e-6);
+  // the IMU's output matrices (rows: the specific force's body x, y, z), its values resolved to
+  // about 1e-14 of the acceleration scale too
+  const Eigen::VectorXd imu_floor =
+      Eigen::VectorXd::Constant(3, 1e-14 * (L.specific_force_body_mps2.cwiseAbs().maxCoeff() + 10.0));
+  check_close(L.C_imu.leftCols(7), fd_c[0], fd_c[1], where + " C_imu", imu_floor, x_steps);
+  check_close(L.D_imu, fd_d[0], fd_d[1], where + " D_imu", imu_floor, u_steps);
+  check_close(L.C_imu_closed.leftCols(7), fd_c_closed[0], fd_c_closed[1], where + " C_imu_closed", imu_floor, x_steps,
+              1e-6);
+  CHECK(L.C_imu.rightCols(kN - 7).cwiseAbs().maxCoeff() == 0.0);
   // the running integrals never feed back; the value is the integrator's right-hand side
   CHECK(L.A.rightCols(kN - 7).cwiseAbs().maxCoeff() == 0.0);
   CHECK(L.A_closed.rightCols(kN - 7).cwiseAbs().maxCoeff() == 0.0);

@@ -239,3 +239,24 @@ def test_phi_predicts_the_nonlinear_flight_to_first_order(tmp_path):
 def test_compare_with_nonlinear_refuses_a_vertical_start():
     with pytest.raises(ValueError, match="vertical rise"):
         mslv.linearisation.compare_with_nonlinear(mslv.load_mission(DEFAULT_MISSION), 5.0)
+
+
+def test_imu_output_matrix():
+    sim = mslv.Simulation(mslv.load_mission(DEFAULT_MISSION))
+    sim.advance_to(520.0)  # the third stage's burn, above the air
+    d = sim.linearise()
+    fb = np.asarray(d["specific_force_body_mps2"])
+    nav = sim.navigation()
+    np.testing.assert_allclose(fb, nav.specific_force_body_mps2, rtol=1e-12, atol=1e-12)
+    m = d["x"][6]
+    # in a vacuum an accelerometer along the thrust axis reads T/m: d/dm = -(T/m)/m
+    assert d["C_imu"][0, 6] == pytest.approx(-fb[0] / m, rel=1e-6)
+    assert np.all(d["C_imu"][:, 7:] == 0.0)
+    # the planar flight: an accelerometer and an altimeter see the in-plane motion (r, V, gamma,
+    # m) but neither the longitude nor the out-of-plane pair
+    m2 = _planar_mission()
+    o = mslv.linear_analysis(m2, 20.0, 80.0, sensors=("r_m", "imu")).observability
+    assert o.rank == 4
+    assert np.abs(o.weakest_direction[[1, 2, 5]]).sum() > 0.99
+    with pytest.raises(ValueError, match="unknown sensor 'gyro'"):
+        mslv.linear_analysis(m2, 20.0, 30.0, sensors=("gyro",))

@@ -47,6 +47,13 @@ struct Linearisation {
   Eigen::Matrix<double, kStateSize, kInputSize> B = Eigen::Matrix<double, kStateSize, kInputSize>::Zero();
   /// df/dx with the phase's steering law feeding back; NaN when not available (closed_loop).
   Eigen::Matrix<double, kStateSize, kStateSize> A_closed = Eigen::Matrix<double, kStateSize, kStateSize>::Zero();
+  /// An IMU's output: the specific force in body axes (navigation_state.hpp) y = f_b(t, x, u) [m/s^2],
+  /// its Jacobians C = dy/dx with the command held, D = dy/du, and C_closed with the law
+  /// feeding back (NaN unless closed_loop). Columns beyond the flight state (the integrals) are 0.
+  Eigen::Vector3d specific_force_body_mps2 = Eigen::Vector3d::Zero();
+  Eigen::Matrix<double, 3, kStateSize> C_imu = Eigen::Matrix<double, 3, kStateSize>::Zero();
+  Eigen::Matrix<double, 3, kInputSize> D_imu = Eigen::Matrix<double, 3, kInputSize>::Zero();
+  Eigen::Matrix<double, 3, kStateSize> C_imu_closed = Eigen::Matrix<double, 3, kStateSize>::Zero();
   bool closed_loop = false;             ///< A_closed was computed
 };
 

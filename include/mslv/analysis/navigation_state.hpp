@@ -50,13 +50,27 @@ struct NavigationState {
 
 /// Rotation from the frame whose x axis has azimuth `psi` and elevation `theta` (y horizontal)
 /// to the frame it was turned from: the 3-2 rotation R_z(psi) R_y(theta) of a NED-like frame.
-inline Eigen::Matrix3d rotation_from_azimuth_elevation(double psi, double theta) {
-  const double cp = std::cos(psi), sp = std::sin(psi), ct = std::cos(theta), st = std::sin(theta);
-  Eigen::Matrix3d c;
+template <class T>
+Eigen::Matrix<T, 3, 3> rotation_from_azimuth_elevation(const T& psi, const T& theta) {
+  using std::cos;
+  using std::sin;
+  const T cp = cos(psi), sp = sin(psi), ct = cos(theta), st = sin(theta);
+  Eigen::Matrix<T, 3, 3> c;
   c << ct * cp, -sp, st * cp,
        ct * sp, cp, st * sp,
-       -st, 0.0, ct;
+       -st, T(0.0), ct;
   return c;
+}
+
+/// What an accelerometer on the vehicle measures: thrust and aerodynamic force per unit mass, in
+/// body axes [m/s^2] (x along the thrust axis; the body frame of the header comment). For double
+/// and AutoDiff (linearisation.hpp takes its Jacobian as the IMU's output matrix).
+template <class T>
+Eigen::Matrix<T, 3, 1> specific_force_body(const FlightConditionsT<T>& fc) {
+  // Forces in the velocity frame (along, normal-up, side-right) -> (x, y, z) = (V, S, -N).
+  const T& m = fc.x.mass_kg;
+  const Eigen::Matrix<T, 3, 1> f_vel(fc.force_along_N / m, fc.force_side_N / m, -fc.force_normal_N / m);
+  return rotation_from_azimuth_elevation(fc.beta_rad, fc.alpha_rad).transpose() * f_vel;
 }
 
 /// The navigation state of flight conditions `fc` (compute_flight_conditions' output, so that its
@@ -113,10 +127,7 @@ inline NavigationState navigation_state(const FlightConditions& fc, double omega
     n.roll_rad = 0.0;
   }
 
-  // Forces in the velocity frame (along, normal-up, side-right) -> (x, y, z) = (V, S, -N).
-  const double m = k.mass_kg;
-  const Eigen::Vector3d f_vel(fc.force_along_N / m, fc.force_side_N / m, -fc.force_normal_N / m);
-  n.specific_force_body_mps2 = rotation_from_azimuth_elevation(fc.beta_rad, fc.alpha_rad).transpose() * f_vel;
+  n.specific_force_body_mps2 = specific_force_body(fc);
   return n;
 }
 
