@@ -223,7 +223,7 @@ def _plot_progress(i: int, n: int, name: str) -> None:
 def _linearise(args: argparse.Namespace) -> int:
     from . import ConfigError, Error, SimulationError, load_mission
     from .linearisation import write_report
-    if not (args.dt > 0):
+    if not (args.dt > 0 and args.dt < float("inf")):
         _err(f"error: --dt must be a positive number of seconds (got {args.dt})")
         return EXIT_BAD_INPUT
     say = None if args.quiet else (lambda msg: print(f"mslv: {msg}", file=sys.stderr, flush=True))

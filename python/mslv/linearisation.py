@@ -149,9 +149,9 @@ def linearise(source: Any, times: Optional[Sequence[float]] = None, *, steering:
         probe = _core.Simulation(mission, steering) if steering is not None else _core.Simulation(mission)
         probe.run()
         names = probe.trajectory_names
-        if "t_s" not in names:
+        t_rows = probe.trajectory_column("t_s") if "t_s" in names else np.zeros(0)
+        if len(t_rows) == 0:
             raise ValueError("linearise: give times (the mission records no trajectory rows to take them from)")
-        t_rows = probe.trajectory_column("t_s")
         keep = probe.trajectory_column("event") == 0 if "event" in names else np.ones(len(t_rows), bool)
         times = np.unique(t_rows[keep])
     order = np.unique(np.asarray(list(times), dtype=float))
@@ -245,6 +245,21 @@ class LinearAnalysis:
                 f"{self.observability.rank}/7 from {', '.join(self.sensors)})")
 
 
+def _check_names(inputs: Sequence[str], sensors: Sequence[str]) -> None:
+    """ValueError naming an unknown input or sensor, or an empty list of either."""
+    if not inputs:
+        raise ValueError(f"linear_analysis: need at least one input (of {', '.join(INPUT_NAMES)})")
+    if not sensors:
+        raise ValueError(f"linear_analysis: need at least one sensor (of {', '.join(FLIGHT_STATE)}, {', '.join(IMU_SENSORS)})")
+    for name in inputs:
+        if name not in INPUT_NAMES:
+            raise ValueError(f"linear_analysis: unknown input {name!r} (inputs: {', '.join(INPUT_NAMES)})")
+    for name in sensors:
+        if name not in FLIGHT_STATE and name not in IMU_SENSORS:
+            raise ValueError(f"linear_analysis: unknown sensor {name!r} (measurable: {', '.join(FLIGHT_STATE)}, "
+                             f"{', '.join(IMU_SENSORS)})")
+
+
 def linear_analysis(source: Any, t0_s: float, t1_s: float, *, dt_s: float = 0.5,
                     inputs: Sequence[str] = INPUT_NAMES, sensors: Sequence[str] = ("r_m", "speed_m_s"),
                     closed_loop: bool = False, scales: Optional[Mapping[str, float]] = None,
@@ -263,15 +278,9 @@ def linear_analysis(source: Any, t0_s: float, t1_s: float, *, dt_s: float = 0.5,
     """
     if not (np.isfinite(t0_s) and np.isfinite(t1_s) and t1_s > t0_s):
         raise ValueError(f"linear_analysis: need t0_s < t1_s (got {t0_s}, {t1_s})")
-    if not dt_s > 0:
-        raise ValueError(f"linear_analysis: dt_s must be > 0 (got {dt_s})")
-    for name in inputs:
-        if name not in INPUT_NAMES:
-            raise ValueError(f"linear_analysis: unknown input {name!r} (inputs: {', '.join(INPUT_NAMES)})")
-    for name in sensors:
-        if name not in FLIGHT_STATE and name not in IMU_SENSORS:
-            raise ValueError(f"linear_analysis: unknown sensor {name!r} (measurable: {', '.join(FLIGHT_STATE)}, "
-                             f"{', '.join(IMU_SENSORS)})")
+    if not (dt_s > 0 and np.isfinite(dt_s)):
+        raise ValueError(f"linear_analysis: dt_s must be a positive number of seconds (got {dt_s})")
+    _check_names(inputs, sensors)
     sc = dict(DEFAULT_SCALES)
     sc.update(scales or {})
     steps = 2 * int(np.ceil((t1_s - t0_s) / dt_s / 2.0))  # even, for Simpson's rule
@@ -464,6 +473,9 @@ def write_report(source: Any, directory: "Union[str, os.PathLike[str]]", *, dt_s
     flight) and, with `plots`, plots/eigenvalues.png, plots/gramian_singular_values.png and, for a
     flight that starts in a steered phase, plots/linearity.png. Returns name -> path."""
     from .export import _write_whole
+    _check_names(inputs, sensors)  # before any work or file
+    if not (dt_s > 0 and np.isfinite(dt_s)):
+        raise ValueError(f"linearise: dt_s must be a positive number of seconds (got {dt_s})")
     mission = _mission(source)
     d = os.fspath(directory)
     os.makedirs(d, exist_ok=True)
@@ -531,10 +543,14 @@ def write_report(source: Any, directory: "Union[str, os.PathLike[str]]", *, dt_s
             ax.set_title(label, fontsize=9)
             ax.grid(True, which="both", alpha=0.3)
         paths["plot_gramians"] = _save(fig, pd, "gramian_singular_values", "png")
-        if len(lin) and lin.mode[0] != "hold" and windows:
-            first_end = min(windows[0][1], 60.0)
+        # the comparison needs the first segment from lift-off, in a steered phase (an air launch)
+        first_event = min((float(e.t_s) for e in probe.events), default=t_end)
+        first_end = min(first_event - 1.0, 60.0)
+        if not len(lin) or lin.mode[0] == "hold":
+            say("no linearity plot: the flight starts with a vertical rise (the comparison needs an air launch)")
+        elif first_end < 4.0:
+            say(f"no linearity plot: the first event comes at {first_event:.1f} s, too soon for the comparison")
+        else:
             rep = compare_with_nonlinear(mission, first_end)
             paths["plot_linearity"] = rep.plot(os.path.join(pd, "linearity.png"))
-        else:
-            say("no linearity plot: the flight starts with a vertical rise (the comparison needs an air launch)")
     return paths

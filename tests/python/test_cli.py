@@ -285,3 +285,6 @@ def test_linearise_writes_the_jacobians_eigenvalues_gramians_and_plots(tmp_path,
     assert sorted(p.name for p in (out / "plots").iterdir()) == ["eigenvalues.png", "gramian_singular_values.png"]
     bad = _run([mslv_cmd, "linearise", DEFAULT_MISSION, "-o", tmp_path / "x", "--sensors", "alt_m"])
     assert bad.returncode == 2 and "unknown sensor 'alt_m'" in bad.stderr
+    assert not (tmp_path / "x").exists()  # refused before any work or file
+    bad = _run([mslv_cmd, "linearise", DEFAULT_MISSION, "-o", tmp_path / "y", "--sensors", ""])
+    assert bad.returncode == 2 and "need at least one sensor" in bad.stderr

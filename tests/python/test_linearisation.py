@@ -6,6 +6,7 @@ exports; what cannot be differentiated."""
 from __future__ import annotations
 
 import math
+import os
 
 import numpy as np
 import pytest
@@ -112,6 +113,14 @@ def test_times_are_sorted_once_and_not_before_the_launch():
     assert list(lin.t_s) == [0.0, 30.0]  # sorted, once, and nothing after the flight's end
     with pytest.raises(ValueError, match="times must be >= 0"):
         mslv.linearise(DEFAULT_MISSION, times=[-5.0, 10.0])
+
+
+def test_default_times_need_rows():
+    m = mslv.load_mission(DEFAULT_MISSION)
+    m.output.record_trajectory = False
+    with pytest.raises(ValueError, match="give times"):
+        mslv.linearise(m)
+    assert len(mslv.linearise(m, times=[10.0])) == 1
 
 
 def test_default_times_are_the_rows_without_events(default_result):
@@ -260,3 +269,12 @@ def test_imu_output_matrix():
     assert np.abs(o.weakest_direction[[1, 2, 5]]).sum() > 0.99
     with pytest.raises(ValueError, match="unknown sensor 'gyro'"):
         mslv.linear_analysis(m2, 20.0, 30.0, sensors=("gyro",))
+
+
+def test_the_report_of_an_air_launch_has_the_linearity_plot(tmp_path):
+    notes = []
+    paths = mslv.linearisation.write_report(_air_launch(), tmp_path, dt_s=2.0, progress=notes.append)
+    assert os.path.basename(paths["plot_linearity"]) == "linearity.png"
+    assert sorted(p.name for p in (tmp_path / "plots").iterdir()) == [
+        "eigenvalues.png", "gramian_singular_values.png", "linearity.png"]
+    assert any("window 1.0-" in n and "controllability rank" in n for n in notes)
