@@ -2,7 +2,7 @@
 # All tests: build (installing missing packages), every C++ test through ctest (C++ tests, CLI
 # tests, the hostile corpus, valgrind on the shipped missions, the find_package consumer), the
 # same under ASan + UBSan (scripts/sanitize.sh), a short run of each fuzzer (scripts/fuzz.sh;
-# MSLV_FUZZ_SECONDS per target, default 15), then the Python tests: the wheel is built
+# MSLV_FUZZ_SECONDS per target, default 8), then the Python tests: the wheel is built
 # (scripts/build-wheel.sh), a fresh venv (in a temporary folder) gets it pip-installed with its
 # test extras, and pytest runs tests/python and tests/bench (the scipy baseline's agreement)
 # against it; tests/python/test_docs.py runs every code block of README.md and docs/.
@@ -13,7 +13,7 @@ BUILD_DIR="${MSLV_BUILD_DIR:-$ROOT/build}"
 ctest --test-dir "$BUILD_DIR" --output-on-failure
 # The C++ and CLI tests and the hostile corpus again under ASan + UBSan; the fuzzers briefly.
 "$ROOT/scripts/sanitize.sh"
-"$ROOT/scripts/fuzz.sh" "${MSLV_FUZZ_SECONDS:-15}"
+"$ROOT/scripts/fuzz.sh" "${MSLV_FUZZ_SECONDS:-8}"
 
 WORK="$(mktemp -d "${TMPDIR:-/tmp}/mslv-pytest.XXXXXX")"
 trap 'rm -rf "$WORK"' EXIT

@@ -5,7 +5,13 @@ target_link_libraries(mslv_tests PRIVATE mslv::mslv Catch2::Catch2)
 target_compile_options(mslv_tests PRIVATE ${MSLV_WARNINGS})
 target_compile_definitions(mslv_tests PRIVATE
   MSLV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MSLV_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-add_test(NAME cpp_tests COMMAND mslv_tests)
+# Under sanitizers the tests tagged [slow] are left out (each repeats, over many more flights, code
+# paths that other tests cover; 45 s of the instrumented run): the plain build runs them all.
+if(MSLV_SANITIZE)
+  add_test(NAME cpp_tests COMMAND mslv_tests "~[slow]")
+else()
+  add_test(NAME cpp_tests COMMAND mslv_tests)
+endif()
 
 if(TARGET mslv-run)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:mslv-run>

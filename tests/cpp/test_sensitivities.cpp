@@ -79,7 +79,7 @@ void check_against_differences(const Mission& m, const std::vector<Case>& cases,
 
 }  // namespace
 
-TEST_CASE("default mission: sensitivities to steering, launch, mass, engine and event parameters", "[sensitivity]") {
+TEST_CASE("default mission: sensitivities to steering, launch, mass, engine and event parameters", "[sensitivity][slow]") {
   check_against_differences(load("mslv_default.toml"), {
       {"flight.phase[2].steering.gamma_end_deg", 0.03},
       {"flight.phase[3].steering.gamma_end_deg", 0.03},
@@ -145,7 +145,7 @@ TEST_CASE("WGS-84: sensitivities through geodetic altitudes, from the equator", 
   });
 }
 
-TEST_CASE("VEGA: sensitivities through a coast duration, an apogee cut-off and the AVUM restart", "[sensitivity]") {
+TEST_CASE("VEGA: sensitivities through a coast duration, an apogee cut-off and the AVUM restart", "[sensitivity][slow]") {
   check_against_differences(load("vega.toml"), {
       {"flight.phase[4].end.duration_s", 0.05},
       {"flight.phase[6].end.apogee_altitude_m", 50.0},

@@ -132,7 +132,7 @@ TEST_CASE("snapshots: every steering law, mid-phase, mid-step and at the events"
   check_snapshots(m, times, pure_steering);
 }
 
-TEST_CASE("snapshots: the shipped missions (drops, jettisons, separations) at many times", "[snapshot]") {
+TEST_CASE("snapshots: the shipped missions (drops, jettisons, separations) at many times", "[snapshot][slow]") {
   for (const char* name : {"mslv_default.toml", "vega.toml", "curtis_n7.toml"}) {
     INFO(name);
     const Mission m = load_mission(mslv_test::source_path(std::string("data/missions/") + name));
