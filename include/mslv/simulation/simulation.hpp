@@ -90,7 +90,9 @@ class Simulation {
   /// (geodetic, ECI, ECEF, NED, body; analysis/navigation_state.hpp).
   NavigationState navigation() const;
   /// The equations of motion linearised at time_s() about state(): A = df/dx and B = df/du
-  /// open loop, and A with the phase's law feeding back (analysis/linearisation.hpp).
+  /// open loop, and A with the phase's law feeding back (analysis/linearisation.hpp). The first
+  /// call makes the vehicle in AutoDiff numbers and keeps it: like the rest of this class, not to
+  /// be called on one Simulation from two threads at once.
   Linearisation linearisation() const;
   /// The same about another state `x` at time_s() in the current segment, with the command `u`
   /// (alpha, beta, throttle) held, or the one realised at `x` when `u` is null.
