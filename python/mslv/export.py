@@ -112,16 +112,10 @@ def geojson(source: Any, events: Optional[Sequence[Any]] = None, drops: Optional
 
 
 def _write_whole(path: "os.PathLike[str] | str", text: str) -> str:
-    """Writes `text` to a temporary beside `path`, renamed over it when complete."""
+    """Writes `text` to `path` whole or not at all (campaign._write_text); returns the path."""
+    from .campaign import _write_text
     p = os.fspath(path)
-    part = os.path.join(os.path.dirname(os.path.abspath(p)), f".{os.path.basename(p)}.part-{os.getpid()}")
-    try:
-        with open(part, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(part, p)
-    finally:
-        if os.path.exists(part):
-            os.remove(part)
+    _write_text(p, text)
     return p
 
 

@@ -89,10 +89,11 @@ class Linearisation:
     def to_npz(self, path: "Union[str, os.PathLike[str]]") -> str:
         """Writes every array, with the state and input names, to a NumPy .npz file (whole or not
         at all); returns its path. ``np.load(path)`` reads it back."""
+        from .campaign import _write_atomic
         p = os.fspath(path)
-        part = p + f".part-{os.getpid()}"
-        try:
-            with open(part, "wb") as f:
+
+        def write(part: str) -> None:
+            with open(part, "wb") as f:  # a file object: savez would append ".npz" to a name
                 np.savez(f, t_s=self.t_s, A=self.A, B=self.B, A_closed=self.A_closed, x=self.x, xdot=self.xdot,
                          u=self.u, phase_index=self.phase_index, stage_index=self.stage_index,
                          mode=np.asarray(self.mode), closed_loop=self.closed_loop,
@@ -100,10 +101,7 @@ class Linearisation:
                          specific_force_body_mps2=self.specific_force_body_mps2, C_imu=self.C_imu, D_imu=self.D_imu,
                          C_imu_closed=self.C_imu_closed,
                          state_names=np.asarray(self.state_names), input_names=np.asarray(self.input_names))
-            os.replace(part, p)
-        finally:
-            if os.path.exists(part):
-                os.remove(part)
+        _write_atomic(p, write)
         return p
 
     def __len__(self) -> int:
