@@ -66,9 +66,27 @@ if(MSLV_WARNINGS_AS_ERRORS)
   list(APPEND MSLV_WARNINGS -Werror)
 endif()
 
+# The US76 upper atmosphere is integrated once, at build time, by a host tool whose output the
+# library compiles in (src/us76_atmosphere.cpp): no process pays the 2 ms integration. The tool is
+# built without the sanitizer and fuzzer flags (a plain host program; its output is data).
+add_executable(us76_table_gen src/tools/us76_table_gen.cpp src/us76_upper_integration.cpp)
+set_target_properties(us76_table_gen PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS "")
+target_include_directories(us76_table_gen PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(us76_table_gen PRIVATE Eigen3::Eigen)
+target_compile_options(us76_table_gen PRIVATE ${MSLV_WARNINGS})
+set(MSLV_US76_TABLE ${PROJECT_BINARY_DIR}/generated/us76_upper_table.inc)
+add_custom_command(OUTPUT ${MSLV_US76_TABLE}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/generated
+  COMMAND us76_table_gen ${MSLV_US76_TABLE}
+  DEPENDS us76_table_gen
+  COMMENT "Integrating the US76 upper atmosphere into ${MSLV_US76_TABLE}"
+  VERBATIM)
+
 add_library(mslv
   src/cvode_integrator.cpp
   src/us76_atmosphere.cpp
+  src/us76_upper_integration.cpp
+  ${MSLV_US76_TABLE}
   src/dryden_turbulence.cpp
   src/nvector_kernels.cpp
   src/simulation.cpp
@@ -120,6 +138,7 @@ if(MSLV_SANITIZE OR MSLV_BUILD_FUZZERS OR MSLV_TOML_HEADER_ONLY)
 else()
   target_link_libraries(mslv PRIVATE tomlplusplus::tomlplusplus)
 endif()
+target_include_directories(mslv PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_compile_options(mslv PRIVATE ${MSLV_WARNINGS})
 target_compile_definitions(mslv PRIVATE MSLV_VERSION="${PROJECT_VERSION}")
 

@@ -75,6 +75,33 @@ TEST_CASE("US76 above 86 km from the standard's equations: its printed tables to
   CHECK_THAT(atm.sample(500e3).temperature_K, WithinRel(999.24, 1e-4));
 }
 
+TEST_CASE("US76 upper atmosphere: the table compiled into the library is the integration's result, bit for bit", "[atmosphere][us76]") {
+  // The build integrates the profile once (src/tools/us76_table_gen.cpp) and compiles it in as
+  // hexadecimal literals; here the same equations are integrated again in this process.
+  const Us76UpperProfile& table = us76_upper_profile();
+  const Us76UpperProfile fresh = integrate_us76_upper_profile();
+  REQUIRE(table.cells.size() == fresh.cells.size());
+  REQUIRE(table.cells.size() == Us76UpperProfile::kFineCells + 850);  // 1 km cells from 150 to 1000 km
+  REQUIRE(table.number_density_m3.size() == table.cells.size() + 1);
+  int differing = 0;
+  for (std::size_t i = 0; i < table.cells.size(); ++i) {
+    const auto& a = table.cells[i];
+    const auto& b = fresh.cells[i];
+    for (int e = 0; e < 2; ++e)
+      differing += (a.ln_rho[e] != b.ln_rho[e]) + (a.dln_rho[e] != b.dln_rho[e]) + (a.ln_p[e] != b.ln_p[e]) +
+                   (a.dln_p[e] != b.dln_p[e]);
+  }
+  for (std::size_t i = 0; i < table.number_density_m3.size(); ++i)
+    for (int g = 0; g < 6; ++g) differing += table.number_density_m3[i][g] != fresh.number_density_m3[i][g];
+  CHECK(differing == 0);
+  CHECK(table.hydrogen_tau_integral == fresh.hydrogen_tau_integral);
+  CHECK(table.hydrogen_flux_integral_m3 == fresh.hydrogen_flux_integral_m3);
+  // The table is the standard's profile, not any numbers: ln(rho) at 86 km (the first cell's
+  // bottom) against the standard's 6.958e-6 kg/m^3 (Table I), and at 1000 km (3.561e-15).
+  CHECK_THAT(std::exp(table.cells.front().ln_rho[0]), WithinRel(6.958e-6, 1e-3));
+  CHECK_THAT(std::exp(table.cells.back().ln_rho[1]), WithinRel(3.561e-15, 1e-3));
+}
+
 TEST_CASE("US76 upper atmosphere: the hydrogen integrals the standard tabulates, and its 86 km composition", "[atmosphere][us76]") {
   const Us76UpperProfile& p = us76_upper_profile();
   // The standard's constants (section 1.3.2): tau(500 km) = 0.40463343 and the flux integral

@@ -11,8 +11,8 @@
 
 namespace mslv {
 
-/// The standard's upper atmosphere (86-1000 km), computed once per process from its defining
-/// equations (src/us76_atmosphere.cpp): per cell (250 m up to 150 km, 1 km above), ln(rho) and
+/// The standard's upper atmosphere (86-1000 km), integrated from its defining equations
+/// (src/us76_upper_integration.cpp) once, when the library is built, and carried as data: per cell (250 m up to 150 km, 1 km above), ln(rho) and
 /// ln(p) and their altitude derivatives at both ends (each end as seen from inside the cell:
 /// the profile has a kink at 100 km and atomic hydrogen starts at 150 km).
 struct Us76UpperProfile {
@@ -29,7 +29,11 @@ struct Us76UpperProfile {
   /// flux integral), as this integration computes them.
   double hydrogen_tau_integral = 0.0, hydrogen_flux_integral_m3 = 0.0;
 };
+/// The profile the library carries (no computation at run time).
 const Us76UpperProfile& us76_upper_profile();
+/// The same profile integrated afresh (RK4, 125 m steps to 150 km, 500 m above; about 2 ms): what
+/// the build compiled into us76_upper_profile(), bit for bit.
+Us76UpperProfile integrate_us76_upper_profile();
 
 /// US76. Below 86 km: the seven geopotential layers with the 80-86 km molecular-weight
 /// correction of the kinetic temperature. 86-1000 km: the standard's kinetic temperature in
