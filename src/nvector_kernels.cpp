@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mslv/core/state.hpp"
+
 namespace mslv::detail {
 namespace {
 
@@ -24,6 +26,32 @@ using Real = sunrealtype;
 inline Real* data(N_Vector v) { return NV_DATA_S(v); }
 inline sunindextype size(N_Vector v) { return NV_LENGTH_S(v); }
 
+// Nearly every vector is the flight state (14 components). For that length each loop is also
+// compiled with its trip count known, which the compiler unrolls completely: no alignment
+// prologue, remainder loop or loop control, about a third of the instructions of the general
+// loop (measured: 84 instructions per 14-component linear sum before). Same operations in the
+// same order, so the same results.
+constexpr sunindextype kStateLength = kStateSize;
+template <class Body>
+inline void for_each(sunindextype n, Body body) {
+  if (n == kStateLength) {
+    MSLV_VECTOR_LOOP
+    for (sunindextype i = 0; i < kStateLength; ++i) body(i);
+  } else {
+    MSLV_VECTOR_LOOP
+    for (sunindextype i = 0; i < n; ++i) body(i);
+  }
+}
+/// Reductions keep their order (element 0 first), so the compiler does not vectorise them.
+template <class Body>
+inline void for_each_in_order(sunindextype n, Body body) {
+  if (n == kStateLength) {
+    for (sunindextype i = 0; i < kStateLength; ++i) body(i);
+  } else {
+    for (sunindextype i = 0; i < n; ++i) body(i);
+  }
+}
+
 void linear_sum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
   const Real *xd = data(x), *yd = data(y);
   Real* zd = data(z);
@@ -31,76 +59,66 @@ void linear_sum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
   // CVODE's prediction and restore sweep the Nordsieck array with a = b = 1 and a = 1, b = -1
   // (q(q+1)/2 calls per step): plain sums there, the same results.
   if (a == Real(1) && b == Real(1)) {
-    MSLV_VECTOR_LOOP
-    for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] + yd[i];
+    for_each(n, [&](sunindextype i) { zd[i] = xd[i] + yd[i]; });
   } else if (a == Real(1) && b == Real(-1)) {
-    MSLV_VECTOR_LOOP
-    for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] - yd[i];
+    for_each(n, [&](sunindextype i) { zd[i] = xd[i] - yd[i]; });
   } else {
-    MSLV_VECTOR_LOOP
-    for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+    for_each(n, [&](sunindextype i) { zd[i] = a * xd[i] + b * yd[i]; });
   }
 }
 void constant(Real c, N_Vector z) {
   Real* zd = data(z);
-  MSLV_VECTOR_LOOP
-  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = c;
+  for_each(size(z), [&](sunindextype i) { zd[i] = c; });
 }
 void prod(N_Vector x, N_Vector y, N_Vector z) {
   const Real *xd = data(x), *yd = data(y);
   Real* zd = data(z);
-  MSLV_VECTOR_LOOP
-  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = xd[i] * yd[i];
+  for_each(size(z), [&](sunindextype i) { zd[i] = xd[i] * yd[i]; });
 }
 void div(N_Vector x, N_Vector y, N_Vector z) {
   const Real *xd = data(x), *yd = data(y);
   Real* zd = data(z);
-  MSLV_VECTOR_LOOP
-  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = xd[i] / yd[i];
+  for_each(size(z), [&](sunindextype i) { zd[i] = xd[i] / yd[i]; });
 }
 void scale(Real c, N_Vector x, N_Vector z) {
   const Real* xd = data(x);
   Real* zd = data(z);
-  MSLV_VECTOR_LOOP
-  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = c * xd[i];
+  for_each(size(z), [&](sunindextype i) { zd[i] = c * xd[i]; });
 }
 void abs(N_Vector x, N_Vector z) {
   const Real* xd = data(x);
   Real* zd = data(z);
-  MSLV_VECTOR_LOOP
-  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = std::abs(xd[i]);
+  for_each(size(z), [&](sunindextype i) { zd[i] = std::abs(xd[i]); });
 }
 void inv(N_Vector x, N_Vector z) {
   const Real* xd = data(x);
   Real* zd = data(z);
-  MSLV_VECTOR_LOOP
-  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = Real(1) / xd[i];
+  for_each(size(z), [&](sunindextype i) { zd[i] = Real(1) / xd[i]; });
 }
 void add_const(N_Vector x, Real b, N_Vector z) {
   const Real* xd = data(x);
   Real* zd = data(z);
-  MSLV_VECTOR_LOOP
-  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = xd[i] + b;
+  for_each(size(z), [&](sunindextype i) { zd[i] = xd[i] + b; });
 }
 Real dot_prod(N_Vector x, N_Vector y) {
   const Real *xd = data(x), *yd = data(y);
   Real s = 0;
-  for (sunindextype i = 0, n = size(x); i < n; ++i) s += xd[i] * yd[i];
+  for_each_in_order(size(x), [&](sunindextype i) { s += xd[i] * yd[i]; });
   return s;
 }
 Real max_norm(N_Vector x) {
   const Real* xd = data(x);
   Real m = 0;
-  for (sunindextype i = 0, n = size(x); i < n; ++i) m = std::max(m, std::abs(xd[i]));
+  for_each_in_order(size(x), [&](sunindextype i) { m = std::max(m, std::abs(xd[i])); });
   return m;
 }
 Real wsqr_sum(N_Vector x, N_Vector w) {
   const Real *xd = data(x), *wd = data(w);
   Real s = 0;
-  for (sunindextype i = 0, n = size(x); i < n; ++i) {
+  for_each_in_order(size(x), [&](sunindextype i) {
     const Real p = xd[i] * wd[i];
     s += p * p;
-  }
+  });
   return s;
 }
 Real wrms_norm(N_Vector x, N_Vector w) { return std::sqrt(wsqr_sum(x, w) / static_cast<Real>(size(x))); }
@@ -113,8 +131,7 @@ Real min_value(N_Vector x) {
 void compare(Real c, N_Vector x, N_Vector z) {
   const Real* xd = data(x);
   Real* zd = data(z);
-  MSLV_VECTOR_LOOP
-  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = std::abs(xd[i]) >= c ? Real(1) : Real(0);
+  for_each(size(z), [&](sunindextype i) { zd[i] = std::abs(xd[i]) >= c ? Real(1) : Real(0); });
 }
 booleantype inv_test(N_Vector x, N_Vector z) {
   const Real* xd = data(x);
@@ -129,21 +146,37 @@ booleantype inv_test(N_Vector x, N_Vector z) {
 int linear_combination(int nv, Real* c, N_Vector* xs, N_Vector z) {
   Real* zd = data(z);
   const sunindextype n = size(z);
+  // The flight state (CVODE's dense output, q + 1 - k terms): the sum of each element is built in
+  // registers and stored once, instead of z being read and written once per term. Each element
+  // is c0 x0 + c1 x1 + ... in the same order as below, so the same results (z may be xs[0]: its
+  // values are read before anything is stored; any other term aliasing z takes the general path).
+  bool aliased = false;
+  for (int k = 1; k < nv; ++k) aliased = aliased || xs[k] == z;
+  if (n == kStateLength && !aliased) {
+    Real acc[kStateLength];
+    const Real* x0 = data(xs[0]);
+    const Real c0 = c[0];
+    for (sunindextype i = 0; i < kStateLength; ++i) acc[i] = c0 * x0[i];
+    for (int k = 1; k < nv; ++k) {
+      const Real* xk = data(xs[k]);
+      const Real ck = c[k];
+      for (sunindextype i = 0; i < kStateLength; ++i) acc[i] += ck * xk[i];
+    }
+    for (sunindextype i = 0; i < kStateLength; ++i) zd[i] = acc[i];
+    return 0;
+  }
   // z may be xs[0] (CVODE uses that form): accumulate in place.
   if (xs[0] == z) {
     if (c[0] != Real(1))
-      MSLV_VECTOR_LOOP
-      for (sunindextype i = 0; i < n; ++i) zd[i] *= c[0];
+      for_each(n, [&](sunindextype i) { zd[i] *= c[0]; });
   } else {
     const Real* x0 = data(xs[0]);
-    MSLV_VECTOR_LOOP
-    for (sunindextype i = 0; i < n; ++i) zd[i] = c[0] * x0[i];
+    for_each(n, [&](sunindextype i) { zd[i] = c[0] * x0[i]; });
   }
   for (int k = 1; k < nv; ++k) {
     const Real* xk = data(xs[k]);
     const Real ck = c[k];
-    MSLV_VECTOR_LOOP
-    for (sunindextype i = 0; i < n; ++i) zd[i] += ck * xk[i];
+    for_each(n, [&](sunindextype i) { zd[i] += ck * xk[i]; });
   }
   return 0;
 }
@@ -154,8 +187,7 @@ int scale_add_multi(int nv, Real* a, N_Vector x, N_Vector* ys, N_Vector* zs) {
     const Real* yk = data(ys[k]);
     Real* zk = data(zs[k]);
     const Real ak = a[k];
-    MSLV_VECTOR_LOOP
-    for (sunindextype i = 0; i < n; ++i) zk[i] = ak * xd[i] + yk[i];
+    for_each(n, [&](sunindextype i) { zk[i] = ak * xd[i] + yk[i]; });
   }
   return 0;
 }
