@@ -1,5 +1,6 @@
 #include "mslv/io/output_writers.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <charconv>
@@ -192,18 +193,23 @@ void write_trajectory_csv(std::ostream& out, const Trajectory& tr) {
   for (std::size_t i = 0; i < names.size(); ++i) out << (i ? "," : "") << names[i];
   out << '\n';
   const auto& cols = tr.columns();
-  std::string line;  // one row formatted in place, written at once
-  char cell[32];
+  // One row formatted in place (at most 32 characters per cell with its comma), written at once.
+  std::vector<char> line(32 * cols.size() + 32);
+  char* const end = line.data() + line.size();
   for (std::size_t r = 0; r < tr.rows(); ++r) {
-    line.clear();
+    char* p = line.data();
     for (std::size_t c = 0; c < cols.size(); ++c) {
-      if (c) line += ',';
+      if (c) *p++ = ',';
       const double v = cols[c][r];
-      if (std::isfinite(v)) line.append(cell, std::to_chars(cell, cell + sizeof cell, v).ptr);
-      else line += number(v);
+      if (std::isfinite(v)) {
+        p = std::to_chars(p, end, v).ptr;
+      } else {
+        const std::string text = number(v);
+        p = std::copy(text.begin(), text.end(), p);
+      }
     }
-    line += '\n';
-    out.write(line.data(), static_cast<std::streamsize>(line.size()));
+    *p++ = '\n';
+    out.write(line.data(), static_cast<std::streamsize>(p - line.data()));
   }
 }
 
