@@ -69,8 +69,15 @@ endif()
 # The US76 upper atmosphere is integrated once, at build time, by a host tool whose output the
 # library compiles in (src/us76_atmosphere.cpp): no process pays the 2 ms integration. The tool is
 # built without the sanitizer and fuzzer flags (a plain host program; its output is data).
+# The integration is compiled without floating-point contraction (no fused multiply-add even with
+# -march flags), so that the tool and the tests, which compile it again to check the table, get
+# the same bits.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(src/us76_upper_integration.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+endif()
 add_executable(us76_table_gen src/tools/us76_table_gen.cpp src/us76_upper_integration.cpp)
 set_target_properties(us76_table_gen PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS "")
+target_include_directories(us76_table_gen PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(us76_table_gen PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(us76_table_gen PRIVATE Eigen3::Eigen)
 target_compile_options(us76_table_gen PRIVATE ${MSLV_WARNINGS})
@@ -85,7 +92,6 @@ add_custom_command(OUTPUT ${MSLV_US76_TABLE}
 add_library(mslv
   src/cvode_integrator.cpp
   src/us76_atmosphere.cpp
-  src/us76_upper_integration.cpp
   ${MSLV_US76_TABLE}
   src/dryden_turbulence.cpp
   src/nvector_kernels.cpp

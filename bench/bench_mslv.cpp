@@ -717,11 +717,11 @@ int cmd_spawn(int argc, char** argv) {
 
 /// Cost of one atmosphere sample [ns] in altitude bands: US76 (layers below 86 km, the number-
 /// density profile above) against the exponential model in the same process; and the one-off
-/// cost of computing the upper profile (first use in the process).
+/// cost of the first construction (copying the compiled-in upper profile: the build integrates it).
 int cmd_atmosphere(const Args& a) {
   const int reps = static_cast<int>(a.get_long("--reps", 5));
   const double c0 = thread_cpu_s();
-  const mslv::Us76Atmosphere us76;  // the first construction integrates the profile
+  const mslv::Us76Atmosphere us76;  // the first construction copies the compiled-in profile
   const double profile_s = thread_cpu_s() - c0;
   const mslv::ExponentialAtmosphere exponential;
   struct Band { const char* name; double lo, hi; };

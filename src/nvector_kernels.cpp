@@ -30,7 +30,9 @@ inline sunindextype size(N_Vector v) { return NV_LENGTH_S(v); }
 // compiled with its trip count known, which the compiler unrolls completely: no alignment
 // prologue, remainder loop or loop control, about a third of the instructions of the general
 // loop (measured: 84 instructions per 14-component linear sum before). Same operations in the
-// same order, so the same results.
+// same order, so the same results (on targets where the compiler does not contract a*x + b*y
+// into a fused multiply-add: the default x86-64 build; with -march flags that enable FMA the two
+// lengths may round differently).
 constexpr sunindextype kStateLength = kStateSize;
 template <class Body>
 inline void for_each(sunindextype n, Body body) {
@@ -144,15 +146,14 @@ booleantype inv_test(N_Vector x, N_Vector z) {
   return ok;
 }
 int linear_combination(int nv, Real* c, N_Vector* xs, N_Vector z) {
+  if (nv < 1) return -1;
   Real* zd = data(z);
   const sunindextype n = size(z);
   // The flight state (CVODE's dense output, q + 1 - k terms): the sum of each element is built in
   // registers and stored once, instead of z being read and written once per term. Each element
-  // is c0 x0 + c1 x1 + ... in the same order as below, so the same results (z may be xs[0]: its
-  // values are read before anything is stored; any other term aliasing z takes the general path).
-  bool aliased = false;
-  for (int k = 1; k < nv; ++k) aliased = aliased || xs[k] == z;
-  if (n == kStateLength && !aliased) {
+  // is c0 x0 + c1 x1 + ... in the same order as the general loop below, so the same results.
+  // Every input is read before z is written, so z may be any of the terms.
+  if (n == kStateLength) {
     Real acc[kStateLength];
     const Real* x0 = data(xs[0]);
     const Real c0 = c[0];
@@ -165,7 +166,7 @@ int linear_combination(int nv, Real* c, N_Vector* xs, N_Vector z) {
     for (sunindextype i = 0; i < kStateLength; ++i) zd[i] = acc[i];
     return 0;
   }
-  // z may be xs[0] (CVODE uses that form): accumulate in place.
+  // z may be xs[0] (CVODE uses that form): accumulate in place. (z must not be another term.)
   if (xs[0] == z) {
     if (c[0] != Real(1))
       for_each(n, [&](sunindextype i) { zd[i] *= c[0]; });

@@ -193,7 +193,9 @@ void write_trajectory_csv(std::ostream& out, const Trajectory& tr) {
   for (std::size_t i = 0; i < names.size(); ++i) out << (i ? "," : "") << names[i];
   out << '\n';
   const auto& cols = tr.columns();
-  // One row formatted in place (at most 32 characters per cell with its comma), written at once.
+  // One row formatted in place, written at once. A cell takes at most 25 characters with its comma
+  // (the shortest form of a double is at most 24, e.g. -2.2250738585072014e-308; "-inf" 4), so
+  // 32 per cell always leaves std::to_chars room: it cannot fail here.
   std::vector<char> line(32 * cols.size() + 32);
   char* const end = line.data() + line.size();
   for (std::size_t r = 0; r < tr.rows(); ++r) {

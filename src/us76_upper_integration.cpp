@@ -2,10 +2,10 @@
 // 76-1562, section 1.3): the kinetic temperature segments, the number densities of N2, O, O2,
 // Ar and He by integrating the diffusion/hydrostatic equations upward from 86 km, and atomic
 // hydrogen from its flux solution above 150 km (RK4, 125 m steps to 150 km, 500 m above; about
-// 16 M instructions, 2 ms). The build runs this once (tools/us76_table_gen.cpp) and compiles its
-// result into the library as a table (src/us76_atmosphere.cpp), so that no process pays for it;
-// integrate_us76_upper_profile() stays in the library for the test that the two agree.
-#include "mslv/environment/us76_atmosphere.hpp"
+// 16 M instructions, 2 ms). The build runs this once (src/tools/us76_table_gen.cpp) and compiles
+// its result into the library as a table (src/us76_atmosphere.cpp), so that no process pays for
+// it; the library does not contain this file: the tests compile it to check the table.
+#include "us76_upper_integration.hpp"
 
 #include <array>
 #include <cmath>

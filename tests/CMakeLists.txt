@@ -1,7 +1,13 @@
 find_package(Catch2 REQUIRED)
 file(GLOB MSLV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/test_*.cpp)
-add_executable(mslv_tests ${MSLV_TEST_SOURCES})
-target_link_libraries(mslv_tests PRIVATE mslv::mslv Catch2::Catch2)
+# The build-time US76 integration (not in the library) is compiled into the tests, which check the
+# library's table against it; the vector kernels' test needs SUNDIALS' headers (src/ is private).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")  # as for the build tool (CMakeLists.txt)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/us76_upper_integration.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+endif()
+add_executable(mslv_tests ${MSLV_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/src/us76_upper_integration.cpp)
+target_include_directories(mslv_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(mslv_tests PRIVATE mslv::mslv Catch2::Catch2 ${MSLV_SUNDIALS_LIBS})
 target_compile_options(mslv_tests PRIVATE ${MSLV_WARNINGS})
 target_compile_definitions(mslv_tests PRIVATE
   MSLV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MSLV_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

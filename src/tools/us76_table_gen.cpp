@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "mslv/environment/us76_atmosphere.hpp"
+#include "us76_upper_integration.hpp"
 
 namespace {
 
@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   std::fprintf(f, ";\nconstexpr double kUpperHydrogenFlux_m3 = ");
   ok = write_number(f, p.hydrogen_flux_integral_m3) && ok;
   std::fprintf(f, ";\n");
+  ok = !std::ferror(f) && ok;
   ok = std::fclose(f) == 0 && ok;
   if (!ok || std::rename(tmp.c_str(), out.c_str()) != 0) {
     std::fprintf(stderr, "us76_table_gen: could not write %s (or a value was not finite)\n", out.c_str());

@@ -7,6 +7,7 @@
 #include "mslv/environment/exponential_atmosphere.hpp"
 #include "mslv/environment/table_atmosphere.hpp"
 #include "mslv/environment/us76_atmosphere.hpp"
+#include "us76_upper_integration.hpp"  // src/: the build-time integration
 
 using namespace mslv;
 using Catch::Matchers::WithinRel;

@@ -30,12 +30,13 @@ TEST_CASE("a written trajectory CSV reads back to the same doubles, bit for bit"
     std::size_t c = 0, start = 0;
     while (start <= line.size()) {
       const std::size_t comma = std::min(line.find(',', start), line.size());
+      REQUIRE(c < tr.columns().size());
+      REQUIRE(row < tr.rows());
       double v = 0.0;
       const auto res = std::from_chars(line.data() + start, line.data() + comma, v);
       const double expected = tr.columns()[c][row];
-      if (res.ec != std::errc() || res.ptr != line.data() + comma ||
-          std::memcmp(&v, &expected, sizeof v) != 0)
-        ++differing;
+      const bool same = std::isnan(expected) ? std::isnan(v) : std::memcmp(&v, &expected, sizeof v) == 0;
+      if (res.ec != std::errc() || res.ptr != line.data() + comma || !same) ++differing;
       if (expected == std::trunc(expected)) ++integers;
       ++cells;
       ++c;

@@ -29,11 +29,9 @@ struct Us76UpperProfile {
   /// flux integral), as this integration computes them.
   double hydrogen_tau_integral = 0.0, hydrogen_flux_integral_m3 = 0.0;
 };
-/// The profile the library carries (no computation at run time).
+/// The profile the library carries (no integration at run time: the first call copies the
+/// compiled-in table).
 const Us76UpperProfile& us76_upper_profile();
-/// The same profile integrated afresh (RK4, 125 m steps to 150 km, 500 m above; about 2 ms): what
-/// the build compiled into us76_upper_profile(), bit for bit.
-Us76UpperProfile integrate_us76_upper_profile();
 
 /// US76. Below 86 km: the seven geopotential layers with the 80-86 km molecular-weight
 /// correction of the kinetic temperature. 86-1000 km: the standard's kinetic temperature in
