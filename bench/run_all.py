@@ -176,6 +176,9 @@ def python_mslv(single_cpp, quick):
     out = {"available": True, "module": getattr(mslv, "__file__", "?"), "version": getattr(mslv, "__version__", "?")}
     for name, path in MISSIONS.items():
         mission = mslv.load_mission(path)
+        # As bench_mslv single flies it: the vehicle only, not the dropped bodies' falls (without
+        # this the "overhead" was the falls: +90 % to +150 % on the default mission).
+        mission.output.drop_impacts = False
         reps = 50 if quick else (300 if name == "mslv_default" else 100)
         for _ in range(5):
             mslv.simulate(mission)
@@ -273,9 +276,8 @@ def callgrind_profile(build, quick):
         "rhs (Integrator::Impl::rhs_cb)": inclusive(r"Integrator::Impl::rhs_cb"),
         "roots (Integrator::Impl::root_cb)": inclusive(r"Integrator::Impl::root_cb"),
         "output rows (record_row)": inclusive(r"Simulation::Impl::record_row"),
-        "dense output (Integrator::interpolate: grid rows and the per-step q/heat midpoints)": inclusive(r"Integrator::interpolate"),
-        "flight conditions for rows (snapshot + pitch rate)": inclusive(r"Simulation::Impl::snapshot\(\)")
-        + inclusive(r"Simulation::Impl::pitch_rate\("),
+        "dense output (Integrator::dense_output: grid rows, the per-step q/heat maxima)": inclusive(r"Integrator::dense_output\("),
+        "flight conditions outside the RHS (Simulation::Impl::conditions: rows, pitch rate, events)": inclusive(r"Simulation::Impl::conditions\("),
         "columns appended (for_each_column into Trajectory)": inclusive(r"for_each_column<mslv::Trajectory::append"),
         "compute_flight_conditions (all callers)": inclusive(r"mslv::compute_flight_conditions(<double>)?\("),
         "US76 sample (all callers)": inclusive(r"Us76Atmosphere::sample"),
