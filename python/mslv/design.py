@@ -275,7 +275,7 @@ def save_mission(mission: "_core.Mission", path: "Union[str, os.PathLike[str]]",
     The mission must have been loaded from a file (``mission.source_file``); table files it
     names are referred to relative to the new file. `changed` defaults to every differentiable
     field whose value differs from the source file's. The text is checked by loading it back
-    before it replaces `path` (written under a temporary name, then renamed).
+    before it replaces `path` (all or nothing: a temporary, fsync, rename).
     """
     src = mission.source_file
     if not src:
@@ -302,10 +302,8 @@ def save_mission(mission: "_core.Mission", path: "Union[str, os.PathLike[str]]",
     for key, value in changed.items():
         if abs(get_parameter(check, key) - value) > 1e-9 * max(1.0, abs(value)):
             raise ValueError(f"{key}: the written file reads back {get_parameter(check, key)}, not {value}")
-    tmp = dst + ".part"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(tmp, dst)
+    from .campaign import _write_text
+    _write_text(dst, text)  # all or nothing
 
 
 # ---- optimisation ----------------------------------------------------------------------------

@@ -616,16 +616,12 @@ def plot_loss_budget(source: Any) -> Any:
 
 
 def _save(fig: Any, directory: str, name: str, fmt: str, dpi: int = 110) -> str:
-    """Writes `fig` as directory/name.fmt through a temporary renamed when complete: an
-    interrupted plot never looks finished."""
+    """Writes `fig` as directory/name.fmt all or nothing (the project's one writer,
+    campaign._write_atomic: a temporary, fsync, rename): an interrupted plot never looks
+    finished."""
+    from .campaign import _write_atomic
     path = os.path.join(directory, f"{name}.{fmt}")
-    part = os.path.join(directory, f".{name}.{fmt}.part-{os.getpid()}")
-    try:
-        fig.savefig(part, format=fmt, dpi=dpi)
-        os.replace(part, path)
-    finally:
-        if os.path.exists(part):
-            os.remove(part)
+    _write_atomic(path, lambda p: fig.savefig(p, format=fmt, dpi=dpi))
     return path
 
 

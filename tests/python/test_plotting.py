@@ -235,3 +235,22 @@ def test_plots_of_a_trajectory_with_few_columns(tmp_path):
     assert {"mach.png", "altitude.png"} <= names and "ground_track.png" not in names
     ax = plotting.figure("mach", r).axes[0]
     assert ax.get_xlim()[1] == pytest.approx(r.trajectory["t_s"][-1])
+
+
+def test_a_plot_whose_write_fails_leaves_nothing_and_keeps_the_previous_file(tmp_path):
+    from mslv import plotting
+
+    class HalfWritten:  # a figure whose savefig writes part of the file, then fails
+        def savefig(self, path, format=None, dpi=None):
+            with open(path, "wb") as f:
+                f.write(b"\x89PNG half")
+            raise OSError("No space left on device")
+
+    with pytest.raises(OSError, match="No space"):
+        plotting._save(HalfWritten(), str(tmp_path), "altitude", "png")
+    assert list(tmp_path.iterdir()) == []  # neither the plot nor a temporary
+    (tmp_path / "altitude.png").write_bytes(b"the previous plot")
+    with pytest.raises(OSError):
+        plotting._save(HalfWritten(), str(tmp_path), "altitude", "png")
+    assert [p.name for p in tmp_path.iterdir()] == ["altitude.png"]
+    assert (tmp_path / "altitude.png").read_bytes() == b"the previous plot"
