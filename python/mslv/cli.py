@@ -18,6 +18,17 @@ from typing import List, Optional
 EXIT_OK, EXIT_BAD_INPUT, EXIT_SIMULATION_FAILED, EXIT_NOT_SOLVED = 0, 2, 3, 4
 
 
+def _add_output_flags(p: argparse.ArgumentParser, no_plots: Optional[str], quiet: Optional[str]) -> None:
+    """The flags the commands that fly a mission share: --no-plots and -q (with each command's own
+    help, or left out when None) and --untrusted."""
+    if no_plots is not None:
+        p.add_argument("--no-plots", action="store_true", help=no_plots)
+    if quiet is not None:
+        p.add_argument("-q", "--quiet", action="store_true", help=quiet)
+    p.add_argument("--untrusted", action="store_true",
+                   help="the mission comes from an untrusted source: its table files must lie inside its folder")
+
+
 def _parser() -> argparse.ArgumentParser:
     from . import __version__
     p = argparse.ArgumentParser(
@@ -35,9 +46,8 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("-o", "--output", default="out", metavar="DIR", help="output folder (default: out)")
     r.add_argument("--dt", type=float, default=None, metavar="SECONDS", help="output grid spacing (overrides output.dt_s)")
     r.add_argument("--format", choices=("png", "svg", "pdf"), default="png", help="plot file format (default png)")
-    r.add_argument("--no-plots", action="store_true", help="write no plots (the CSV, JSON, KML and GeoJSON files only)")
-    r.add_argument("-q", "--quiet", action="store_true", help="do not print the summary line")
-    r.add_argument("--untrusted", action="store_true", help="the mission comes from an untrusted source: its table files must lie inside its folder")
+    _add_output_flags(r, "write no plots (the CSV, JSON, KML and GeoJSON files only)",
+                      "do not print the summary line")
 
     pl = sub.add_parser("plot", help="plot a saved trajectory CSV",
                         description="Plots TRAJ.csv (events from --events, or events.csv beside it; dropped "
@@ -57,9 +67,8 @@ def _parser() -> argparse.ArgumentParser:
                                        "(the files then hold the closest flight).")
         d.add_argument("mission", help="mission file (TOML) with a [" + name + "] section")
         d.add_argument("-o", "--output", default="out", metavar="DIR", help="output folder (default: out)")
-        d.add_argument("--no-plots", action="store_true", help="write only the mission, CSV and JSON files")
-        d.add_argument("-q", "--quiet", action="store_true", help="do not print the iterations")
-        d.add_argument("--untrusted", action="store_true", help="the mission comes from an untrusted source: its table files must lie inside its folder")
+        _add_output_flags(d, "write only the mission, CSV and JSON files",
+                          "do not print the iterations")
         if name == "target":
             d.add_argument("--jacobian", choices=("exact", "finite_difference"), default="exact",
                            help="exact sensitivities (default) or forward differences, for comparison")
@@ -87,9 +96,8 @@ def _parser() -> argparse.ArgumentParser:
     mc.add_argument("--chunk-size", type=int, default=1000, metavar="N", help="runs per record file (default 1000)")
     mc.add_argument("--format", choices=("parquet", "csv"), default=None,
                     help="record files (default parquet when pyarrow is installed, else csv)")
-    mc.add_argument("--no-plots", action="store_true", help="write no plots")
-    mc.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
-    mc.add_argument("--untrusted", action="store_true", help="the mission comes from an untrusted source: its table files must lie inside its folder")
+    _add_output_flags(mc, "write no plots",
+                      "no progress bar")
 
     li = sub.add_parser("linearise", help="linearise the flight: A(t), B(t), eigenvalues, Gramians per segment",
                         description="Linearises the flight of MISSION every DT seconds (docs/linearisation.md) and "
@@ -104,16 +112,15 @@ def _parser() -> argparse.ArgumentParser:
     li.add_argument("--sensors", default="r_m,speed_m_s", metavar="X1,X2",
                     help="what is measured, for the observability Gramian: state variables, or imu (an "
                          "accelerometer's specific force; imu_x, imu_y, imu_z for one axis) (default r_m,speed_m_s)")
-    li.add_argument("--no-plots", action="store_true", help="write only the NPZ and CSV files")
-    li.add_argument("-q", "--quiet", action="store_true", help="no progress lines")
-    li.add_argument("--untrusted", action="store_true", help="the mission comes from an untrusted source: its table files must lie inside its folder")
+    _add_output_flags(li, "write only the NPZ and CSV files",
+                      "no progress lines")
 
     i = sub.add_parser("info", help="print the validated vehicle: masses, T/W, ideal delta-v planned and flown",
                        description="Validates MISSION and prints stage masses, T/W and ideal delta-v per stage: as "
                                    "planned (no simulation) and as flown (one quick flight of the mission, also "
                                    "giving the gravity loss in burns and coasts).")
     i.add_argument("mission", help="mission file (TOML)")
-    i.add_argument("--untrusted", action="store_true", help="the mission comes from an untrusted source: its table files must lie inside its folder")
+    _add_output_flags(i, None, None)
     return p
 
 
