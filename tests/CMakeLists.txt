@@ -9,6 +9,15 @@ add_executable(mslv_tests ${MSLV_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/src/us76_up
 target_include_directories(mslv_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(mslv_tests PRIVATE mslv::mslv Catch2::Catch2 ${MSLV_SUNDIALS_LIBS})
 target_compile_options(mslv_tests PRIVATE ${MSLV_WARNINGS})
+# Most of a test file's compile time is parsing and instantiating these headers (about 7 s each at
+# any -O level): compiled once into a precompiled header, the test build takes half as long.
+# test_main.cpp defines CATCH_CONFIG_MAIN before its include and the US76 integration has its own
+# floating-point options, so both are compiled without it.
+target_precompile_headers(mslv_tests PRIVATE <algorithm> <cmath> <string> <vector>
+  ${CMAKE_CURRENT_SOURCE_DIR}/cpp/catch_compat.hpp <mslv/io/mission_loader.hpp> <mslv/simulation/mission.hpp>
+  <mslv/simulation/simulation.hpp>)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cpp/test_main.cpp ${PROJECT_SOURCE_DIR}/src/us76_upper_integration.cpp
+  PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_compile_definitions(mslv_tests PRIVATE
   MSLV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MSLV_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # Under sanitizers the tests tagged [slow] are left out (each repeats, over many more flights, code
