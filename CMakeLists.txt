@@ -147,6 +147,9 @@ endif()
 target_include_directories(mslv PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_compile_options(mslv PRIVATE ${MSLV_WARNINGS})
 target_compile_definitions(mslv PRIVATE MSLV_VERSION="${PROJECT_VERSION}")
+# Including simulation.hpp costs about 7 s of parsing and template instantiation (most of a
+# library file's compile time, at any -O level): parsed once per build into a precompiled header.
+target_precompile_headers(mslv PRIVATE <mslv/simulation/simulation.hpp> <mslv/io/mission_loader.hpp>)
 
 if(MSLV_BUILD_CLI)
   find_package(CLI11 REQUIRED)
