@@ -12,4 +12,4 @@ BUILD="${MSLV_SAN_BUILD_DIR:-$ROOT/build-san}"
 cmake --build "$BUILD"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir "$BUILD" --output-on-failure
+ctest --test-dir "$BUILD" --output-on-failure --parallel 2

@@ -10,7 +10,7 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${MSLV_BUILD_DIR:-$ROOT/build}"
 "$ROOT/scripts/setup.sh" --test-tools
-ctest --test-dir "$BUILD_DIR" --output-on-failure
+ctest --test-dir "$BUILD_DIR" --output-on-failure --parallel 2
 # The C++ and CLI tests and the hostile corpus again under ASan + UBSan; the fuzzers briefly.
 "$ROOT/scripts/sanitize.sh"
 "$ROOT/scripts/fuzz.sh" "${MSLV_FUZZ_SECONDS:-8}"
@@ -24,5 +24,8 @@ WHEEL="$("$ROOT/scripts/build-wheel.sh" --out "$WORK/dist")"
 "${MSLV_PYTHON:-python3}" -m venv "$WORK/venv"
 "$WORK/venv/bin/python" -m pip install -q --disable-pip-version-check "$WHEEL[test,pandas,campaign,dask]"
 cd "$ROOT"
-MSLV_WHEEL="$WHEEL" MSLV_BUILD_DIR="$BUILD_DIR" MSLV_CPP_RUN="$BUILD_DIR/mslv-run" \
-  "$WORK/venv/bin/python" -m pytest -p no:cacheprovider -q -rs tests/python tests/bench
+# On two cores (pytest-xdist; MSLV_PYTEST_JOBS), then the tests marked serial alone: they time
+# kills by the wall clock.
+export MSLV_WHEEL="$WHEEL" MSLV_BUILD_DIR="$BUILD_DIR" MSLV_CPP_RUN="$BUILD_DIR/mslv-run"
+"$WORK/venv/bin/python" -m pytest -p no:cacheprovider -q -rs -n "${MSLV_PYTEST_JOBS:-2}" -m "not serial" tests/python tests/bench
+"$WORK/venv/bin/python" -m pytest -p no:cacheprovider -q -rs -m serial tests/python tests/bench

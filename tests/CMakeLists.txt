@@ -22,11 +22,28 @@ target_compile_definitions(mslv_tests PRIVATE
   MSLV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MSLV_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # Under sanitizers the tests tagged [slow] are left out (each repeats, over many more flights, code
 # paths that other tests cover; 45 s of the instrumented run): the plain build runs them all.
+# The tests run as two ctest entries that `ctest --parallel 2` runs side by side, split by source
+# file (Catch's -# tags each test with its file's name): the files below took half of the
+# instrumented run's 108 s (test_sensitivities alone 33 s); every other file, new ones included,
+# is in the second half.
+set(MSLV_TEST_FIRST_HALF test_sensitivities test_snapshot test_wind test_missions test_linearisation)
+set(MSLV_TEST_ONLY "")
+set(MSLV_TEST_REST "")
 if(MSLV_SANITIZE)
-  add_test(NAME cpp_tests COMMAND mslv_tests "~[slow]")
+  set(MSLV_TEST_NOT_SLOW "~[slow]")
 else()
-  add_test(NAME cpp_tests COMMAND mslv_tests)
+  set(MSLV_TEST_NOT_SLOW "")
 endif()
+foreach(f IN LISTS MSLV_TEST_FIRST_HALF)
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/${f}.cpp)
+    message(FATAL_ERROR "tests/CMakeLists.txt: MSLV_TEST_FIRST_HALF names ${f}, which is not in tests/cpp/")
+  endif()
+  list(APPEND MSLV_TEST_ONLY "[#${f}]${MSLV_TEST_NOT_SLOW}")
+  string(APPEND MSLV_TEST_REST "~[#${f}]")
+endforeach()
+list(JOIN MSLV_TEST_ONLY "," MSLV_TEST_ONLY)
+add_test(NAME cpp_tests_1 COMMAND mslv_tests "-#" "${MSLV_TEST_ONLY}")
+add_test(NAME cpp_tests_2 COMMAND mslv_tests "-#" "${MSLV_TEST_NOT_SLOW}${MSLV_TEST_REST}")
 
 if(TARGET mslv-run)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:mslv-run>

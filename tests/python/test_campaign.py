@@ -99,6 +99,7 @@ def test_dask_local_cluster_gives_the_same_records(reference):
     _same(d, reference)
 
 
+@pytest.mark.serial  # its kills land at random wall-clock moments: a loaded machine would move them
 def test_killed_with_sigkill_at_random_moments_and_resumed(tmp_path):
     """The CLI campaign, killed four times at random moments and restarted with the same
     command, ends with the records of a campaign that never stopped."""
