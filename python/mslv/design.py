@@ -273,9 +273,12 @@ def save_mission(mission: "_core.Mission", path: "Union[str, os.PathLike[str]]",
     """Writes `mission` as a mission file: its source file with the `changed` key paths set.
 
     The mission must have been loaded from a file (``mission.source_file``); table files it
-    names are referred to relative to the new file. `changed` defaults to every differentiable
-    field whose value differs from the source file's. The text is checked by loading it back
-    before it replaces `path` (all or nothing: a temporary, fsync, rename).
+    names are referred to relative to the new file. `changed` defaults to every numeric field
+    (:func:`parameters`, differentiable or not: masses and thrusts as well as ``integrator.rtol``
+    or ``output.dt_s``) whose value differs from the source file's; edits of other fields (column
+    lists, model choices, file names) are not written: change the file for those. The text is
+    checked by loading it back before it replaces `path` (all or nothing: a temporary, fsync,
+    rename); a value the mission format refuses raises its ConfigError and writes nothing.
     """
     src = mission.source_file
     if not src:
@@ -289,8 +292,7 @@ def save_mission(mission: "_core.Mission", path: "Union[str, os.PathLike[str]]",
     if changed is None:
         from . import load_mission
         original = {p["path"]: p["value"] for p in parameters(load_mission(src))}
-        changed = {p["path"]: p["value"] for p in parameters(mission)
-                   if p["differentiable"] and original.get(p["path"]) != p["value"]}
+        changed = {p["path"]: p["value"] for p in parameters(mission) if original.get(p["path"]) != p["value"]}
     for key, value in changed.items():
         _set_path(doc, key, value)
     dst = os.fspath(path)

@@ -68,6 +68,32 @@ def test_target_reaches_500_km_and_the_saved_mission_flies_it(tmp_path):
     assert flown["apogee_alt_m"] == pytest.approx(500e3, abs=100)
 
 
+def test_save_mission_writes_every_edited_numeric_field(tmp_path):
+    """Non-differentiable fields edited through key paths are written too (they were dropped
+    silently before), and a value the format refuses writes nothing."""
+    m = mslv.load_mission(DEFAULT_MISSION)
+    edits = {"vehicle.payload_mass_kg": 450.0, "integrator.rtol": 1e-9, "output.dt_s": 0.5,
+             "vehicle.stage[2].thrust_scale": 1.02, "earth.radius_m": 6378137.0}
+    for path, value in edits.items():
+        mslv.set_parameter(m, path, value)
+    out = tmp_path / "edited.toml"
+    mslv.save_mission(m, out)
+    again = mslv.load_mission(out)
+    for path, value in edits.items():
+        assert mslv.get_parameter(again, path) == pytest.approx(value, rel=1e-15), path
+    untouched = mslv.load_mission(DEFAULT_MISSION)
+    for p in mslv.parameters(untouched):  # nothing else moved
+        if p["path"] not in edits:
+            assert mslv.get_parameter(again, p["path"]) == p["value"], p["path"]
+    # a coast phase cannot take a thrust-acceleration limit: the loader's error, no file
+    bad = mslv.load_mission(DEFAULT_MISSION)
+    coast = next(i + 1 for i, ph in enumerate(bad.flight.phases) if not ph.thrust)
+    mslv.set_parameter(bad, f"flight.phase[{coast}].max_thrust_accel_g", 3.0)
+    with pytest.raises(mslv.ConfigError, match="max_thrust_accel_g"):
+        mslv.save_mission(bad, tmp_path / "bad.toml")
+    assert not (tmp_path / "bad.toml").exists()
+
+
 def test_unreachable_target_says_by_how_much():
     r = mslv.target(DEFAULT_MISSION, {"flight.phase[3].steering.gamma_end_deg": (5, 60), "vehicle.payload_mass_kg": (150, 600)},
                     {"perigee_alt_m": 2000e3, "apogee_alt_m": 2000e3})
