@@ -179,7 +179,7 @@ if(MSLV_BUILD_PYTHON)
     bindings/bind_analysis.cpp)
   target_link_libraries(_core PRIVATE mslv::mslv)
   target_compile_options(_core PRIVATE ${MSLV_WARNINGS})
-  # Every binding file starts with bindings.hpp (pybind11 and the engine's headers): parsed once.
+  # Every binding file includes bindings.hpp (pybind11 and the engine's headers): parsed once.
   target_precompile_headers(_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bindings/bindings.hpp)
   target_compile_definitions(_core PRIVATE MSLV_VERSION="${PROJECT_VERSION}")
   if(SKBUILD)

@@ -5,7 +5,8 @@
 # MSLV_FUZZ_SECONDS per target, default 8), then the Python tests: the wheel is built
 # (scripts/build-wheel.sh), a fresh venv (in a temporary folder) gets it pip-installed with its
 # test extras, and pytest runs tests/python and tests/bench (the scipy baseline's agreement)
-# against it; tests/python/test_docs.py runs every code block of README.md and docs/.
+# against it, on two workers (MSLV_PYTEST_JOBS), then the tests marked serial alone;
+# tests/python/test_docs.py runs every code block of README.md and docs/.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${MSLV_BUILD_DIR:-$ROOT/build}"
@@ -28,4 +29,5 @@ cd "$ROOT"
 # kills by the wall clock.
 export MSLV_WHEEL="$WHEEL" MSLV_BUILD_DIR="$BUILD_DIR" MSLV_CPP_RUN="$BUILD_DIR/mslv-run"
 "$WORK/venv/bin/python" -m pytest -p no:cacheprovider -q -rs -n "${MSLV_PYTEST_JOBS:-2}" -m "not serial" tests/python tests/bench
-"$WORK/venv/bin/python" -m pytest -p no:cacheprovider -q -rs -m serial tests/python tests/bench
+# (exit 5: nothing selected, e.g. when the module that holds them is skipped for a missing extra)
+"$WORK/venv/bin/python" -m pytest -p no:cacheprovider -q -rs -m serial tests/python tests/bench || [ $? -eq 5 ]

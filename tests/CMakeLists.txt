@@ -38,12 +38,14 @@ foreach(f IN LISTS MSLV_TEST_FIRST_HALF)
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/${f}.cpp)
     message(FATAL_ERROR "tests/CMakeLists.txt: MSLV_TEST_FIRST_HALF names ${f}, which is not in tests/cpp/")
   endif()
-  list(APPEND MSLV_TEST_ONLY "[#${f}]${MSLV_TEST_NOT_SLOW}")
+  list(APPEND MSLV_TEST_ONLY "[#${f}]~[.]${MSLV_TEST_NOT_SLOW}")
   string(APPEND MSLV_TEST_REST "~[#${f}]")
 endforeach()
 list(JOIN MSLV_TEST_ONLY "," MSLV_TEST_ONLY)
-add_test(NAME cpp_tests_1 COMMAND mslv_tests "-#" "${MSLV_TEST_ONLY}")
-add_test(NAME cpp_tests_2 COMMAND mslv_tests "-#" "${MSLV_TEST_NOT_SLOW}${MSLV_TEST_REST}")
+# ~[.]: hidden tests stay hidden (a filter would otherwise select them); -w NoTests: a half that
+# selects nothing fails instead of passing silently.
+add_test(NAME cpp_tests_1 COMMAND mslv_tests "-#" -w NoTests "${MSLV_TEST_ONLY}")
+add_test(NAME cpp_tests_2 COMMAND mslv_tests "-#" -w NoTests "~[.]${MSLV_TEST_NOT_SLOW}${MSLV_TEST_REST}")
 
 if(TARGET mslv-run)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:mslv-run>
