@@ -120,7 +120,9 @@ void bind_simulation(py::module_& m) {
       .def_readonly("thrust_after_N", &EventRecord::thrust_after_N)
       .def_property_readonly("gamma_deg", [](const EventRecord& e) { return rad2deg(e.gamma_rad); }, "[deg]")
       .def_property_readonly("lat_deg", [](const EventRecord& e) { return rad2deg(e.lat_rad); }, "[deg]")
-      .def_property_readonly("lon_deg", [](const EventRecord& e) { return rad2deg(e.lon_rad); }, "[deg]")
+      .def_property_readonly("lon_deg", [](const EventRecord& e) { return rad2deg(e.lon_rad); },
+                             "Longitude [deg], continuous along the flight (not wrapped: events.csv and "
+                             "events_to_pandas() wrap it to [-180, 180]).")
       .def_property_readonly("alpha_before_deg", [](const EventRecord& e) { return rad2deg(e.alpha_before_rad); })
       .def_property_readonly("alpha_after_deg", [](const EventRecord& e) { return rad2deg(e.alpha_after_rad); })
       .def("__repr__", [](const EventRecord& e) {

@@ -2477,7 +2477,7 @@ class EventRecord:
     @property
     def lon_deg(self) -> float:
         """
-        [deg]
+        Longitude [deg], continuous along the flight (not wrapped: events.csv and events_to_pandas() wrap it to [-180, 180]).
         """
     @property
     def lon_rad(self) -> float:
