@@ -19,6 +19,7 @@ from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Seque
 import numpy as np
 
 from . import _core, _toml
+from ._atomic import write_atomic, write_text
 
 __all__ = ["monte_carlo", "with_dispersions", "campaign_statistics", "drop_ellipses", "read_campaign",
            "plot_campaign"]
@@ -93,33 +94,13 @@ def _fingerprint(mission: "_core.Mission") -> str:
     return hashlib.sha256(m.to_bytes()).hexdigest()
 
 
-def _write_atomic(path: str, write: Callable[[str], None]) -> None:
-    tmp = os.path.join(os.path.dirname(path), "." + os.path.basename(path) + f".{os.getpid()}.tmp")
-    try:
-        write(tmp)
-        with open(tmp, "rb") as f:
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-
-
-def _write_text(path: str, text: str) -> None:
-    """`text` into `path`, all or nothing (_write_atomic)."""
-    def write(p: str) -> None:
-        with open(p, "w", encoding="utf-8") as f:
-            f.write(text)
-    _write_atomic(path, write)
-
-
 def _write_chunk(out: str, frame, fmt: str) -> str:
     first, last = int(frame["run"].iloc[0]), int(frame["run"].iloc[-1])
     path = os.path.join(out, f"runs-{first:09d}-{last:09d}.{fmt}")
     if fmt == "parquet":
-        _write_atomic(path, lambda p: frame.to_parquet(p, index=False))
+        write_atomic(path, lambda p: frame.to_parquet(p, index=False))
     else:
-        _write_atomic(path, lambda p: frame.to_csv(p, index=False, na_rep="nan"))
+        write_atomic(path, lambda p: frame.to_csv(p, index=False, na_rep="nan"))
     return path
 
 
@@ -281,7 +262,7 @@ def monte_carlo(mission: Any, runs: int, *, seed: int = 0, dispersions: Optional
             raise ValueError(f"{out} already holds {n} runs of this campaign: pass resume=True (--resume) to continue "
                              "it, or give another folder")
         if not os.path.exists(mpath):
-            _write_text(mpath, json.dumps(manifest, indent=2) + "\n")
+            write_text(mpath, json.dumps(manifest, indent=2) + "\n")
         done = [(a, b) for a, b, _ in on_disk]
         kinds = {p.rsplit(".", 1)[1] for _, _, p in on_disk}
         if fmt is None:

@@ -329,7 +329,7 @@ def _design(args: argparse.Namespace) -> int:
 
 def _montecarlo(args: argparse.Namespace) -> int:
     from . import ConfigError, Error, load_mission, simulate
-    from . import campaign
+    from . import _atomic, campaign
     if not os.path.isfile(args.mission):
         _err(f"error: mission file not found: {args.mission}")
         return EXIT_BAD_INPUT
@@ -345,14 +345,14 @@ def _montecarlo(args: argparse.Namespace) -> int:
         wall = time.perf_counter() - t0
         stats = campaign.campaign_statistics(records)
         ellipses = campaign.drop_ellipses(records, radius_m=mission.earth.radius_m)
-        campaign._write_atomic(os.path.join(args.output, "statistics.csv"), lambda p: stats.to_csv(p))
-        campaign._write_atomic(os.path.join(args.output, "drop_zones.csv"), lambda p: ellipses.to_csv(p))
+        _atomic.write_atomic(os.path.join(args.output, "statistics.csv"), lambda p: stats.to_csv(p))
+        _atomic.write_atomic(os.path.join(args.output, "drop_zones.csv"), lambda p: ellipses.to_csv(p))
         plots: List[str] = []
         if not args.no_plots:
             nominal = mission.copy()
             plots = campaign.plot_campaign(records, os.path.join(args.output, "plots"), nominal=simulate(nominal))
         text = campaign.summary_page(mission, records, stats, ellipses, args.seed, plots, args.output)
-        campaign._write_text(os.path.join(args.output, "summary.md"), text)
+        _atomic.write_text(os.path.join(args.output, "summary.md"), text)
     except ConfigError as e:
         _err(f"error: {e}")
         return EXIT_BAD_INPUT

@@ -304,8 +304,8 @@ def save_mission(mission: "_core.Mission", path: "Union[str, os.PathLike[str]]",
     for key, value in changed.items():
         if abs(get_parameter(check, key) - value) > 1e-9 * max(1.0, abs(value)):
             raise ValueError(f"{key}: the written file reads back {get_parameter(check, key)}, not {value}")
-    from .campaign import _write_text
-    _write_text(dst, text)  # all or nothing
+    from ._atomic import write_text
+    write_text(dst, text)  # all or nothing
 
 
 # ---- optimisation ----------------------------------------------------------------------------

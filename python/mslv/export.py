@@ -112,10 +112,10 @@ def geojson(source: Any, events: Optional[Sequence[Any]] = None, drops: Optional
 
 
 def _write_whole(path: "os.PathLike[str] | str", text: str) -> str:
-    """Writes `text` to `path` whole or not at all (campaign._write_text); returns the path."""
-    from .campaign import _write_text
+    """Writes `text` to `path` whole or not at all (_atomic.write_text); returns the path."""
+    from ._atomic import write_text
     p = os.fspath(path)
-    _write_text(p, text)
+    write_text(p, text)
     return p
 
 

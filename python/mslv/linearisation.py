@@ -89,7 +89,7 @@ class Linearisation:
     def to_npz(self, path: "Union[str, os.PathLike[str]]") -> str:
         """Writes every array, with the state and input names, to a NumPy .npz file (whole or not
         at all); returns its path. ``np.load(path)`` reads it back."""
-        from .campaign import _write_atomic
+        from ._atomic import write_atomic
         p = os.fspath(path)
 
         def write(part: str) -> None:
@@ -101,7 +101,7 @@ class Linearisation:
                          specific_force_body_mps2=self.specific_force_body_mps2, C_imu=self.C_imu, D_imu=self.D_imu,
                          C_imu_closed=self.C_imu_closed,
                          state_names=np.asarray(self.state_names), input_names=np.asarray(self.input_names))
-        _write_atomic(p, write)
+        write_atomic(p, write)
         return p
 
     def __len__(self) -> int:

@@ -616,12 +616,11 @@ def plot_loss_budget(source: Any) -> Any:
 
 
 def _save(fig: Any, directory: str, name: str, fmt: str, dpi: int = 110) -> str:
-    """Writes `fig` as directory/name.fmt all or nothing (the project's one writer,
-    campaign._write_atomic: a temporary, fsync, rename): an interrupted plot never looks
-    finished."""
-    from .campaign import _write_atomic
+    """Writes `fig` as directory/name.fmt all or nothing (_atomic.write_atomic): an
+    interrupted plot never looks finished."""
+    from ._atomic import write_atomic
     path = os.path.join(directory, f"{name}.{fmt}")
-    _write_atomic(path, lambda p: fig.savefig(p, format=fmt, dpi=dpi))
+    write_atomic(path, lambda p: fig.savefig(p, format=fmt, dpi=dpi))
     return path
 
 
