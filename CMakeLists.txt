@@ -90,6 +90,7 @@ add_custom_command(OUTPUT ${MSLV_US76_TABLE}
   VERBATIM)
 
 add_library(mslv
+  src/adams_integrator.cpp
   src/cvode_integrator.cpp
   src/us76_atmosphere.cpp
   ${MSLV_US76_TABLE}
@@ -113,6 +114,12 @@ add_library(mslv
   src/c_api.cpp
   src/realtime_pacer.cpp
   src/version.cpp)
+# The integrator and the vector kernels evaluate each floating-point expression as written (no
+# fused multiply-add where -march allows one), so that mslv's Adams engine and CVODES give the
+# same bits (src/adams_integrator.hpp).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(src/adams_integrator.cpp src/nvector_kernels.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+endif()
 add_library(mslv::mslv ALIAS mslv)
 set_target_properties(mslv PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME mslv)
 target_compile_features(mslv PUBLIC cxx_std_17)

@@ -2,7 +2,7 @@
 // on standard output; bench/run_all.py drives them and builds the report. Nothing here asserts
 // anything about time.
 //
-//   bench_mslv single     MISSION [--reps N] [--warmup N] [--rtol R] [--dt S] [--method adams|bdf]
+//   bench_mslv single     MISSION [--reps N] [--warmup N] [--rtol R] [--dt S] [--method adams|bdf] [--engine mslv|cvode]
 //                         [--no-trajectory] [--integrals-out-of-error-test] [--columns C1,C2,...]
 //                         [--drops]
 //                         (these also for the other commands; the dropped bodies' falls to the
@@ -45,6 +45,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <random>
 #include <thread>
@@ -273,6 +274,10 @@ mslv::Mission load(const Args& a, double& load_cpu) {
   const std::string method = a.get("--method", "");
   if (method == "bdf") m.integrator.method = mslv::IntegratorSettings::Method::kBdf;
   if (method == "adams") m.integrator.method = mslv::IntegratorSettings::Method::kAdams;
+  const std::string engine = a.get("--engine", "");
+  if (engine == "cvode") m.integrator.engine = mslv::IntegratorSettings::Engine::kCvode;
+  if (engine == "mslv") m.integrator.engine = mslv::IntegratorSettings::Engine::kMslv;
+  if (!engine.empty() && engine != "cvode" && engine != "mslv") throw std::runtime_error("--engine: mslv or cvode");
   if (!a.get("--rtol", "").empty()) m.integrator.rtol = a.get_double("--rtol", m.integrator.rtol);
   if (!a.get("--dt", "").empty()) m.output.dt_s = a.get_double("--dt", m.output.dt_s);
   if (a.flag("--no-trajectory")) m.output.record_trajectory = false;
@@ -289,6 +294,7 @@ mslv::Mission load(const Args& a, double& load_cpu) {
 void header(Json& j, const Args& a, const mslv::Mission& m, double load_cpu) {
   j.field("command", a.command).field("mission", m.name).field("mission_file", a.mission);
   j.field("method", m.integrator.method == mslv::IntegratorSettings::Method::kBdf ? "bdf" : "adams");
+  j.field("engine", m.integrator.engine == mslv::IntegratorSettings::Engine::kCvode ? "cvode" : "mslv");
   j.field("rtol", m.integrator.rtol).field("dt_s", m.output.dt_s).field("load_cpu_s", load_cpu);
 }
 

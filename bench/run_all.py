@@ -370,6 +370,8 @@ def engine_variants(build, opt_build, quick):
     instructions per run (deterministic)."""
     variants = {
         "default": [],
+        "CVODES engine (integrator.engine = \"cvode\")": ["--engine", "cvode"],
+        "CVODES engine, no trajectory": ["--engine", "cvode", "--no-trajectory"],
         "integrals out of the error test (integrator.integrals_in_error_test = false)": ["--integrals-out-of-error-test"],
         "integrals out, no trajectory": ["--integrals-out-of-error-test", "--no-trajectory"],
         "no trajectory (output.record_trajectory = false)": ["--no-trajectory"],

@@ -395,6 +395,11 @@ void bind_mission(py::module_& m) {
       .value("adams", IntegratorSettings::Method::kAdams)
       .value("bdf", IntegratorSettings::Method::kBdf);
   def_value(integ, "method", &IntegratorSettings::method, "IntegratorSettings.Method.adams or .bdf.");
+  py::enum_<IntegratorSettings::Engine>(integ, "Engine", "Code that integrates an Adams run without sensitivities.")
+      .value("mslv", IntegratorSettings::Engine::kMslv, "mslv's own Adams method (CVODE's algorithm)")
+      .value("cvode", IntegratorSettings::Engine::kCvode, "SUNDIALS CVODES");
+  def_value(integ, "engine", &IntegratorSettings::engine,
+            "IntegratorSettings.Engine.mslv or .cvode (BDF and sensitivity runs always use CVODES).");
   integ.def_readwrite("rtol", &IntegratorSettings::rtol, "Relative tolerance [-].")
       .def_readwrite("atol_scale", &IntegratorSettings::atol_scale, "atol_i = rtol * atol_scale * size_i [-].")
       .def_readwrite("max_step_s", &IntegratorSettings::max_step_s, "Largest step [s]; 0 = unlimited.")

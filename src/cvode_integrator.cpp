@@ -15,6 +15,7 @@
 
 #include "mslv/core/errors.hpp"
 #include "mslv/simulation/integrator.hpp"
+#include "adams_integrator.hpp"
 #include "nvector_kernels.hpp"
 
 namespace mslv {
@@ -212,7 +213,13 @@ struct Integrator::Impl {
 
 Integrator::Integrator(OdeSystem& system, std::size_t n, const IntegratorSettings& settings,
                        const std::vector<double>& abs_tol, int sensitivities)
-    : impl_(std::make_unique<Impl>()) {
+{
+  if (settings.engine == IntegratorSettings::Engine::kMslv && settings.method == IntegratorSettings::Method::kAdams &&
+      sensitivities == 0 && n == detail::AdamsIntegrator::kSize) {
+    native_ = std::make_unique<detail::AdamsIntegrator>(system, settings, abs_tol);
+    return;
+  }
+  impl_ = std::make_unique<Impl>();
   Impl& s = *impl_;
   s.system = &system;
   s.n = n;
@@ -310,6 +317,7 @@ void Integrator::init_sensitivities(const std::vector<double>& abs_tol, bool bdf
 Integrator::~Integrator() = default;
 
 void Integrator::reset(double t0, const double* y0, const std::vector<int>& directions) {
+  if (native_) return native_->reset(t0, y0, directions);
   Impl& s = *impl_;
   double* y = N_VGetArrayPointer(s.y.get());
   for (std::size_t i = 0; i < s.n; ++i) y[i] = y0[i];
@@ -329,6 +337,9 @@ void Integrator::reset(double t0, const double* y0, const std::vector<int>& dire
   if (s.started) ++s.reinits;
   s.started = true;
   const int nr = static_cast<int>(directions.size());
+  // Freed first: CVodeRootInit with an unchanged count keeps each function's activity, so a
+  // function left inactive (zero at the last start) would stay blind through the next step.
+  s.check(CVodeRootInit(s.mem.get(), 0, nullptr), "CVodeRootInit", t0);
   s.check(CVodeRootInit(s.mem.get(), nr, nr > 0 ? &Impl::root_cb : nullptr), "CVodeRootInit", t0);
   if (nr > 0) {
     std::vector<int> dirs = directions;
@@ -337,6 +348,7 @@ void Integrator::reset(double t0, const double* y0, const std::vector<int>& dire
 }
 
 Integrator::Outcome Integrator::step(double t_stop, double& t, double* y_out, std::vector<int>& roots_found) {
+  if (native_) return native_->step(t_stop, t, y_out, roots_found);
   Impl& s = *impl_;
   s.last_message.clear();
   double t_reached = t;
@@ -357,6 +369,7 @@ Integrator::Outcome Integrator::step(double t_stop, double& t, double* y_out, st
 }
 
 void Integrator::dense_output(double t, int k, double* out, Part part) const {
+  if (native_) return native_->dense_output(t, k, out);  // no sensitivity columns: the state only
   Impl& s = *impl_;
   s.check(CVodeGetDky(s.mem.get(), t, k, s.dky.get()), "CVodeGetDky", t);
   if (part == Part::kStateOnly) {
@@ -369,6 +382,7 @@ void Integrator::dense_output(double t, int k, double* out, Part part) const {
 }
 
 IntegratorStats Integrator::stats() const {
+  if (native_) return native_->stats();
   const Impl& s = *impl_;
   IntegratorStats st = s.current();
   st.steps += s.done.steps;

@@ -14,7 +14,7 @@ namespace {
 #define MSLV_VERSION "unknown"
 #endif
 /// The layout's revision and the mslv version: bytes of another build are refused.
-constexpr const char* kTag = "mslv-mission-archive-10 " MSLV_VERSION;
+constexpr const char* kTag = "mslv-mission-archive-11 " MSLV_VERSION;
 
 struct Writer {
   std::string out;
@@ -221,6 +221,7 @@ void visit(A& a, Mission& m) {
   a(m.flight.max_time_s); a(m.flight.impact_altitude_m); a(m.flight.min_perigee_altitude_m);
   IntegratorSettings& it = m.integrator;
   enumeration(a, it.method, IntegratorSettings::Method::kBdf);
+  enumeration(a, it.engine, IntegratorSettings::Engine::kCvode);
   enumeration(a, it.formulation, IntegratorSettings::Formulation::kInertial);
   a(it.rtol); a(it.atol_scale); a(it.max_step_s); a(it.max_steps); a(it.max_order); a(it.integrals_in_error_test);
   a(it.drop_rtol);

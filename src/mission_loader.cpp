@@ -322,7 +322,7 @@ const Keys kSteeringKeys = {"law", "mu1", "mu2", "gamma_start_deg", "gamma_end_d
                             "tracking_time_s", "alpha_m_deg", "a_per_s", "t1_s", "file", "time_s",
                             "pitch_deg", "yaw_deg", "pitch_start_deg", "b_per_s"};
 const Keys kJettisonEventKeys = {"item", "when"};
-const Keys kIntegratorKeys = {"method",    "formulation", "rtol",     "atol_scale",
+const Keys kIntegratorKeys = {"method",    "engine",      "formulation", "rtol",     "atol_scale",
                               "max_step_s", "max_steps",  "max_order", "integrals_in_error_test",
                               "drop_rtol"};
 const Keys kOutputKeys = {"dt_s", "record_trajectory", "columns", "drop_impacts", "step_maxima"};
@@ -833,6 +833,8 @@ void read_flight(Table t, FlightPlan& f) {
 void read_integrator(Table t, IntegratorSettings& s) {
   const std::string method = t.choice("method", "adams", {"adams", "bdf"});
   s.method = method == "bdf" ? IntegratorSettings::Method::kBdf : IntegratorSettings::Method::kAdams;
+  const std::string engine = t.choice("engine", "mslv", {"mslv", "cvode"});
+  s.engine = engine == "cvode" ? IntegratorSettings::Engine::kCvode : IntegratorSettings::Engine::kMslv;
   const std::string formulation = t.choice("formulation", "flight_path", {"flight_path", "inertial"});
   s.formulation = formulation == "inertial" ? IntegratorSettings::Formulation::kInertial
                                             : IntegratorSettings::Formulation::kFlightPath;

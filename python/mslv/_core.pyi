@@ -1828,6 +1828,53 @@ class IntegratorSettings:
         @property
         def value(self) -> int:
             ...
+    class Engine:
+        """
+        Code that integrates an Adams run without sensitivities.
+        
+        Members:
+        
+          mslv : mslv's own Adams method (CVODE's algorithm)
+        
+          cvode : SUNDIALS CVODES
+        """
+        __members__: typing.ClassVar[dict[str, IntegratorSettings.Engine]]
+        cvode: typing.ClassVar[IntegratorSettings.Engine]
+        mslv: typing.ClassVar[IntegratorSettings.Engine]
+        @typing.overload
+        def __eq__(self, other: IntegratorSettings.Engine) -> bool:
+            ...
+        @typing.overload
+        def __eq__(self, other: typing.Any) -> bool:
+            ...
+        def __getstate__(self) -> int:
+            ...
+        def __hash__(self) -> int:
+            ...
+        def __index__(self) -> int:
+            ...
+        def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+            ...
+        def __int__(self) -> int:
+            ...
+        @typing.overload
+        def __ne__(self, other: IntegratorSettings.Engine) -> bool:
+            ...
+        @typing.overload
+        def __ne__(self, other: typing.Any) -> bool:
+            ...
+        def __repr__(self) -> str:
+            ...
+        def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+            ...
+        def __str__(self) -> str:
+            ...
+        @property
+        def name(self) -> str:
+            ...
+        @property
+        def value(self) -> int:
+            ...
     class Formulation:
         """
         Equations of motion integrated.
@@ -1896,6 +1943,14 @@ class IntegratorSettings:
         """
     @drop_rtol.setter
     def drop_rtol(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def engine(self) -> IntegratorSettings.Engine:
+        """
+        IntegratorSettings.Engine.mslv or .cvode (BDF and sensitivity runs always use CVODES).
+        """
+    @engine.setter
+    def engine(self, arg1: IntegratorSettings.Engine) -> None:
         ...
     @property
     def formulation(self) -> IntegratorSettings.Formulation:

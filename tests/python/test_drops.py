@@ -49,8 +49,12 @@ def _fall(mission, drop) -> dict:
     def ground(_t, y):
         return np.linalg.norm(y[:3]) - R
     ground.terminal, ground.direction = True, -1
+    # The velocity's absolute tolerance is what binds near the ground (a light body at its terminal
+    # speed, tens of m/s): 1e-6 m/s there left the reference's impact speed 1.7e-6 off its
+    # converged value on some machines (numpy's SIMD paths change the round-off); 1e-10 m/s
+    # converges it (rtol 1e-12 and 1e-13 agree to 1e-13).
     sol = scipy_integrate.solve_ivp(f, (0.0, 20000.0), np.concatenate([r * up, v0]), method="DOP853",
-                                    rtol=1e-12, atol=1e-6, events=ground)
+                                    rtol=1e-12, atol=[1e-6] * 3 + [1e-10] * 3, events=ground)
     assert sol.status == 1, "the reference fall did not reach the ground"
     p, v = sol.y_events[0][0][:3], sol.y_events[0][0][3:]
     return {"t_s": drop["separation"]["t_s"] + sol.t_events[0][0],

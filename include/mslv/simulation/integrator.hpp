@@ -9,6 +9,10 @@
 
 namespace mslv {
 
+namespace detail {
+class AdamsIntegrator;
+}
+
 /// The system integrated: right-hand side and root functions. Implementations must not throw
 /// from these (the integrator catches and rethrows after CVODE returns, but cheaper not to).
 class OdeSystem {
@@ -72,7 +76,8 @@ class Integrator {
   /// k-th time derivative of the interpolant at t (k = 0, 1), packed as the class says.
   void dense_output(double t, int k, double* out, Part part) const;
   struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<Impl> impl_;                       // CVODES
+  std::unique_ptr<detail::AdamsIntegrator> native_;  // or mslv's own Adams method (engine "mslv")
 };
 
 }  // namespace mslv

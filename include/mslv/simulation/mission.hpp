@@ -222,7 +222,12 @@ struct IntegratorSettings {
   /// Equations of motion integrated: flight-path (spherical, DESIGN 4.2) or inertial Cartesian
   /// (4.3). Outputs are the same columns either way.
   enum class Formulation { kFlightPath, kInertial };
+  /// Which code integrates an Adams run without sensitivities: mslv's own Adams method
+  /// (src/adams_integrator.cpp: CVODE's algorithm step for step, without its generic-vector
+  /// machinery) or SUNDIALS CVODES. BDF and sensitivity runs always use CVODES.
+  enum class Engine { kMslv, kCvode };
   Method method = Method::kAdams;
+  Engine engine = Engine::kMslv;
   Formulation formulation = Formulation::kFlightPath;
   double rtol = 1e-10;          ///< chosen from the convergence study in docs/validation.md
   double atol_scale = 1.0;      ///< atol_i = rtol * atol_scale * typical size of component i
