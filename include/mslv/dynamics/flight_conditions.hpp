@@ -347,7 +347,7 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
     fc.geodetic_lat_rad = g.lat_rad;
   }
   fc.air = env.atmosphere->sample(fc.alt_m);
-  fc.gravity = env.gravity->at(k.r_m, k.lat_rad);
+  fc.gravity = env.gravity->at_trig(k.r_m, k.lat_rad, fc.sin_lat, fc.cos_lat);
   const T& v = k.speed_mps;
   if (env.wind) {
     fc.wind = env.wind->at(fc.alt_m);

@@ -23,6 +23,17 @@ class Gravity {
   virtual GravitySample at(double r_m, double lat_rad) const = 0;
   /// The same, with derivatives.
   virtual GravitySampleT<AutoDiff> at(const AutoDiff& r_m, const AutoDiff& lat_rad) const = 0;
+  /// The same, given the sine and cosine of the latitude (the flight conditions have them): a
+  /// model that needs them overrides these to skip its own; by default they are not used.
+  virtual GravitySample at_trig(double r_m, double lat_rad, double sin_lat, double cos_lat) const {
+    (void)sin_lat, (void)cos_lat;
+    return at(r_m, lat_rad);
+  }
+  virtual GravitySampleT<AutoDiff> at_trig(const AutoDiff& r_m, const AutoDiff& lat_rad, const AutoDiff& sin_lat,
+                                           const AutoDiff& cos_lat) const {
+    (void)sin_lat, (void)cos_lat;
+    return at(r_m, lat_rad);
+  }
 };
 
 #define MSLV_GRAVITY_OVERRIDES                                                                 \

@@ -16,16 +16,27 @@ class J2Gravity final : public Gravity {
   J2Gravity(double mu_m3ps2, double radius_m, double j2, double j3 = 0.0, double j4 = 0.0)
       : mu_(mu_m3ps2), radius_m_(radius_m), j2_(j2), j3_(j3), j4_(j4) {}
   MSLV_GRAVITY_OVERRIDES
+  GravitySample at_trig(double r_m, double, double sin_lat, double cos_lat) const override {
+    return evaluate_trig(r_m, sin_lat, cos_lat);
+  }
+  GravitySampleT<AutoDiff> at_trig(const AutoDiff& r_m, const AutoDiff&, const AutoDiff& sin_lat,
+                                   const AutoDiff& cos_lat) const override {
+    return evaluate_trig(r_m, sin_lat, cos_lat);
+  }
 
  private:
   template <class T>
   GravitySampleT<T> evaluate(const T& r_m, const T& lat_rad) const {
     using std::cos;
     using std::sin;
+    return evaluate_trig(r_m, T(sin(lat_rad)), T(cos(lat_rad)));
+  }
+  /// `s`, `c`: sine and cosine of the geocentric latitude.
+  template <class T>
+  GravitySampleT<T> evaluate_trig(const T& r_m, const T& s, const T& c) const {
     const T g = mu_ / (r_m * r_m);
     const T q = radius_m_ / r_m;
     const T k = j2_ * q * q;
-    const T s = sin(lat_rad), c = cos(lat_rad);
     GravitySampleT<T> out{g * (1.0 - 1.5 * k * (3.0 * s * s - 1.0)), -3.0 * g * k * s * c};
     if (j3_ != 0.0 || j4_ != 0.0) {
       const T q3 = q * q * q, q4 = q3 * q, s2 = s * s;
