@@ -272,9 +272,10 @@ def callgrind_profile(build, quick):
     parts = {
         "simulation_construct": inclusive(r"Simulation::Impl::Impl\("),
         "simulation_run": inclusive(r"Simulation::run\(\)"),
-        "integrator_step (CVode, incl. RHS and roots)": inclusive(r"Integrator::step\("),
-        "rhs (Integrator::Impl::rhs_cb)": inclusive(r"Integrator::Impl::rhs_cb"),
-        "roots (Integrator::Impl::root_cb)": inclusive(r"Integrator::Impl::root_cb"),
+        "integrator_step (incl. RHS and roots)": inclusive(r"mslv::Integrator::step\("),
+        # Simulation::Impl::rhs/roots: what either engine calls (CVODES through its callbacks)
+        "rhs (Simulation::Impl::rhs)": inclusive(r"Simulation::Impl::rhs\(double"),
+        "roots (Simulation::Impl::roots)": inclusive(r"Simulation::Impl::roots\(double"),
         "output rows (record_row)": inclusive(r"Simulation::Impl::record_row"),
         "dense output (Integrator::dense_output: grid rows, the per-step q/heat maxima)": inclusive(r"Integrator::dense_output\("),
         "flight conditions outside the RHS (Simulation::Impl::conditions: rows, pitch rate, events)": inclusive(r"Simulation::Impl::conditions\("),
@@ -284,9 +285,9 @@ def callgrind_profile(build, quick):
         "libm sin/cos (all callers)": sum(n for n, f in selfc if re.search(r"__(sincos|sin|cos)_fma", f)),
         "restarts (Integrator::reset)": inclusive(r"Integrator::reset\("),
     }
-    parts["CVODE internals (step less RHS and roots)"] = (parts["integrator_step (CVode, incl. RHS and roots)"]
-                                                         - parts["rhs (Integrator::Impl::rhs_cb)"]
-                                                         - parts["roots (Integrator::Impl::root_cb)"])
+    parts["integrator internals (step less RHS and roots)"] = (parts["integrator_step (incl. RHS and roots)"]
+                                                              - parts["rhs (Simulation::Impl::rhs)"]
+                                                              - parts["roots (Simulation::Impl::roots)"])
     program = next((n for n, f in selfc if "PROGRAM TOTALS" in f), total)
     by_object = {}
     for n, f in selfc:
@@ -791,7 +792,7 @@ def main(argv=None):
     R["scipy_profile"] = scipy_profile(a.quick)
     if R["profile"].get("available"):
         c = R["single_run"]["mslv_default"]
-        share = R["profile"]["inclusive_pct"]["rhs (Integrator::Impl::rhs_cb)"] / 100.0
+        share = R["profile"]["inclusive_pct"]["rhs (Simulation::Impl::rhs)"] / 100.0
         R["rhs_cost"] = {"cpp_rhs_pct": 100 * share, "cpp_s_per_rhs": share * c["cpu_s"]["median"] / c["rhs_evaluations"],
                          "python_rhs_pct": R["scipy_profile"]["DOP853"]["rhs_pct"],
                          "python_s_per_rhs": R["scipy_profile"]["s_per_rhs"]}

@@ -1,6 +1,6 @@
 """mslv: trajectory simulation of multi-stage micro-satellite launch vehicles.
 
-A C++17 core (point-mass equations of motion over a rotating Earth, SUNDIALS CVODE, exact
+A C++17 core (point-mass equations of motion over a rotating Earth, CVODE's Adams method in mslv's own engine, exact
 stage events) with a thin Python layer: missions from files, TOML text or dicts, editable in
 Python; results as NumPy arrays; the source paper's plots; the ``mslv`` command.
 

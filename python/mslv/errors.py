@@ -41,7 +41,7 @@ class ConfigError(Error, ValueError):
 
 
 class SimulationError(Error, RuntimeError):
-    """The numerical integration failed (CVODE error, non-finite state, steering function raised).
+    """The numerical integration failed (an integrator failure, non-finite state, steering function raised).
 
     Expected endings of a flight (orbit, impact, time limit, ...) are a status, never this error.
 

@@ -39,7 +39,7 @@ class ConfigError : public Error {
   std::string detail_;
 };
 
-/// The numerical integration failed (CVODE error flag, non-finite state, user callback threw).
+/// The numerical integration failed (an integrator failure in either engine, non-finite state, user callback threw).
 class IntegrationError : public Error {
  public:
   IntegrationError(const std::string& message, double t_s)

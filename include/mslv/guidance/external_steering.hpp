@@ -15,7 +15,7 @@ namespace mslv {
 /// Called from the right-hand side, possibly many times per step and at trial states: it must be
 /// a pure function of its input (no side effects that change its answers), and thread-safe if the
 /// simulation runs on another thread. An exception it throws ends the run: it propagates out of
-/// run() / advance_to() unchanged (rethrown after CVODE returns).
+/// run() / advance_to() unchanged (with CVODES, rethrown after CVode returns).
 using SteeringCallback = std::function<SteeringCommand(const SteeringInput&)>;
 
 class ExternalSteering final : public Steering {

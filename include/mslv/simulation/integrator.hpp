@@ -1,6 +1,6 @@
 #pragma once
-/// ODE integrator with root finding and forward sensitivities (CVODES behind a firewall: no
-/// SUNDIALS types here).
+/// ODE integrator with root finding and forward sensitivities: mslv's own Adams engine
+/// (src/adams_integrator.cpp) or CVODES, behind a firewall (no SUNDIALS types here).
 
 #include <memory>
 #include <vector>
@@ -14,7 +14,8 @@ class AdamsIntegrator;
 }
 
 /// The system integrated: right-hand side and root functions. Implementations must not throw
-/// from these (the integrator catches and rethrows after CVODE returns, but cheaper not to).
+/// from these (mslv's engine lets an exception propagate after restoring its history; CVODES
+/// stores it and rethrows after CVode returns; cheaper not to).
 class OdeSystem {
  public:
   virtual ~OdeSystem() = default;
@@ -35,7 +36,8 @@ struct IntegratorStats {
   long sensitivity_rhs_evaluations = 0;  ///< calls of the sensitivity right-hand side (all columns)
 };
 
-/// Variable-order, variable-step integrator (CVODE Adams or BDF) with directional root finding
+/// Variable-order, variable-step integrator (CVODE's Adams method in mslv's engine or CVODES, or
+/// CVODES' BDF) with directional root finding
 /// and dense output. One per Simulation; not shared between threads.
 class Integrator {
  public:

@@ -2,8 +2,9 @@
 /// A saved point of a flight (Simulation::save_state): restored, the flight continues
 /// bit-identically to the one that was saved. docs/testbed.md, "Snapshots".
 ///
-/// CVODE keeps its step history (the Nordsieck array, the step size and order, the error
-/// weights, the root-finding brackets) in private memory with no copy operation, and a flight
+/// The integrator's step history (the Nordsieck array, the step size and order, the error
+/// weights, the root-finding brackets) is not in the state (CVODES keeps it in private memory
+/// with no copy operation; mslv's engine follows CVODES step for step), and a flight
 /// restarted from its state vector alone takes different steps. A snapshot therefore records
 /// what determines the flight: the mission, the free parameters and every host call that acted
 /// on it (set_command with a new command, advance_to, run), and restoring replays them into
