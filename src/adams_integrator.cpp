@@ -734,27 +734,35 @@ bool AdamsIntegrator::check_roots_in_step() {
   return true;
 }
 
+/// Which active root functions go from glo_ to `g` across zero in their direction (`sgnchg`,
+/// with the one of largest |g / (g - glo)| in `imax`, unchanged when none does) and whether one
+/// that may fire is exactly zero at `g` (`zroot`).
+void AdamsIntegrator::scan_roots(const std::vector<double>& g, bool& zroot, bool& sgnchg, int& imax) const {
+  double maxfrac = 0.0;
+  zroot = sgnchg = false;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(nrt_); ++i) {
+    if (!gactive_[i]) continue;
+    const double lo = glo_[i], dir = static_cast<double>(rootdir_[i]);
+    if (std::abs(g[i]) == 0.0) {
+      if (dir * lo <= 0.0) zroot = true;
+    } else if (lo * g[i] < 0.0 && dir * lo <= 0.0) {
+      const double gfrac = std::abs(g[i] / (g[i] - lo));
+      if (gfrac > maxfrac) {
+        sgnchg = true;
+        maxfrac = gfrac;
+        imax = static_cast<int>(i);
+      }
+    }
+  }
+}
+
 /// The Illinois-modified secant search of CVODE's cvRootfind on [tlo, thi], to ttol.
 bool AdamsIntegrator::find_root() {
   const auto active = [&](int i) { return gactive_[static_cast<std::size_t>(i)] != 0; };
   const auto dir = [&](int i) { return static_cast<double>(rootdir_[static_cast<std::size_t>(i)]); };
   int imax = 0;
-  double maxfrac = 0.0;
   bool zroot = false, sgnchg = false;
-  for (int i = 0; i < nrt_; ++i) {
-    if (!active(i)) continue;
-    const double lo = glo_[static_cast<std::size_t>(i)], hi = ghi_[static_cast<std::size_t>(i)];
-    if (std::abs(hi) == 0.0) {
-      if (dir(i) * lo <= 0.0) zroot = true;
-    } else if (lo * hi < 0.0 && dir(i) * lo <= 0.0) {
-      const double gfrac = std::abs(hi / (hi - lo));
-      if (gfrac > maxfrac) {
-        sgnchg = true;
-        maxfrac = gfrac;
-        imax = i;
-      }
-    }
-  }
+  scan_roots(ghi_, zroot, sgnchg, imax);
   if (!sgnchg) {
     trout_ = thi_;
     grout_ = ghi_;
@@ -786,24 +794,8 @@ bool AdamsIntegrator::find_root() {
     }
     dense_output(tmid, 0, y_.data());
     roots(tmid, y_.data(), grout_.data());
-    maxfrac = 0.0;
-    zroot = false;
-    sgnchg = false;
     sideprev = side;
-    for (int i = 0; i < nrt_; ++i) {
-      if (!active(i)) continue;
-      const double lo = glo_[static_cast<std::size_t>(i)], mid = grout_[static_cast<std::size_t>(i)];
-      if (std::abs(mid) == 0.0) {
-        if (dir(i) * lo <= 0.0) zroot = true;
-      } else if (lo * mid < 0.0 && dir(i) * lo <= 0.0) {
-        const double gfrac = std::abs(mid / (mid - lo));
-        if (gfrac > maxfrac) {
-          sgnchg = true;
-          maxfrac = gfrac;
-          imax = i;
-        }
-      }
-    }
+    scan_roots(grout_, zroot, sgnchg, imax);
     if (sgnchg) {  // the sign change is in (tlo, tmid)
       thi_ = tmid;
       ghi_ = grout_;

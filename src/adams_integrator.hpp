@@ -74,6 +74,7 @@ class AdamsIntegrator {
   void check_roots_at_start();
   bool check_roots_in_step();
   bool find_root();
+  void scan_roots(const std::vector<double>& g, bool& zroot, bool& sgnchg, int& imax) const;
 
   OdeSystem& system_;
   double rtol_;
