@@ -18,6 +18,12 @@ target_precompile_headers(mslv_tests PRIVATE <algorithm> <cmath> <string> <vecto
   <mslv/simulation/simulation.hpp>)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cpp/test_main.cpp ${PROJECT_SOURCE_DIR}/src/us76_upper_integration.cpp
   PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+# test_main.cpp is Catch's runner alone (no test code): optimising it was the longest single compile
+# of the test build (44 s with gcc -O3, 87 s with clang's instrumented -O1); at -O0 it builds in a
+# fraction of that and runs no test slower.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cpp/test_main.cpp PROPERTIES COMPILE_OPTIONS -O0)
+endif()
 target_compile_definitions(mslv_tests PRIVATE
   MSLV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MSLV_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # Under sanitizers the tests tagged [slow] are left out (each repeats, over many more flights, code
