@@ -251,7 +251,7 @@ Integrator::Outcome AdamsIntegrator::step(double t_stop, double& t, double* y, s
     const double troundoff = kFuzzFactor * kUnitRoundoff * (std::abs(tn_) + std::abs(h_));
     if (std::abs(tn_ - tstop_) <= troundoff) {
       dense_output(tstop_, 0, y);
-      t = tretlast_ = tstop_;
+      t = tstop_;
       tstopset_ = false;
       return true;
     }
@@ -280,19 +280,18 @@ Integrator::Outcome AdamsIntegrator::step(double t_stop, double& t, double* y, s
   }
   if (rooted) {
     must_reset_ = true;
-    t = tretlast_ = tlo_;
+    t = tlo_;
     std::copy(y_.begin(), y_.end(), y);
     std::copy(iroots_.begin(), iroots_.end(), roots_found.begin());
     return Integrator::Outcome::kRoot;
   }
   if (stop_tests()) return Integrator::Outcome::kStop;
-  t = tretlast_ = tn_;
+  t = tn_;
   std::copy(z(0), z(0) + kSize, y);
   return Integrator::Outcome::kStep;
 }
 
 void AdamsIntegrator::first_step(double t_stop) {
-  tretlast_ = tn_;
   if (!set_weights(z(0))) fail("an initial error weight is not positive (a component's tolerance)");
   if (!rhs(tn_, z(0), z(1))) fail("the right-hand side is not finite at the first call");
   if ((t_stop - tn_) * (t_stop - tn_) <= 0.0) fail("the stop time equals the start time");

@@ -99,7 +99,7 @@ class AdamsIntegrator {
   std::vector<int> rootdir_, iroots_;
   std::vector<char> gactive_;
   std::vector<double> glo_, ghi_, grout_;
-  double tlo_ = 0.0, thi_ = 0.0, trout_ = 0.0, ttol_ = 0.0, tretlast_ = 0.0;
+  double tlo_ = 0.0, thi_ = 0.0, trout_ = 0.0, ttol_ = 0.0;
   bool must_reset_ = false;  // after a root (or a throwing root function): reset() first
 
   // Counters of this segment, and of the earlier ones.
