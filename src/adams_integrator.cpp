@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <type_traits>
 
 #include "mslv/core/errors.hpp"
 
@@ -85,25 +86,6 @@ void pascal_sweep(double* zn) {
   }
 }
 
-template <bool Add>
-void pascal(int q, double* zn) {
-  switch (q) {
-    case 1: return pascal_sweep<1, Add>(zn);
-    case 2: return pascal_sweep<2, Add>(zn);
-    case 3: return pascal_sweep<3, Add>(zn);
-    case 4: return pascal_sweep<4, Add>(zn);
-    case 5: return pascal_sweep<5, Add>(zn);
-    case 6: return pascal_sweep<6, Add>(zn);
-    case 7: return pascal_sweep<7, Add>(zn);
-    case 8: return pascal_sweep<8, Add>(zn);
-    case 9: return pascal_sweep<9, Add>(zn);
-    case 10: return pascal_sweep<10, Add>(zn);
-    case 11: return pascal_sweep<11, Add>(zn);
-    case 12: return pascal_sweep<12, Add>(zn);
-    default: return;
-  }
-}
-static_assert(AdamsIntegrator::kMaxOrder == 12, "pascal() dispatches orders 1 to 12");
 
 /// The interpolant's k-th derivative times h^k at s = (t - tn) / h for order Q:
 /// out = sum over j = Q..K of j!/(j-K)! s^(j-K) zn[j], highest j first (the order of the vector
@@ -131,21 +113,24 @@ void nordsieck_combination(const double* zn, double s, double* out) {
   }
 }
 
-template <int K>
-void nordsieck_combination(int q, const double* zn, double s, double* out) {
+/// Calls f(std::integral_constant<int, q>{}): the order q (1 to 12) as a compile-time constant for
+/// the sweeps above (one switch, a jump table, for every caller).
+template <class F>
+void at_order(int q, F&& f) {
+  static_assert(AdamsIntegrator::kMaxOrder == 12, "at_order() dispatches orders 1 to 12");
   switch (q) {
-    case 1: return nordsieck_combination<1, K>(zn, s, out);
-    case 2: return nordsieck_combination<2, K>(zn, s, out);
-    case 3: return nordsieck_combination<3, K>(zn, s, out);
-    case 4: return nordsieck_combination<4, K>(zn, s, out);
-    case 5: return nordsieck_combination<5, K>(zn, s, out);
-    case 6: return nordsieck_combination<6, K>(zn, s, out);
-    case 7: return nordsieck_combination<7, K>(zn, s, out);
-    case 8: return nordsieck_combination<8, K>(zn, s, out);
-    case 9: return nordsieck_combination<9, K>(zn, s, out);
-    case 10: return nordsieck_combination<10, K>(zn, s, out);
-    case 11: return nordsieck_combination<11, K>(zn, s, out);
-    case 12: return nordsieck_combination<12, K>(zn, s, out);
+    case 1: return f(std::integral_constant<int, 1>{});
+    case 2: return f(std::integral_constant<int, 2>{});
+    case 3: return f(std::integral_constant<int, 3>{});
+    case 4: return f(std::integral_constant<int, 4>{});
+    case 5: return f(std::integral_constant<int, 5>{});
+    case 6: return f(std::integral_constant<int, 6>{});
+    case 7: return f(std::integral_constant<int, 7>{});
+    case 8: return f(std::integral_constant<int, 8>{});
+    case 9: return f(std::integral_constant<int, 9>{});
+    case 10: return f(std::integral_constant<int, 10>{});
+    case 11: return f(std::integral_constant<int, 11>{});
+    case 12: return f(std::integral_constant<int, 12>{});
     default: return;
   }
 }
@@ -246,13 +231,11 @@ Integrator::Outcome AdamsIntegrator::step(double t_stop, double& t, double* y, s
   if (must_reset_) fail("a step was asked for after a root (or a failed root function) without a restart");
   if (nst_ > 0 && (t_stop - tn_) * h_ < 0.0) fail("the stop time " + std::to_string(t_stop) + " s is behind");
   tstop_ = t_stop;
-  tstopset_ = true;
   const auto stop_tests = [&]() -> bool {
     const double troundoff = kFuzzFactor * kUnitRoundoff * (std::abs(tn_) + std::abs(h_));
     if (std::abs(tn_ - tstop_) <= troundoff) {
       dense_output(tstop_, 0, y);
       t = tstop_;
-      tstopset_ = false;
       return true;
     }
     if ((tn_ + hprime_ - tstop_) * h_ > 0.0) {
@@ -451,14 +434,16 @@ void AdamsIntegrator::take_step() {
 /// tn += h and zn times the Pascal triangle matrix: the predicted history at the new time.
 void AdamsIntegrator::predict() {
   tn_ += h_;
-  if (tstopset_ && (tn_ - tstop_) * h_ > 0.0) tn_ = tstop_;
-  pascal<true>(q_, zn_.data());
+  if ((tn_ - tstop_) * h_ > 0.0) tn_ = tstop_;  // every step() call sets the stop time
+  double* zn = zn_.data();
+  at_order(q_, [zn](auto order) { pascal_sweep<decltype(order)::value, true>(zn); });
 }
 
 /// Undoes predict() after a failed attempt.
 void AdamsIntegrator::restore(double saved_t) {
   tn_ = saved_t;
-  pascal<false>(q_, zn_.data());
+  double* zn = zn_.data();
+  at_order(q_, [zn](auto order) { pascal_sweep<decltype(order)::value, false>(zn); });
 }
 
 /// The Adams corrector polynomial's coefficients l and the test quantities tq for the current
@@ -506,7 +491,7 @@ void AdamsIntegrator::set_coefficients() {
 /// Fixed-point iteration on the correction acor = y_n - zn[0]: acor <- (h f(tn, zn[0] + acor) -
 /// zn[1]) / l1, at most three times, with CVODE's convergence-rate test. 0 = converged.
 int AdamsIntegrator::correct() {
-  crate_ = 1.0;
+  double crate = 1.0, delp = 0.0;  // convergence-rate estimate, the last change's norm
   std::fill(acor_.begin(), acor_.end(), 0.0);
   const double* z0 = z(0);
   const double* z1 = z(1);
@@ -525,15 +510,15 @@ int AdamsIntegrator::correct() {
       acor_[i] = updated;
     }
     const double del = std::sqrt(s / static_cast<double>(kSize));
-    if (m > 0) crate_ = sun_max(kRateDecay * crate_, del / delp_);
-    const double dcon = del * sun_min(1.0, crate_) / tol;
+    if (m > 0) crate = sun_max(kRateDecay * crate, del / delp);
+    const double dcon = del * sun_min(1.0, crate) / tol;
     if (dcon <= 1.0) {
       acnrm_ = m == 0 ? del : wrms(acor_.data());
       for (std::size_t i = 0; i < kSize; ++i) y_[i] = z0[i] + acor_[i];
       return 0;
     }
-    if (m >= 1 && del > kDivergence * delp_) break;
-    delp_ = del;
+    if (m >= 1 && del > kDivergence * delp) break;
+    delp = del;
   }
   ++nnf_;
   return 1;
@@ -679,11 +664,12 @@ void AdamsIntegrator::dense_output(double t, int k, double* out) const {
   }
   if (k < 0 || k > 1) throw IntegrationError("Adams integrator: dense output of a derivative other than 0 or 1", t);
   const double s = (t - tn_) / h_;
+  const double* zn = zn_.data();
   if (k == 0) {
-    nordsieck_combination<0>(q_, zn_.data(), s, out);
+    at_order(q_, [&](auto order) { nordsieck_combination<decltype(order)::value, 0>(zn, s, out); });
     return;
   }
-  nordsieck_combination<1>(q_, zn_.data(), s, out);
+  at_order(q_, [&](auto order) { nordsieck_combination<decltype(order)::value, 1>(zn, s, out); });
   const double r = 1.0 / power(h_, k);
   for (std::size_t i = 0; i < kSize; ++i) out[i] = r * out[i];
 }

@@ -87,9 +87,8 @@ class AdamsIntegrator {
   Vector ewt_{}, acor_{}, y_{}, tempv_{}, ftemp_{};
   double tn_ = 0.0, h_ = 0.0, hprime_ = 0.0, hscale_ = 0.0, hu_ = 0.0;
   double eta_ = 1.0, etamax_ = 1.0, etaq_ = 0.0, etaqm1_ = 0.0, etaqp1_ = 0.0;
-  double saved_tq5_ = 0.0, acnrm_ = 0.0, crate_ = 1.0, delp_ = 0.0, rl1_ = 0.0;
+  double saved_tq5_ = 0.0, acnrm_ = 0.0, rl1_ = 0.0;
   double tstop_ = 0.0;
-  bool tstopset_ = false;
   int q_ = 1, qprime_ = 1, L_ = 2, qwait_ = 2;
   long nst_ = 0;
   std::array<double, kMaxL + 1> tau_{}, tq_{}, l_{};
