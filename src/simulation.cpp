@@ -142,6 +142,7 @@ struct Simulation::Impl final : OdeSystem {
   bool inertial_form = false;   // formulation: inertial Cartesian (else flight-path)
   double hold_heading = 0.0;  // heading held by the current vertical-rise phase
   bool holding = false;       // the current phase is a vertical rise
+  bool roots_read_radius_latitude_speed = false;  // the phase's root functions (reads_radius_latitude_speed)
   bool zero_attitude = false; // the current law flies alpha = beta = 0 (gravity turn, or the plan is over)
   bool plan_finished = false; // finish_plan() ran: a gravity turn with the engine off flies on
   mutable std::unique_ptr<VehicleT<AutoDiff>> vehicle_lin;  // the vehicle in constant AutoDiff (linearise)
@@ -207,9 +208,14 @@ struct Simulation::Impl final : OdeSystem {
     }
     StateVector yi;
     std::copy(y, y + kStateSize, yi.begin());
-    const StateVector x_fp = flight_path(tt, yi);
-    const FlightConditions fc = compute_flight_conditions(kinematic_state(tt, x_fp.data()), book.seg, env);
-    inertial_derivatives(fc, env, yi, ydot);
+    FlightPathPoint p;
+    const StateVector x_fp = flight_path(tt, yi, &p);
+    const KinematicState k = kinematic_state(tt, x_fp.data());
+    // The sines of the conversion, except in a vertical rise (gamma and heading are replaced).
+    const KinematicTrig trig = holding ? kinematic_trig(k)
+                                       : KinematicTrig{p.sin_gamma, p.cos_gamma, p.sin_chi, p.cos_chi, p.sin_lat, p.cos_lat};
+    const FlightConditions fc = compute_flight_conditions(k, trig, book.seg, env);
+    inertial_derivatives(fc, env, yi, p.basis, ydot);
   }
 
   void roots(double tt, const double* y, double* g) override {
@@ -217,19 +223,25 @@ struct Simulation::Impl final : OdeSystem {
       for (std::size_t i = 0; i < roots_spec.size(); ++i) g[i] = root_value(roots_spec[i], tt, y);
       return;
     }
-    StateVector yi;
-    std::copy(y, y + kStateSize, yi.begin());
-    const StateVector x_fp = flight_path(tt, yi);
+    StateVector x_fp;
+    std::copy(y, y + kStateSize, x_fp.begin());
+    if (roots_read_radius_latitude_speed && !holding) {  // as flight_path gives them; the angles unread
+      const Eigen::Vector3d r_I(y[kPosX], y[kPosY], y[kPosZ]), v_I(y[kVelX], y[kVelY], y[kVelZ]);
+      geocentric_radius_latitude(r_I, x_fp[kRadius], x_fp[kLatitude]);
+      x_fp[kSpeed] = earth_relative_velocity(r_I, v_I, env.earth.rotation_radps).norm();
+    } else {
+      x_fp = flight_path(tt, x_fp);
+    }
     for (std::size_t i = 0; i < roots_spec.size(); ++i) g[i] = root_value(roots_spec[i], tt, x_fp.data());
   }
 
   /// Flight-path view of an integrator state (identity for the flight-path formulation). In a
   /// vertical rise the inertial form is constrained to the local vertical: gamma is 90 deg, the
   /// heading the held one and the speed signed (negative when falling back), as in the
-  /// flight-path form.
-  StateVector flight_path(double tt, const StateVector& y) const {
+  /// flight-path form. `point`: the conversion's basis and sines (inertial form only).
+  StateVector flight_path(double tt, const StateVector& y, FlightPathPoint* point = nullptr) const {
     if (!inertial_form) return y;
-    StateVector x_fp = flight_path_state_from_inertial(tt, y, env.earth.rotation_radps, hold_heading);
+    StateVector x_fp = flight_path_state_from_inertial(tt, y, env.earth.rotation_radps, hold_heading, point);
     if (holding) {
       x_fp[kSpeed] *= std::sin(x_fp[kFlightPathAngle]);
       x_fp[kFlightPathAngle] = 0.5 * kPi;
@@ -247,6 +259,22 @@ struct Simulation::Impl final : OdeSystem {
     StateVector y{};
     std::copy(y_dense.begin(), y_dense.begin() + kStateSize, y.begin());
     return flight_path(tt, y);
+  }
+
+  /// Whether root_value of `kind` reads nothing of a flight-path state but its time, radius,
+  /// latitude, speed, mass and integrals (so an inertial state need not be converted whole).
+  bool reads_radius_latitude_speed(Trigger::Kind kind) const {
+    switch (kind) {
+      case Trigger::Kind::kDepletion: case Trigger::Kind::kDuration: case Trigger::Kind::kTime:
+      case Trigger::Kind::kAltitude: case Trigger::Kind::kSpeed: case Trigger::Kind::kImpact:
+      case Trigger::Kind::kStall: case Trigger::Kind::kMassFraction: case Trigger::Kind::kAltitudeCrossing:
+        return true;
+      case Trigger::Kind::kDynamicPressureBelow: case Trigger::Kind::kHeatFluxBelow: case Trigger::Kind::kMachCrossing:
+        return !env.wind;  // the airspeed is |V| in calm air
+      case Trigger::Kind::kApogee: case Trigger::Kind::kApogeeAltitude: case Trigger::Kind::kPerigeeAltitude:
+        return false;
+    }
+    return false;
   }
 
   double root_value(const RootSpec& rs, double tt, const double* y) const {
@@ -838,6 +866,9 @@ struct Simulation::Impl final : OdeSystem {
     roots_spec.push_back({RootSpec::Source::kImpact, {Trigger::Kind::kImpact, mission.flight.impact_altitude_m}, -1});
     if (!std::holds_alternative<VerticalRiseConfig>(p.steering))
       roots_spec.push_back({RootSpec::Source::kStall, {Trigger::Kind::kStall, 1.0}, -1});
+    roots_read_radius_latitude_speed = std::all_of(roots_spec.begin(), roots_spec.end(), [&](const RootSpec& rs) {
+      return reads_radius_latitude_speed(rs.trigger.kind);
+    });
     restart_integrator();
     if (immediate) {
       const auto before = moment();

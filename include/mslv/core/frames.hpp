@@ -38,27 +38,70 @@ LocalBasisT<T> local_basis(const T& t_s, const T& lon_rad, const T& lat_rad, dou
   return {Vector3<T>(-sl * ct, -sl * st, cl), Vector3<T>(-st, ct, T(0.0)), Vector3<T>(cl * ct, cl * st, sl)};
 }
 
-/// Spherical position and Earth-relative velocity in flight-path variables.
+/// Spherical position and Earth-relative velocity in flight-path variables, with the local basis
+/// and the sines and cosines of the latitude, flight-path angle and heading they were found from.
 struct FlightPathPoint {
   double r_m = 0.0, lon_rad = 0.0, lat_rad = 0.0, v_mps = 0.0, gamma_rad = 0.0, chi_rad = 0.0;
+  LocalBasis basis;  ///< north, east, up at the point, in the inertial frame
+  double sin_lat = 0.0, cos_lat = 1.0, sin_gamma = 0.0, cos_gamma = 1.0, sin_chi = 0.0, cos_chi = 1.0;
 };
+
+/// Distance from the centre [m] and geocentric latitude [rad] of inertial position `r_I` (the
+/// two coordinates flight_path_from_inertial gives, by the same expressions).
+inline void geocentric_radius_latitude(const Eigen::Vector3d& r_I, double& r_m, double& lat_rad) {
+  r_m = r_I.norm();
+  lat_rad = std::asin(r_I.z() / r_m);
+}
+/// Earth-relative velocity v_I - omega x r_I in the inertial frame [m/s] (its norm is the
+/// speed flight_path_from_inertial gives).
+inline Eigen::Vector3d earth_relative_velocity(const Eigen::Vector3d& r_I, const Eigen::Vector3d& v_I, double omega_radps) {
+  return v_I - omega_radps * Eigen::Vector3d::UnitZ().cross(r_I);
+}
 
 /// Inverse of inertial_from_flight_path. Longitude comes out in (-pi, pi], heading in (-pi, pi];
 /// when the horizontal speed vanishes the heading is `chi_if_vertical` and, at zero speed,
-/// gamma is 90 deg.
+/// gamma is 90 deg. The basis and the sines come from the vectors' own components (cos lat =
+/// rho / r, sin lat = z / r with rho the distance from the axis, sin gamma = v_up / V, ...),
+/// not from trigonometric functions of the angles: the same values to rounding, without the
+/// seven sine-cosine pairs an inertial right-hand side would otherwise take.
 inline FlightPathPoint flight_path_from_inertial(double t_s, const Eigen::Vector3d& r_I, const Eigen::Vector3d& v_I,
                                                  double omega_radps, double chi_if_vertical) {
   FlightPathPoint p;
-  p.r_m = r_I.norm();
-  p.lat_rad = std::asin(r_I.z() / p.r_m);
+  geocentric_radius_latitude(r_I, p.r_m, p.lat_rad);
   p.lon_rad = std::remainder(std::atan2(r_I.y(), r_I.x()) - omega_radps * t_s, 2.0 * 3.14159265358979323846);
-  const Eigen::Vector3d v_rel = v_I - omega_radps * Eigen::Vector3d::UnitZ().cross(r_I);
-  const LocalBasis b = local_basis(t_s, p.lon_rad, p.lat_rad, omega_radps);
-  const double vn = v_rel.dot(b.north), ve = v_rel.dot(b.east), vu = v_rel.dot(b.up);
+  const double rho = std::sqrt(r_I.x() * r_I.x() + r_I.y() * r_I.y());
+  if (rho > 0.0) {
+    const double sl = r_I.z() / p.r_m, cl = rho / p.r_m, ct = r_I.x() / rho, st = r_I.y() / rho;
+    p.basis = {Eigen::Vector3d(-sl * ct, -sl * st, cl), Eigen::Vector3d(-st, ct, 0.0), Eigen::Vector3d(cl * ct, cl * st, sl)};
+    p.sin_lat = sl;
+    p.cos_lat = cl;
+  } else {  // on the axis: the longitude is arbitrary (atan2's 0)
+    p.basis = local_basis(t_s, p.lon_rad, p.lat_rad, omega_radps);
+    p.sin_lat = std::sin(p.lat_rad);
+    p.cos_lat = std::cos(p.lat_rad);
+  }
+  const Eigen::Vector3d v_rel = earth_relative_velocity(r_I, v_I, omega_radps);
+  const double vn = v_rel.dot(p.basis.north), ve = v_rel.dot(p.basis.east), vu = v_rel.dot(p.basis.up);
   const double horizontal = std::hypot(vn, ve);
   p.v_mps = v_rel.norm();
-  p.gamma_rad = p.v_mps > 0.0 ? std::atan2(vu, horizontal) : 0.5 * 3.14159265358979323846;
-  p.chi_rad = horizontal > 1e-9 * std::max(1.0, p.v_mps) ? std::atan2(ve, vn) : chi_if_vertical;
+  if (p.v_mps > 0.0) {
+    p.gamma_rad = std::atan2(vu, horizontal);
+    p.sin_gamma = vu / p.v_mps;
+    p.cos_gamma = horizontal / p.v_mps;
+  } else {
+    p.gamma_rad = 0.5 * 3.14159265358979323846;
+    p.sin_gamma = std::sin(p.gamma_rad);
+    p.cos_gamma = std::cos(p.gamma_rad);
+  }
+  if (horizontal > 1e-9 * std::max(1.0, p.v_mps)) {
+    p.chi_rad = std::atan2(ve, vn);
+    p.sin_chi = ve / horizontal;
+    p.cos_chi = vn / horizontal;
+  } else {
+    p.chi_rad = chi_if_vertical;
+    p.sin_chi = std::sin(p.chi_rad);
+    p.cos_chi = std::cos(p.chi_rad);
+  }
   return p;
 }
 

@@ -18,12 +18,14 @@ enum InertialIndex : std::size_t { kPosX = 0, kPosY, kPosZ, kVelX, kVelY, kVelZ 
 inline constexpr StateVector kInertialStateScale = {1.0e3, 1.0e3, 1.0e3, 1.0, 1.0, 1.0, 1.0,
                                                     1.0e3, 1.0,   1.0,   1.0, 1.0, 1.0, 1.0};
 
-/// Flight-path view of an inertial state (angles wrapped; see flight_path_from_inertial).
+/// Flight-path view of an inertial state (angles wrapped; see flight_path_from_inertial); the
+/// point it was made from (its basis and sines) in `point` when given.
 inline StateVector flight_path_state_from_inertial(double t_s, const StateVector& y, double omega_radps,
-                                                   double chi_if_vertical) {
+                                                   double chi_if_vertical, FlightPathPoint* point = nullptr) {
   const FlightPathPoint p = flight_path_from_inertial(t_s, Eigen::Vector3d(y[kPosX], y[kPosY], y[kPosZ]),
                                                       Eigen::Vector3d(y[kVelX], y[kVelY], y[kVelZ]),
                                                       omega_radps, chi_if_vertical);
+  if (point) *point = p;
   StateVector x = y;
   x[kRadius] = p.r_m;
   x[kLongitude] = p.lon_rad;
@@ -51,11 +53,10 @@ inline StateVector inertial_state_from_flight_path(double t_s, const StateVector
 /// force (computed on the air-relative velocity) is resolved in the same frame. In the vertical
 /// rise (hold) the motion is constrained as in the flight-path form: the relative velocity V u_up
 /// stays on the local vertical (fixed in the rotating Earth), so a_I = dV/dt u_up + V (omega x u_up) + omega x v_I, with dV/dt from the
-/// same along-track balance.
+/// same along-track balance. `b` is the local basis at the state (flight_path_from_inertial's).
 inline void inertial_derivatives(const FlightConditions& fc, const Environment& env, const StateVector& y,
-                                 double* ydot) {
+                                 const LocalBasis& b, double* ydot) {
   const KinematicState& k = fc.x;
-  const LocalBasis b = local_basis(k.t_s, k.lon_rad, k.lat_rad, env.earth.rotation_radps);
   const Eigen::Vector3d omega(0.0, 0.0, env.earth.rotation_radps);
   const Eigen::Vector3d v_I(y[kVelX], y[kVelY], y[kVelZ]);
   if (fc.hold()) {
