@@ -68,7 +68,9 @@ inline FlightPathPoint flight_path_from_inertial(double t_s, const Eigen::Vector
                                                  double omega_radps, double chi_if_vertical) {
   FlightPathPoint p;
   geocentric_radius_latitude(r_I, p.r_m, p.lat_rad);
-  p.lon_rad = std::remainder(std::atan2(r_I.y(), r_I.x()) - omega_radps * t_s, 2.0 * 3.14159265358979323846);
+  // Wrapped to (-pi, pi]; remainder returns its argument unchanged there, so it is skipped.
+  const double pi = 3.14159265358979323846, lon = std::atan2(r_I.y(), r_I.x()) - omega_radps * t_s;
+  p.lon_rad = std::abs(lon) <= pi ? lon : std::remainder(lon, 2.0 * pi);
   const double rho = std::sqrt(r_I.x() * r_I.x() + r_I.y() * r_I.y());
   if (rho > 0.0) {
     const double sl = r_I.z() / p.r_m, cl = rho / p.r_m, ct = r_I.x() / rho, st = r_I.y() / rho;
@@ -82,14 +84,14 @@ inline FlightPathPoint flight_path_from_inertial(double t_s, const Eigen::Vector
   }
   const Eigen::Vector3d v_rel = earth_relative_velocity(r_I, v_I, omega_radps);
   const double vn = v_rel.dot(p.basis.north), ve = v_rel.dot(p.basis.east), vu = v_rel.dot(p.basis.up);
-  const double horizontal = std::hypot(vn, ve);
+  const double horizontal = std::sqrt(vn * vn + ve * ve);
   p.v_mps = v_rel.norm();
   if (p.v_mps > 0.0) {
     p.gamma_rad = std::atan2(vu, horizontal);
     p.sin_gamma = vu / p.v_mps;
     p.cos_gamma = horizontal / p.v_mps;
   } else {
-    p.gamma_rad = 0.5 * 3.14159265358979323846;
+    p.gamma_rad = 0.5 * pi;
     p.sin_gamma = std::sin(p.gamma_rad);
     p.cos_gamma = std::cos(p.gamma_rad);
   }
