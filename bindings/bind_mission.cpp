@@ -389,9 +389,9 @@ void bind_mission(py::module_& m) {
                      "Perigee altitude above which the flight counts as orbit [m].");
 
   // ---- numerics and output -----------------------------------------------------------------
-  py::class_<IntegratorSettings> integ(m, "IntegratorSettings", "CVODE settings ([integrator]).");
+  py::class_<IntegratorSettings> integ(m, "IntegratorSettings", "Integrator settings ([integrator]): method, engine, formulation, tolerances.");
   def_kwargs_init(integ);
-  py::enum_<IntegratorSettings::Method>(integ, "Method", "CVODE linear multistep method.")
+  py::enum_<IntegratorSettings::Method>(integ, "Method", "Linear multistep method: Adams (mslv engine or CVODES) or BDF (CVODES).")
       .value("adams", IntegratorSettings::Method::kAdams)
       .value("bdf", IntegratorSettings::Method::kBdf);
   def_value(integ, "method", &IntegratorSettings::method, "IntegratorSettings.Method.adams or .bdf.");

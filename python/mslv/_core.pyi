@@ -1779,11 +1779,11 @@ class FlightPlan:
         ...
 class IntegratorSettings:
     """
-    CVODE settings ([integrator]).
+    Integrator settings ([integrator]): method, engine, formulation, tolerances.
     """
     class Method:
         """
-        CVODE linear multistep method.
+        Linear multistep method: Adams (mslv engine or CVODES) or BDF (CVODES).
         
         Members:
         
