@@ -90,11 +90,11 @@ class Us76UpperTable:
     """N2, O, O2, Ar, He from 86 km and H from 150 km, integrated with solve_ivp (DOP853, rtol
     1e-12) one segment at a time between the standard's switch altitudes (100 km: N2's molecular
     weight; 115 km: end of eddy diffusion; 150 km: H begins; 500 km: H's flux term ends), then
-    tabulated per 200 m cell as (ln rho, d ln rho/dz, ln p, d ln p/dz) at both ends for a cubic
+    tabulated per 100 m cell as (ln rho, d ln rho/dz, ln p, d ln p/dz) at both ends for a cubic
     Hermite interpolant. Written from the standard's equations as docs/theory.md 5.1 states them,
     independently of src/us76_atmosphere.cpp (another integrator, other nodes)."""
 
-    CELL_M = 200.0
+    CELL_M = 100.0
     TOP_M = 1000e3
     M = (28.0134, 15.9994, 31.9988, 39.948, 4.0026, 1.00797)
     N86 = (1.129794e20, 8.6e16, 3.030898e19, 1.3514e18, 7.58173e14)
@@ -109,11 +109,13 @@ class Us76UpperTable:
     SEGMENTS = ((86e3, 100e3), (100e3, 115e3), (115e3, 150e3), (150e3, 500e3), (500e3, 1000e3))
 
     @staticmethod
-    def temperature(z):
-        """Kinetic temperature [K] and dT/dz [K/m] (the standard's four segments)."""
+    def temperature(z, below=False):
+        """Kinetic temperature [K] and dT/dz [K/m] (the standard's four segments). At 110 km the
+        standard's rounded constants leave a step of 2.7e-4 K: `below` takes the lower segment's
+        end there (for the top of the cell below)."""
         if z < 91e3:
             return 186.8673, 0.0
-        if z < 110e3:
+        if z < 110e3 or (z == 110e3 and below):
             a = 19942.9
             b = (z - 91e3) / a
             root = math.sqrt(1.0 - b * b)
@@ -133,9 +135,9 @@ class Us76UpperTable:
         self.flux_h = self.hydrogen and hi <= 500e3
         self.t500 = self.temperature(500e3)[0]
 
-    def rhs(self, z, y):
+    def rhs(self, z, y, below=False):
         """d/dz of (ln n_N2, ln n_O, ln n_O2, ln n_Ar, ln n_He, tau, W)."""
-        t, dt = self.temperature(z)
+        t, dt = self.temperature(z, below)
         g = Us76.G0 * (Us76.R0 / (Us76.R0 + z)) ** 2
         rs = Us76.RSTAR
         n = [math.exp(v) for v in y[:5]]
@@ -184,11 +186,11 @@ def us76_upper_table():
         y = list(sol.y[:, -1])
     tau500, w500 = sols[3][1].y[5, -1], sols[3][1].y[6, -1]
 
-    def state(z, segment):
+    def state(z, segment, below=False):
         seg, sol = sols[segment]
         y = list(sol.sol(z))
-        dy = seg.rhs(z, y)
-        t, dt = T.temperature(z)
+        dy = seg.rhs(z, y, below)
+        t, dt = T.temperature(z, below)
         n = [math.exp(v) for v in y[:5]] + [0.0]
         dln = list(dy[:5]) + [0.0]
         if seg.hydrogen:
@@ -208,7 +210,7 @@ def us76_upper_table():
         hi = lo + T.CELL_M
         segment = next(i for i, (a, b) in enumerate(T.SEGMENTS) if a <= lo < b)
         a0, s0, b0, t0 = state(lo, segment)
-        a1, s1, b1, t1 = state(hi, segment)
+        a1, s1, b1, t1 = state(hi, segment, below=True)
         cells.append((a0, s0, a1, s1, b0, t0, b1, t1))
     _US76_UPPER = cells
     return cells

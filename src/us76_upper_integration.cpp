@@ -1,8 +1,8 @@
 // US76 above 86 km from the standard's own equations (U.S. Standard Atmosphere 1976, NOAA-S/T
 // 76-1562, section 1.3): the kinetic temperature segments, the number densities of N2, O, O2,
 // Ar and He by integrating the diffusion/hydrostatic equations upward from 86 km, and atomic
-// hydrogen from its flux solution above 150 km (RK4, 125 m steps to 150 km, 500 m above; about
-// 16 M instructions, 2 ms). The build runs this once (src/tools/us76_table_gen.cpp) and compiles
+// hydrogen from its flux solution above 150 km (RK4, 62.5 m steps to 150 km, 500 m above; a few
+// milliseconds). The build runs this once (src/tools/us76_table_gen.cpp) and compiles
 // its result into the library as a table (src/us76_atmosphere.cpp), so that no process pays for
 // it; the library does not contain this file: the tests compile it to check the table.
 #include "us76_upper_integration.hpp"
@@ -44,12 +44,14 @@ constexpr double kMixingTop = 100000.0;   // below: the mean molecular weight M0
 constexpr double kEddyTop = 115000.0;     // eddy diffusion ends
 constexpr double kHydrogenBase = 150000.0;
 
-/// Kinetic temperature [K] and its gradient [K/m] at geometric altitude z >= 86 km.
-void temperature(double z, double& t, double& dt_dz) {
+/// Kinetic temperature [K] and its gradient [K/m] at geometric altitude z >= 86 km. At 110 km
+/// the standard's rounded constants leave a step of 2.7e-4 K (the elliptical segment ends at
+/// 239.99973 K, the linear one starts at 240 K): `upper_side` picks the segment there.
+void temperature(double z, double& t, double& dt_dz, bool upper_side) {
   if (z < kZ8) {
     t = kT7;
     dt_dz = 0.0;
-  } else if (z < kZ9) {
+  } else if (z < kZ9 || (z == kZ9 && !upper_side)) {
     const double a = 19942.9, b = (z - kZ8) / a, root = std::sqrt(1.0 - b * b);
     t = 263.1905 - 76.3232 * root;
     dt_dz = 76.3232 * b / (a * root);
@@ -93,10 +95,10 @@ struct Column {
 };
 
 /// d/dz of the column at z. `upper_side` picks the branch at the standard's switch altitudes
-/// (100, 115 and 150 km): the side of the integration step being taken.
+/// (100, 110, 115 and 150 km): the side of the integration step being taken.
 Column derivative(double z, const Column& c, bool upper_side) {
   double t = 0.0, dt_dz = 0.0;
-  temperature(z, t, dt_dz);
+  temperature(z, t, dt_dz, upper_side);
   const double g = gravity(z), k = eddy(z);
   std::array<double, 5> n{};
   for (int i = 0; i < 5; ++i) n[i] = std::exp(c.ln_n[i]);
@@ -150,15 +152,16 @@ Column axpy(const Column& c, double h, const Column& d) {
 }  // namespace
 
 Us76UpperProfile integrate_us76_upper_profile() {
-  // Integration steps of 125 m up to 150 km and 500 m above (the profile's scale heights grow
+  // Integration steps of 62.5 m up to 150 km and 500 m above (the profile's scale heights grow
   // from 5 to 60 km; every switch altitude is a node); each sampling cell is two steps.
-  constexpr int kFineSteps = static_cast<int>((Us76UpperProfile::kSplit_m - kZ7) / 125.0);
+  constexpr double kFineStep_m = 62.5;
+  constexpr int kFineSteps = static_cast<int>((Us76UpperProfile::kSplit_m - kZ7) / kFineStep_m);
   constexpr int kSteps = kFineSteps + static_cast<int>((kZ12 - Us76UpperProfile::kSplit_m) / 500.0);
   constexpr int kPerCell = 2;  // integration steps per sampling cell
   static_assert(kFineSteps / kPerCell == static_cast<int>(Us76UpperProfile::kFineCells));
-  static_assert(125.0 * kPerCell == Us76UpperProfile::kFineCell_m && 500.0 * kPerCell == Us76UpperProfile::kCoarseCell_m);
+  static_assert(kFineStep_m * kPerCell == Us76UpperProfile::kFineCell_m && 500.0 * kPerCell == Us76UpperProfile::kCoarseCell_m);
   auto altitude = [](int s) {
-    return s <= kFineSteps ? kZ7 + 125.0 * s : Us76UpperProfile::kSplit_m + 500.0 * (s - kFineSteps);
+    return s <= kFineSteps ? kZ7 + kFineStep_m * s : Us76UpperProfile::kSplit_m + 500.0 * (s - kFineSteps);
   };
   std::vector<Column> col(kSteps + 1);
   for (int i = 0; i < 5; ++i) col[0].ln_n[i] = std::log(kBaseDensity[i]);
@@ -182,12 +185,13 @@ Us76UpperProfile integrate_us76_upper_profile() {
   p.hydrogen_tau_integral = tau500;
   p.hydrogen_flux_integral_m3 = w500 * std::exp(-tau500);
   // Densities and log-slopes at node s, seen from the side `upper_side` (they differ only
-  // at 100 km, where the N2 equation changes its molecular weight, and at 150 km, where H starts).
+  // at 100 km, where the N2 equation changes its molecular weight, at 110 km, where the
+  // temperature steps, and at 150 km, where H starts).
   auto node = [&](int s, bool upper_side, std::array<double, kGases>& n, double& ln_rho, double& dln_rho,
                   double& ln_p, double& dln_p) {
     const double z = altitude(s);
     double t = 0.0, dt_dz = 0.0;
-    temperature(z, t, dt_dz);
+    temperature(z, t, dt_dz, upper_side);
     const Column d = derivative(z, col[s], upper_side);
     std::array<double, kGases> dln{};
     for (int i = 0; i < 5; ++i) {

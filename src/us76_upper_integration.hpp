@@ -7,7 +7,7 @@
 
 namespace mslv {
 
-/// The profile integrated afresh (RK4, 125 m steps to 150 km, 500 m above; about 2 ms).
+/// The profile integrated afresh (RK4, 62.5 m steps to 150 km, 500 m above; a few milliseconds).
 Us76UpperProfile integrate_us76_upper_profile();
 
 }  // namespace mslv

@@ -1,7 +1,7 @@
 // Build-time tool: integrates the US76 upper atmosphere (src/us76_upper_integration.cpp) and writes
 // the result as C++ initialisers, every double as an exact hexadecimal literal, to the file named
 // on the command line. src/us76_atmosphere.cpp includes that file, so the library carries the
-// profile as data and no process integrates it (the integration costs about 2 ms).
+// profile as data and no process integrates it (the integration costs a few milliseconds).
 #include <cmath>
 #include <cstdio>
 #include <string>

@@ -127,8 +127,11 @@ def test_same_trajectory_on_the_output_grid(name, tmp_path):
 
 def test_us76_above_86_km_agrees_with_an_independent_integration(tmp_path):
     """mslv's US76 thermosphere (RK4 on its own grid, src/us76_atmosphere.cpp) against the
-    baseline's (solve_ivp DOP853 per segment, 200 m Hermite cells), sampled along VEGA's flight to
-    700 km: the same number-density equations integrated twice must give the same air."""
+    baseline's (solve_ivp DOP853 per segment, 100 m Hermite cells), sampled along VEGA's flight to
+    700 km: the same number-density equations integrated twice must give the same air. Each
+    interpolant is within 5e-8 of a DOP853 solution at rtol 1e-13 from 86 to 150 km (its worst
+    place is just below 110 km), and the two within 3.5e-8 of each other there: the 1e-6 bound
+    has a margin of about 30."""
     _need(MSLV_RUN)
     traj = tmp_path / "air.csv"
     subprocess.run([MSLV_RUN, mission_path("vega"), "-q", "--dt", "0.5", "--columns",

@@ -10,6 +10,7 @@
 #include "us76_upper_integration.hpp"  // src/: the build-time integration
 
 using namespace mslv;
+using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
@@ -117,6 +118,21 @@ TEST_CASE("US76 upper atmosphere: the hydrogen integrals the standard tabulates,
   double sn = 0.0, snm = 0.0;
   for (int i = 0; i < 6; ++i) { sn += n[i]; snm += n[i] * m[i]; }
   CHECK_THAT(snm / sn, WithinRel(28.9644 * 0.999579, 2e-6));
+}
+
+TEST_CASE("US76 at 110 km: the standard's temperature step moves the pressure, not the density", "[atmosphere][us76]") {
+  // The standard's elliptical segment (91-110 km) ends at 263.1905 - 76.3232 sqrt(1 - (19/19.9429)^2)
+  // = 239.99973 K, the linear one starts at 240 K: with the number densities continuous, p = n k T
+  // steps by that ratio (-1.14e-6) and rho = sum(n m) / N_A does not. The interpolation cell below
+  // 110 km must end on the elliptical segment's values (it used to take the linear one's, and
+  // missed the standard by up to 1.1e-6 in pressure over its last 250 m cell).
+  const Us76Atmosphere atm;
+  const double b = 19000.0 / 19942.9, t_below = 263.1905 - 76.3232 * std::sqrt(1.0 - b * b);
+  const AtmosphereSample lo = atm.sample(std::nextafter(110e3, 0.0)), hi = atm.sample(110e3);
+  CHECK_THAT(lo.temperature_K, WithinRel(t_below, 1e-12));
+  CHECK_THAT(hi.temperature_K, WithinRel(240.0, 1e-12));
+  CHECK_THAT(lo.pressure_Pa / hi.pressure_Pa, WithinAbs(t_below / 240.0, 1e-10));
+  CHECK_THAT(lo.density_kgpm3, WithinRel(hi.density_kgpm3, 1e-10));
 }
 
 TEST_CASE("US76 above 86 km: continuous, smooth, decreasing, no NaN to 2000 km", "[atmosphere][us76]") {

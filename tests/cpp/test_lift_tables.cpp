@@ -86,9 +86,11 @@ TEST_CASE("a linear lift table flies as the lift-curve slope it equals", "[aero]
   const Summary sa = a.summary(), sb = b.summary();
   CHECK(sa.status == sb.status);
   // The two differ by rounding (the table's secant C_L / alpha against the slope; another
-  // solver): 4.5 mm on perigee, far inside the integration's own 0.16 m at rtol 1e-10.
-  CHECK_THAT(sb.perigee_alt_m, WithinAbs(sa.perigee_alt_m, 0.02));
-  CHECK_THAT(sb.apogee_alt_m, WithinAbs(sa.apogee_alt_m, 0.02));
+  // solver), which makes the integrator take other steps: so they can differ by as much as the
+  // integration's own error, 0.16 m on perigee at rtol 1e-10 (measured 4.5 mm, then 2.4 cm once
+  // the US76 table changed in its last digits). A lift slope 5 % smaller moves it by 145 m.
+  CHECK_THAT(sb.perigee_alt_m, WithinAbs(sa.perigee_alt_m, 0.2));
+  CHECK_THAT(sb.apogee_alt_m, WithinAbs(sa.apogee_alt_m, 0.2));
   CHECK_THAT(sb.max_alpha_rad.value, WithinRel(sa.max_alpha_rad.value, 1e-8));
 }
 

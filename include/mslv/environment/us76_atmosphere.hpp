@@ -12,13 +12,13 @@
 namespace mslv {
 
 /// The standard's upper atmosphere (86-1000 km), integrated from its defining equations
-/// (src/us76_upper_integration.cpp) once, when the library is built, and carried as data: per cell (250 m up to 150 km, 1 km above), ln(rho) and
+/// (src/us76_upper_integration.cpp) once, when the library is built, and carried as data: per cell (125 m up to 150 km, 1 km above), ln(rho) and
 /// ln(p) and their altitude derivatives at both ends (each end as seen from inside the cell:
 /// the profile has a kink at 100 km and atomic hydrogen starts at 150 km).
 struct Us76UpperProfile {
   static constexpr double kBase_m = 86000.0, kTop_m = 1000000.0, kSplit_m = 150000.0;
-  static constexpr double kFineCell_m = 250.0, kCoarseCell_m = 1000.0;
-  static constexpr std::size_t kFineCells = 256;  ///< (kSplit_m - kBase_m) / kFineCell_m
+  static constexpr double kFineCell_m = 125.0, kCoarseCell_m = 1000.0;
+  static constexpr std::size_t kFineCells = 512;  ///< (kSplit_m - kBase_m) / kFineCell_m
   struct Cell {
     std::array<double, 2> ln_rho{}, dln_rho{}, ln_p{}, dln_p{};  ///< [bottom, top]; slopes per m
   };
