@@ -212,17 +212,15 @@ struct Simulation::Impl final : OdeSystem {
     const StateVector x_fp = flight_path(tt, yi, &p);
     const KinematicState k = kinematic_state(tt, x_fp.data());
     // The sines of the conversion, except in a vertical rise (gamma and heading are replaced).
-    const KinematicTrig trig = holding ? kinematic_trig(k)
-                                       : KinematicTrig{p.sin_gamma, p.cos_gamma, p.sin_chi, p.cos_chi, p.sin_lat, p.cos_lat};
-    const FlightConditions fc = compute_flight_conditions(k, trig, book.seg, env);
+    const FlightConditions fc =
+        holding ? compute_flight_conditions(k, book.seg, env)
+                : compute_flight_conditions(
+                      k, KinematicTrig{p.sin_gamma, p.cos_gamma, p.sin_chi, p.cos_chi, p.sin_lat, p.cos_lat}, book.seg, env);
     inertial_derivatives(fc, env, yi, p.basis, ydot);
   }
 
   void roots(double tt, const double* y, double* g) override {
-    if (!inertial_form) {
-      for (std::size_t i = 0; i < roots_spec.size(); ++i) g[i] = root_value(roots_spec[i], tt, y);
-      return;
-    }
+    if (!inertial_form) return flight_path_roots(tt, y, g);
     StateVector x_fp;
     std::copy(y, y + kStateSize, x_fp.begin());
     if (roots_read_radius_latitude_speed && !holding) {  // as flight_path gives them; the angles unread
@@ -232,7 +230,11 @@ struct Simulation::Impl final : OdeSystem {
     } else {
       x_fp = flight_path(tt, x_fp);
     }
-    for (std::size_t i = 0; i < roots_spec.size(); ++i) g[i] = root_value(roots_spec[i], tt, x_fp.data());
+    flight_path_roots(tt, x_fp.data(), g);
+  }
+  /// The root functions at flight-path state `y` (the one place root_value is called from).
+  void flight_path_roots(double tt, const double* y, double* g) const {
+    for (std::size_t i = 0; i < roots_spec.size(); ++i) g[i] = root_value(roots_spec[i], tt, y);
   }
 
   /// Flight-path view of an integrator state (identity for the flight-path formulation). In a

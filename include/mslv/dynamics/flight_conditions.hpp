@@ -47,12 +47,6 @@ template <class T>
 struct KinematicTrigT {
   T sin_gamma = 0.0, cos_gamma = 1.0, sin_chi = 0.0, cos_chi = 1.0, sin_lat = 0.0, cos_lat = 1.0;
 };
-template <class T>
-KinematicTrigT<T> kinematic_trig(const KinematicStateT<T>& k) {
-  using std::cos;
-  using std::sin;
-  return {sin(k.gamma_rad), cos(k.gamma_rad), sin(k.chi_rad), cos(k.chi_rad), sin(k.lat_rad), cos(k.lat_rad)};
-}
 using KinematicTrig = KinematicTrigT<double>;
 
 template <class T>
@@ -335,21 +329,31 @@ T solve_alpha_general(G&& g, const T& alpha_max_rad, bool& limited) {
   return slope > 0.0 ? T(at - g(at) / slope) : at;
 }
 
-/// Evaluates the flight conditions of kinematic state `k` in segment `seg`, given the sines and
-/// cosines of its angles (`trig`; the inertial form has them from the Cartesian components).
-/// Pure and allocation-free; the steering law is called once.
+namespace detail {
+/// compute_flight_conditions, with the sines and cosines of `trig` or (null) of k's angles.
 template <class T>
-FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, const KinematicTrigT<T>& trig,
-                                               const FlightSegmentT<T>& seg, const Environment& env) {
+FlightConditionsT<T> flight_conditions(const KinematicStateT<T>& k, const KinematicTrigT<T>* trig,
+                                       const FlightSegmentT<T>& seg, const Environment& env) {
   using std::abs;
+  using std::cos;
+  using std::sin;
   FlightConditionsT<T> fc;
   fc.x = k;
-  fc.sin_gamma = trig.sin_gamma;
-  fc.cos_gamma = trig.cos_gamma;
-  fc.sin_chi = trig.sin_chi;
-  fc.cos_chi = trig.cos_chi;
-  fc.sin_lat = trig.sin_lat;
-  fc.cos_lat = trig.cos_lat;
+  if (trig) {
+    fc.sin_gamma = trig->sin_gamma;
+    fc.cos_gamma = trig->cos_gamma;
+    fc.sin_chi = trig->sin_chi;
+    fc.cos_chi = trig->cos_chi;
+    fc.sin_lat = trig->sin_lat;
+    fc.cos_lat = trig->cos_lat;
+  } else {
+    fc.sin_gamma = sin(k.gamma_rad);
+    fc.cos_gamma = cos(k.gamma_rad);
+    fc.sin_chi = sin(k.chi_rad);
+    fc.cos_chi = cos(k.chi_rad);
+    fc.sin_lat = sin(k.lat_rad);
+    fc.cos_lat = cos(k.lat_rad);
+  }
   if (env.earth.flattening == 0.0) {
     fc.alt_m = k.r_m - env.earth.radius_m;
     fc.geodetic_lat_rad = k.lat_rad;
@@ -468,11 +472,21 @@ FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, cons
   return fc;
 }
 
-/// The flight conditions of `k`, its sines and cosines taken from its angles.
+}  // namespace detail
+
+/// Evaluates the flight conditions of kinematic state `k` in segment `seg`. Pure and
+/// allocation-free; the steering law is called once.
 template <class T>
 FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, const FlightSegmentT<T>& seg,
                                                const Environment& env) {
-  return compute_flight_conditions(k, kinematic_trig(k), seg, env);
+  return detail::flight_conditions(k, static_cast<const KinematicTrigT<T>*>(nullptr), seg, env);
+}
+/// The same, given the sines and cosines of k's angles (`trig`; the inertial form has them from
+/// the Cartesian components, docs/theory.md 3.1).
+template <class T>
+FlightConditionsT<T> compute_flight_conditions(const KinematicStateT<T>& k, const KinematicTrigT<T>& trig,
+                                               const FlightSegmentT<T>& seg, const Environment& env) {
+  return detail::flight_conditions(k, &trig, seg, env);
 }
 
 /// "name = nan" / "name = inf" / "name = -inf" for a value that is not finite (for messages).
