@@ -280,7 +280,7 @@ def callgrind_profile(build, quick):
         "dense output (Integrator::dense_output: grid rows, the per-step q/heat maxima)": inclusive(r"Integrator::dense_output\("),
         "flight conditions outside the RHS (Simulation::Impl::conditions: rows, pitch rate, events)": inclusive(r"Simulation::Impl::conditions\("),
         "columns appended (for_each_column into Trajectory)": inclusive(r"for_each_column<mslv::Trajectory::append"),
-        "compute_flight_conditions (all callers)": inclusive(r"mslv::compute_flight_conditions(<double>)?\("),
+        "compute_flight_conditions (all callers)": inclusive(r"mslv::(detail::flight_conditions|compute_flight_conditions)(<double>)?\("),
         "US76 sample (all callers)": inclusive(r"Us76Atmosphere::sample"),
         "libm sin/cos (all callers)": sum(n for n, f in selfc if re.search(r"__(sincos|sin|cos)_fma", f)),
         "restarts (Integrator::reset)": inclusive(r"Integrator::reset\("),

@@ -1233,10 +1233,10 @@ struct Simulation::Impl final : OdeSystem {
     AirLoads l;
     l.alt = r - env.earth.radius_m;
     // d(rho)/dh one-sided from below (the side an ascent arrives from at a layer boundary).
-    const double dh = 1e-3;
-    const AtmosphereSample air = env.atmosphere->sample(l.alt);
+    double rho_slope = 0.0;
+    const AtmosphereSample air = env.atmosphere->sample_with_density_slope(l.alt, rho_slope);
     const double rho = air.density_kgpm3;
-    const double rho_rate = (rho - env.atmosphere->sample(l.alt - dh).density_kgpm3) / dh * r_dot;
+    const double rho_rate = rho_slope * r_dot;
     const double av = std::abs(v), av_dot = v < 0.0 ? -v_dot : v_dot;
     const double q = 0.5 * rho * v * v, q_rate = 0.5 * rho_rate * v * v + rho * v * v_dot;
     l.value[kDynamicPressure] = q;

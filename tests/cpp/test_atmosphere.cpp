@@ -120,6 +120,45 @@ TEST_CASE("US76 upper atmosphere: the hydrogen integrals the standard tabulates,
   CHECK_THAT(snm / sn, WithinRel(28.9644 * 0.999579, 2e-6));
 }
 
+TEST_CASE("US76 density slope in closed form: the sample's own derivative, from below at corners", "[atmosphere][us76]") {
+  const Us76Atmosphere atm;
+  auto rho = [&](double z) { return atm.sample(z).density_kgpm3; };
+  // Against a central difference of the sample (2 cm: truncation and rounding both below 1e-9
+  // of the slope), away from the corners: the layers, the 86-150 km cells, the 1 km cells and
+  // the extrapolation above 1000 km.
+  int checked = 0;
+  for (double z = -4000.0; z < 1.2e6; z += z < 150e3 ? 773.3 : 7919.7) {
+    const double h = 0.01;
+    double slope = 0.0;
+    const AtmosphereSample s = atm.sample_with_density_slope(z, slope);
+    CHECK(s.density_kgpm3 == rho(z));  // the same sample as sample()
+    INFO("z = " << z);
+    CHECK_THAT(slope, WithinRel((rho(z + h) - rho(z - h)) / (2.0 * h), 1e-7));
+    ++checked;
+  }
+  CHECK(checked > 300);
+  // At the tropopause (11 km geopotential, where the lapse rate goes from -6.5 K/km to 0) the
+  // slope is the layer below's: the backward difference's, not the forward one's.
+  const double z_trop = 11000.0 * Us76Atmosphere::kR0_m / (Us76Atmosphere::kR0_m - 11000.0);
+  double z11 = z_trop;
+  while (Us76Atmosphere::kR0_m * z11 / (Us76Atmosphere::kR0_m + z11) < 11000.0) z11 = std::nextafter(z11, 1e9);
+  while (Us76Atmosphere::kR0_m * std::nextafter(z11, 0.0) / (Us76Atmosphere::kR0_m + std::nextafter(z11, 0.0)) >= 11000.0)
+    z11 = std::nextafter(z11, 0.0);  // the first altitude in the isothermal layer
+  double at = 0.0;
+  atm.sample_with_density_slope(z11, at);
+  const double d = 1e-3, backward = (rho(z11) - rho(z11 - d)) / d, forward = (rho(z11 + d) - rho(z11)) / d;
+  CHECK_THAT(at, WithinRel(backward, 1e-6));
+  CHECK(std::abs(forward - backward) > 0.05 * std::abs(backward));  // there is a corner to take a side of
+  // On an upper cell node (130 km) the cell below's end slope, which the interpolant continues.
+  double node = 0.0;
+  atm.sample_with_density_slope(130e3, node);
+  CHECK_THAT(node, WithinRel((rho(130e3) - rho(130e3 - d)) / d, 1e-6));
+  // Below -5 km the model is clamped: no slope.
+  double clamped = 1.0;
+  atm.sample_with_density_slope(-6000.0, clamped);
+  CHECK(clamped == 0.0);
+}
+
 TEST_CASE("US76 at 110 km: the standard's temperature step moves the pressure, not the density", "[atmosphere][us76]") {
   // The standard's elliptical segment (91-110 km) ends at 263.1905 - 76.3232 sqrt(1 - (19/19.9429)^2)
   // = 239.99973 K, the linear one starts at 240 K: with the number densities continuous, p = n k T
@@ -143,7 +182,8 @@ TEST_CASE("US76 above 86 km: continuous, smooth, decreasing, no NaN to 2000 km",
   CHECK_THAT(hi.pressure_Pa, WithinRel(lo.pressure_Pa, 2e-5));
   // Smooth between the cells: the interpolant's slope is continuous at every cell boundary
   // (except the standard's own kink at 100 km and the onset of H at 150 km).
-  for (double z = 86250.0; z < 1000e3; z += z < 150e3 ? 250.0 : 1000.0) {
+  for (double z = 86e3 + Us76UpperProfile::kFineCell_m; z < 1000e3;
+       z += z < 150e3 ? Us76UpperProfile::kFineCell_m : Us76UpperProfile::kCoarseCell_m) {
     if (z == 100e3 || z == 150e3) continue;
     const double d = 1e-3;
     const double below = std::log(atm.sample(z).density_kgpm3 / atm.sample(z - d).density_kgpm3) / d;

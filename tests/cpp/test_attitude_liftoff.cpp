@@ -38,8 +38,9 @@ TEST_CASE("attitude-steered lift-off from rest matches the constant-direction bu
     const double east = along * std::cos(pitch);
     const double vu = c * std::log(1.0 / w) * std::sin(pitch) - g * t, ve = c * std::log(1.0 / w) * std::cos(pitch);
     // alt = |r_I| - R: |r_I| near 1e12 m is resolved to its unit in the last place, 1.2e-4 m,
-    // so a few of those (here 4: R 2^-51 = 4.4e-4 m) are the floor of the altitude's error
-    // whatever the integration (measured: 2.3e-4 m at 1 s).
+    // and the x component near 1e12 m collects rounding at every step: a few of those units
+    // (R 2^-51 = 4.4e-4 m, about 3.6 of them) are the floor of the altitude's error whatever the
+    // integration (measured: 2.3e-4 m at 1 s). Above 44 m the relative bound takes over.
     CHECK_THAT(tr.column("alt_m")[i], WithinAbs(up, std::max(1e-5 * std::max(1.0, up), R * 0x1p-51)));
     CHECK_THAT(tr.column("downrange_m")[i], WithinAbs(east, 1e-5 * std::max(1.0, east)));
     CHECK_THAT(tr.column("speed_m_s")[i], WithinRel(std::hypot(vu, ve), 1e-7));

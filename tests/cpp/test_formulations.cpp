@@ -49,6 +49,70 @@ TEST_CASE("frame conversions invert each other", "[formulations]") {
   for (std::size_t i = 0; i < kStateSize; ++i) CHECK_THAT(back[i], WithinAbs(x[i], 1e-12 * std::max(1.0, std::abs(x[i]))));
 }
 
+TEST_CASE("the conversion's basis and sines are those of its angles", "[formulations]") {
+  // flight_path_from_inertial takes the local basis and the sines from the vectors' components;
+  // they must be local_basis and sin/cos of the angles it returns, to rounding, also where an
+  // angle is undefined (on the axis, at rest, moving vertically).
+  const double w = kEarthRotation_radps, t = 321.0;
+  auto check = [&](const char* what, const StateVector& x, double chi_if_vertical) {
+    INFO(what);
+    const StateVector y = inertial_state_from_flight_path(t, x, w);
+    const FlightPathPoint p = flight_path_from_inertial(t, Eigen::Vector3d(y[kPosX], y[kPosY], y[kPosZ]),
+                                                        Eigen::Vector3d(y[kVelX], y[kVelY], y[kVelZ]), w, chi_if_vertical);
+    const LocalBasis b = local_basis(t, p.lon_rad, p.lat_rad, w);
+    for (int i = 0; i < 3; ++i) {
+      CHECK_THAT(p.basis.north[i], WithinAbs(b.north[i], 1e-15));
+      CHECK_THAT(p.basis.east[i], WithinAbs(b.east[i], 1e-15));
+      CHECK_THAT(p.basis.up[i], WithinAbs(b.up[i], 1e-15));
+    }
+    CHECK_THAT(p.sin_lat, WithinAbs(std::sin(p.lat_rad), 1e-15));
+    CHECK_THAT(p.cos_lat, WithinAbs(std::cos(p.lat_rad), 1e-15));
+    // At a speed that is rounding (the pad at rest on a rotating Earth), gamma and chi are
+    // whatever rounding gives, and so are their sines: finite is all there is to ask.
+    const double tol = x[kSpeed] > 1e-6 ? 1e-14 : 2.0;
+    CHECK_THAT(p.sin_gamma, WithinAbs(std::sin(p.gamma_rad), tol));
+    CHECK_THAT(p.cos_gamma, WithinAbs(std::cos(p.gamma_rad), tol));
+    CHECK_THAT(p.sin_chi, WithinAbs(std::sin(p.chi_rad), tol));
+    CHECK_THAT(p.cos_chi, WithinAbs(std::cos(p.chi_rad), tol));
+    for (double v : {p.sin_gamma, p.cos_gamma, p.sin_chi, p.cos_chi}) CHECK(std::abs(v) <= 1.0 + 1e-15);
+    return p;
+  };
+  StateVector x{};
+  x[kRadius] = 6.7e6;
+  x[kLongitude] = -2.1;
+  x[kLatitude] = 0.7;
+  x[kSpeed] = 3456.0;
+  x[kFlightPathAngle] = 0.3;
+  x[kHeading] = 2.5;
+  x[kMass] = 1234.0;
+  check("a climbing state", x, 0.0);
+  StateVector down = x;
+  down[kFlightPathAngle] = -1.4;
+  down[kHeading] = -0.4;
+  down[kLatitude] = -1.2;
+  check("a descending state in the south", down, 0.0);
+  StateVector vertical = x;
+  vertical[kFlightPathAngle] = 0.5 * kPi;
+  const FlightPathPoint pv = check("moving vertically", vertical, 1.25);
+  CHECK(pv.chi_rad == 1.25);  // the heading given for the vertical
+  StateVector rest = x;
+  rest[kSpeed] = 0.0;  // at rest on the rotating Earth: V is rounding
+  check("at rest", rest, 1.25);
+  StateVector polar = x;
+  polar[kLatitude] = 0.5 * kPi;
+  polar[kLongitude] = 0.0;
+  check("over the pole", polar, 0.0);
+  // Exactly on the axis (no longitude): the basis of the longitude atan2 gives, all finite.
+  const FlightPathPoint pa = flight_path_from_inertial(t, Eigen::Vector3d(0.0, 0.0, 6.7e6),
+                                                       Eigen::Vector3d(100.0, 200.0, 50.0), w, 0.0);
+  const LocalBasis ba = local_basis(t, pa.lon_rad, pa.lat_rad, w);
+  CHECK((pa.basis.up - ba.up).norm() == 0.0);
+  CHECK(pa.sin_lat == std::sin(pa.lat_rad));
+  CHECK_THAT(pa.sin_gamma, WithinAbs(std::sin(pa.gamma_rad), 1e-14));
+  CHECK_THAT(pa.cos_chi, WithinAbs(std::cos(pa.chi_rad), 1e-14));
+  CHECK(std::isfinite(pa.sin_chi));
+}
+
 TEST_CASE("flight-path and inertial forms agree on the default MSLV, VEGA and Curtis flights", "[formulations]") {
   // Honest bounds at rtol 1e-10 (measured gaps are a few mm and < 0.1 mm/s; see docs/validation.md).
   for (const char* name : {"mslv_default.toml", "vega.toml", "curtis_n7.toml", "curtis_n15.toml"}) {

@@ -77,7 +77,7 @@ inline FlightPathPoint flight_path_from_inertial(double t_s, const Eigen::Vector
     p.basis = {Eigen::Vector3d(-sl * ct, -sl * st, cl), Eigen::Vector3d(-st, ct, 0.0), Eigen::Vector3d(cl * ct, cl * st, sl)};
     p.sin_lat = sl;
     p.cos_lat = cl;
-  } else {  // on the axis: the longitude is arbitrary (atan2's 0)
+  } else {  // on the axis: the longitude is arbitrary (whatever atan2 gave; the basis uses it)
     p.basis = local_basis(t_s, p.lon_rad, p.lat_rad, omega_radps);
     p.sin_lat = std::sin(p.lat_rad);
     p.cos_lat = std::cos(p.lat_rad);

@@ -27,6 +27,15 @@ class Atmosphere {
   virtual AtmosphereSample sample(double alt_m) const = 0;
   /// The same, with derivatives with respect to whatever `alt_m` carries.
   virtual AtmosphereSampleT<AutoDiff> sample(const AutoDiff& alt_m) const = 0;
+  /// Air at `alt_m` and d(density)/d(altitude) there [kg/m^4], one-sided from below where the
+  /// slope has a corner (the side an ascent arrives from). This default takes a backward
+  /// difference over 1 mm; a model with the slope in closed form overrides it.
+  virtual AtmosphereSample sample_with_density_slope(double alt_m, double& density_slope_kgpm4) const {
+    const double dh = 1e-3;
+    const AtmosphereSample s = sample(alt_m);
+    density_slope_kgpm4 = (s.density_kgpm3 - sample(alt_m - dh).density_kgpm3) / dh;
+    return s;
+  }
   /// Altitudes where the model's density jumps [m] (none for a continuous model). The
   /// executive restarts the integrator there, so no step straddles a jump.
   virtual std::vector<double> discontinuity_altitudes_m() const { return {}; }

@@ -59,6 +59,11 @@ class Us76Atmosphere final : public Atmosphere {
   std::vector<double> discontinuity_altitudes_m() const override { return {86000.0, 150000.0}; }
 
   MSLV_ATMOSPHERE_OVERRIDES
+  /// The slope in closed form: d(ln rho)/dh = -(g0 M0 / R* + L_b) / T_M in a geopotential layer
+  /// (times dh/dz = (r0 / (r0 + z))^2), the Hermite interpolant's own derivative above 86 km.
+  AtmosphereSample sample_with_density_slope(double alt_m, double& density_slope_kgpm4) const override {
+    return evaluate(alt_m, &density_slope_kgpm4);
+  }
 
   /// Kinetic temperature above 86 km from the standard's closed forms [K]; z in km.
   template <class T>
@@ -77,12 +82,18 @@ class Us76Atmosphere final : public Atmosphere {
   }
 
  private:
+  /// The sample at `alt_m`; with `density_slope` (doubles only), d(rho)/dz there from below.
   template <class T>
-  AtmosphereSampleT<T> evaluate(const T& alt_m) const {
+  AtmosphereSampleT<T> evaluate(const T& alt_m, double* density_slope = nullptr) const {
     using std::exp;
     using std::sqrt;
-    const T z = alt_m < -5000.0 ? T(-5000.0) : alt_m;
-    if (z <= 86000.0) return lower(z);
+    const bool clamped = alt_m < -5000.0;
+    const T z = clamped ? T(-5000.0) : alt_m;
+    if (z <= 86000.0) {
+      const AtmosphereSampleT<T> s = lower(z, clamped ? nullptr : density_slope);
+      if (density_slope && clamped) *density_slope = 0.0;  // constant below -5 km
+      return s;
+    }
     AtmosphereSampleT<T> s;
     s.temperature_K = upper_temperature(T(z / 1000.0));
     using P = Us76UpperProfile;
@@ -92,6 +103,7 @@ class Us76Atmosphere final : public Atmosphere {
       const T dz = z - Us76UpperProfile::kTop_m;
       s.density_kgpm3 = exp(c.ln_rho[1] + c.dln_rho[1] * dz);
       s.pressure_Pa = exp(c.ln_p[1] + c.dln_p[1] * dz);
+      if (density_slope) *density_slope = value_of(s.density_kgpm3) * c.dln_rho[1];
     } else {
       const bool fine = value_of(z) < P::kSplit_m;
       const double z0 = fine ? P::kBase_m : P::kSplit_m, h = fine ? P::kFineCell_m : P::kCoarseCell_m;
@@ -103,6 +115,15 @@ class Us76Atmosphere final : public Atmosphere {
       const T h00 = (1.0 + 2.0 * w) * w1 * w1, h10 = w * w1 * w1, h01 = w2 * (3.0 - 2.0 * w), h11 = w2 * (w - 1.0);
       s.density_kgpm3 = exp(h00 * c.ln_rho[0] + h10 * (h * c.dln_rho[0]) + h01 * c.ln_rho[1] + h11 * (h * c.dln_rho[1]));
       s.pressure_Pa = exp(h00 * c.ln_p[0] + h10 * (h * c.dln_p[0]) + h01 * c.ln_p[1] + h11 * (h * c.dln_p[1]));
+      if (density_slope) {
+        const double v = value_of(w), rho = value_of(s.density_kgpm3);
+        if (v == 0.0 && i > 0) {  // on a node: the cell below's end (the slope kinks at 100 km)
+          *density_slope = rho * upper_->cells[i - 1].dln_rho[1];
+        } else {
+          const double d00 = 6.0 * v * (v - 1.0), d10 = (3.0 * v - 4.0) * v + 1.0, d11 = (3.0 * v - 2.0) * v;
+          *density_slope = rho * ((d00 * (c.ln_rho[0] - c.ln_rho[1]) + d11 * (h * c.dln_rho[1])) / h + d10 * c.dln_rho[0]);
+        }
+      }
     }
     s.speed_of_sound_mps = sqrt(kGammaAir * s.pressure_Pa / s.density_kgpm3);
     return s;
@@ -110,7 +131,7 @@ class Us76Atmosphere final : public Atmosphere {
 
   /// The seven geopotential layers, valid up to 86 km geometric.
   template <class T>
-  AtmosphereSampleT<T> lower(const T& z) const {
+  AtmosphereSampleT<T> lower(const T& z, double* density_slope = nullptr) const {
     using std::sqrt;
     const T h = kR0_m * z / (kR0_m + z);  // geopotential altitude
     int b = 0;
@@ -119,6 +140,11 @@ class Us76Atmosphere final : public Atmosphere {
     AtmosphereSampleT<T> s;
     s.pressure_Pa = layer_pressure(b, base_p_[b], T(h - kHb[b]));
     s.density_kgpm3 = s.pressure_Pa * kM0 / (kRstar * tm);
+    if (density_slope) {  // on a layer's base, the lapse rate of the layer below
+      const double lapse = b > 0 && value_of(h) == kHb[b] ? kLb[b - 1] : kLb[b];
+      const double dh_dz = kR0_m / (kR0_m + value_of(z));
+      *density_slope = -value_of(s.density_kgpm3) * (kG0 * kM0 / kRstar + lapse) / value_of(tm) * dh_dz * dh_dz;
+    }
     s.temperature_K = tm * molecular_weight_ratio(z);
     s.speed_of_sound_mps = sqrt(kGammaAir * s.pressure_Pa / s.density_kgpm3);
     return s;
