@@ -33,9 +33,8 @@ void gaps(const Simulation& a, const Simulation& b, double& dr, double& dv) {
   dr = (sa.r_I - sb.r_I).norm();
   dv = std::abs(a.state()[kSpeed] - b.state()[kSpeed]);
 }
-}  // namespace
-
-TEST_CASE("frame conversions invert each other", "[formulations]") {
+/// A climbing flight-path state away from every special angle.
+StateVector climbing_state() {
   StateVector x{};
   x[kRadius] = 6.7e6;
   x[kLongitude] = -2.1;
@@ -44,6 +43,12 @@ TEST_CASE("frame conversions invert each other", "[formulations]") {
   x[kFlightPathAngle] = 0.3;
   x[kHeading] = 2.5;
   x[kMass] = 1234.0;
+  return x;
+}
+}  // namespace
+
+TEST_CASE("frame conversions invert each other", "[formulations]") {
+  const StateVector x = climbing_state();
   const StateVector y = inertial_state_from_flight_path(321.0, x, kEarthRotation_radps);
   const StateVector back = flight_path_state_from_inertial(321.0, y, kEarthRotation_radps, 0.0);
   for (std::size_t i = 0; i < kStateSize; ++i) CHECK_THAT(back[i], WithinAbs(x[i], 1e-12 * std::max(1.0, std::abs(x[i]))));
@@ -77,14 +82,7 @@ TEST_CASE("the conversion's basis and sines are those of its angles", "[formulat
     for (double v : {p.sin_gamma, p.cos_gamma, p.sin_chi, p.cos_chi}) CHECK(std::abs(v) <= 1.0 + 1e-15);
     return p;
   };
-  StateVector x{};
-  x[kRadius] = 6.7e6;
-  x[kLongitude] = -2.1;
-  x[kLatitude] = 0.7;
-  x[kSpeed] = 3456.0;
-  x[kFlightPathAngle] = 0.3;
-  x[kHeading] = 2.5;
-  x[kMass] = 1234.0;
+  const StateVector x = climbing_state();
   check("a climbing state", x, 0.0);
   StateVector down = x;
   down[kFlightPathAngle] = -1.4;

@@ -85,7 +85,10 @@ TEST_CASE("default mission: sensitivities to steering, launch, mass, engine and 
       {"flight.phase[3].steering.gamma_end_deg", 0.03},
       {"flight.phase[2].pitch_kick_deg", 0.004},
       {"flight.phase[2].steering.mu1", 0.0002},
-      {"launch.azimuth_deg", 0.01},
+      // 0.1 deg: the fairing's jettison altitude moves 7e-3 m per deg, and its root time's
+      // tolerance (about 1e-12 s, 2e-9 m of climb) must stay far below the step's signal
+      // (at 0.01 deg the difference was off by 5e-5 of that slope; now 8e-6).
+      {"launch.azimuth_deg", 0.1},
       {"vehicle.payload_mass_kg", 0.2},
       {"vehicle.stage[1].inert_mass_kg", 1.0},
       {"vehicle.stage[2].propellant_mass_kg", 2.0},

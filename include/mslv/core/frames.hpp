@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "mslv/core/autodiff.hpp"
+#include "mslv/core/sin_cos.hpp"
 
 namespace mslv {
 
@@ -31,10 +32,10 @@ struct LocalBasisT {
 using LocalBasis = LocalBasisT<double>;
 template <class T>
 LocalBasisT<T> local_basis(const T& t_s, const T& lon_rad, const T& lat_rad, double omega_radps) {
-  using std::cos;
-  using std::sin;
   const T th = lon_rad + omega_radps * t_s;
-  const T cl = cos(lat_rad), sl = sin(lat_rad), ct = cos(th), st = sin(th);
+  T cl, sl, ct, st;
+  sin_cos(lat_rad, sl, cl);
+  sin_cos(th, st, ct);
   return {Vector3<T>(-sl * ct, -sl * st, cl), Vector3<T>(-st, ct, T(0.0)), Vector3<T>(cl * ct, cl * st, sl)};
 }
 
@@ -114,12 +115,13 @@ template <class T>
 InertialStateT<T> inertial_from_flight_path(const T& t_s, const T& r_m, const T& lon_rad, const T& lat_rad,
                                             const T& v_mps, const T& gamma_rad, const T& chi_rad,
                                             double omega_radps) {
-  using std::cos;
-  using std::sin;
   const LocalBasisT<T> b = local_basis(t_s, lon_rad, lat_rad, omega_radps);
-  const T vn = v_mps * cos(gamma_rad) * cos(chi_rad);
-  const T ve = v_mps * cos(gamma_rad) * sin(chi_rad) + omega_radps * r_m * cos(lat_rad);
-  const T vu = v_mps * sin(gamma_rad);
+  T sg, cg, sc, cc;
+  sin_cos(gamma_rad, sg, cg);
+  sin_cos(chi_rad, sc, cc);
+  const T vn = v_mps * cg * cc;
+  const T ve = v_mps * cg * sc + omega_radps * r_m * b.north.z();  // north.z = cos(lat)
+  const T vu = v_mps * sg;
   return {r_m * b.up, vn * b.north + ve * b.east + vu * b.up};
 }
 

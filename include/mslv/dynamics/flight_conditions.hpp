@@ -11,6 +11,7 @@
 
 #include "mslv/core/autodiff.hpp"
 #include "mslv/core/constants.hpp"
+#include "mslv/core/sin_cos.hpp"
 #include "mslv/dynamics/rotating_frame_terms.hpp"
 #include "mslv/environment/environment.hpp"
 #include "mslv/environment/wind.hpp"
@@ -179,20 +180,17 @@ T total_angle_of_attack(const T& alpha_rad, const T& beta_rad, const T& sin_alph
 }
 template <class T>
 T total_angle_of_attack(const T& alpha_rad, const T& beta_rad) {
-  using std::cos;
-  using std::sin;
-  return total_angle_of_attack(alpha_rad, beta_rad, T(sin(alpha_rad)), T(cos(alpha_rad)), T(sin(beta_rad)),
-                               T(cos(beta_rad)));
+  T sa, ca, sb, cb;
+  sin_cos(alpha_rad, sa, ca);
+  sin_cos(beta_rad, sb, cb);
+  return total_angle_of_attack(alpha_rad, beta_rad, sa, ca, sb, cb);
 }
 
 /// sin and cos of `a`; at a = 0 exactly 0 and 1, derivative included (sin' = cos = 1, cos' = 0).
 template <class T>
 void sin_cos_exact_at_zero(const T& a, T& s, T& c) {
-  using std::cos;
-  using std::sin;
   if (value_of(a) != 0.0) {
-    s = sin(a);
-    c = cos(a);
+    sin_cos(a, s, c);
   } else {
     s = a;
     c = T(1.0);
@@ -347,12 +345,9 @@ FlightConditionsT<T> flight_conditions(const KinematicStateT<T>& k, const Kinema
     fc.sin_lat = trig->sin_lat;
     fc.cos_lat = trig->cos_lat;
   } else {
-    fc.sin_gamma = sin(k.gamma_rad);
-    fc.cos_gamma = cos(k.gamma_rad);
-    fc.sin_chi = sin(k.chi_rad);
-    fc.cos_chi = cos(k.chi_rad);
-    fc.sin_lat = sin(k.lat_rad);
-    fc.cos_lat = cos(k.lat_rad);
+    sin_cos(k.gamma_rad, fc.sin_gamma, fc.cos_gamma);
+    sin_cos(k.chi_rad, fc.sin_chi, fc.cos_chi);
+    sin_cos(k.lat_rad, fc.sin_lat, fc.cos_lat);
   }
   if (env.earth.flattening == 0.0) {
     fc.alt_m = k.r_m - env.earth.radius_m;
