@@ -86,7 +86,6 @@ void pascal_sweep(double* zn) {
   }
 }
 
-
 /// The interpolant's k-th derivative times h^k at s = (t - tn) / h for order Q:
 /// out = sum over j = Q..K of j!/(j-K)! s^(j-K) zn[j], highest j first (the order of the vector
 /// kernels' linear combination), two components at a time.

@@ -213,9 +213,7 @@ struct Simulation::Impl final : OdeSystem {
     const KinematicState k = kinematic_state(tt, x_fp.data());
     // The sines of the conversion, except in a vertical rise (gamma and heading are replaced).
     const FlightConditions fc =
-        holding ? compute_flight_conditions(k, book.seg, env)
-                : compute_flight_conditions(
-                      k, KinematicTrig{p.sin_gamma, p.cos_gamma, p.sin_chi, p.cos_chi, p.sin_lat, p.cos_lat}, book.seg, env);
+        holding ? compute_flight_conditions(k, book.seg, env) : compute_flight_conditions(k, p.trig, book.seg, env);
     inertial_derivatives(fc, env, yi, p.basis, ydot);
   }
 

@@ -70,16 +70,16 @@ TEST_CASE("the conversion's basis and sines are those of its angles", "[formulat
       CHECK_THAT(p.basis.east[i], WithinAbs(b.east[i], 1e-15));
       CHECK_THAT(p.basis.up[i], WithinAbs(b.up[i], 1e-15));
     }
-    CHECK_THAT(p.sin_lat, WithinAbs(std::sin(p.lat_rad), 1e-15));
-    CHECK_THAT(p.cos_lat, WithinAbs(std::cos(p.lat_rad), 1e-15));
+    CHECK_THAT(p.trig.sin_lat, WithinAbs(std::sin(p.lat_rad), 1e-15));
+    CHECK_THAT(p.trig.cos_lat, WithinAbs(std::cos(p.lat_rad), 1e-15));
     // At a speed that is rounding (the pad at rest on a rotating Earth), gamma and chi are
     // whatever rounding gives, and so are their sines: finite is all there is to ask.
     const double tol = x[kSpeed] > 1e-6 ? 1e-14 : 2.0;
-    CHECK_THAT(p.sin_gamma, WithinAbs(std::sin(p.gamma_rad), tol));
-    CHECK_THAT(p.cos_gamma, WithinAbs(std::cos(p.gamma_rad), tol));
-    CHECK_THAT(p.sin_chi, WithinAbs(std::sin(p.chi_rad), tol));
-    CHECK_THAT(p.cos_chi, WithinAbs(std::cos(p.chi_rad), tol));
-    for (double v : {p.sin_gamma, p.cos_gamma, p.sin_chi, p.cos_chi}) CHECK(std::abs(v) <= 1.0 + 1e-15);
+    CHECK_THAT(p.trig.sin_gamma, WithinAbs(std::sin(p.gamma_rad), tol));
+    CHECK_THAT(p.trig.cos_gamma, WithinAbs(std::cos(p.gamma_rad), tol));
+    CHECK_THAT(p.trig.sin_chi, WithinAbs(std::sin(p.chi_rad), tol));
+    CHECK_THAT(p.trig.cos_chi, WithinAbs(std::cos(p.chi_rad), tol));
+    for (double v : {p.trig.sin_gamma, p.trig.cos_gamma, p.trig.sin_chi, p.trig.cos_chi}) CHECK(std::abs(v) <= 1.0 + 1e-15);
     return p;
   };
   const StateVector x = climbing_state();
@@ -105,10 +105,10 @@ TEST_CASE("the conversion's basis and sines are those of its angles", "[formulat
                                                        Eigen::Vector3d(100.0, 200.0, 50.0), w, 0.0);
   const LocalBasis ba = local_basis(t, pa.lon_rad, pa.lat_rad, w);
   CHECK((pa.basis.up - ba.up).norm() == 0.0);
-  CHECK(pa.sin_lat == std::sin(pa.lat_rad));
-  CHECK_THAT(pa.sin_gamma, WithinAbs(std::sin(pa.gamma_rad), 1e-14));
-  CHECK_THAT(pa.cos_chi, WithinAbs(std::cos(pa.chi_rad), 1e-14));
-  CHECK(std::isfinite(pa.sin_chi));
+  CHECK_THAT(pa.trig.sin_lat, WithinAbs(std::sin(pa.lat_rad), 1e-15));
+  CHECK_THAT(pa.trig.sin_gamma, WithinAbs(std::sin(pa.gamma_rad), 1e-14));
+  CHECK_THAT(pa.trig.cos_chi, WithinAbs(std::cos(pa.chi_rad), 1e-14));
+  CHECK(std::isfinite(pa.trig.sin_chi));
 }
 
 TEST_CASE("flight-path and inertial forms agree on the default MSLV, VEGA and Curtis flights", "[formulations]") {

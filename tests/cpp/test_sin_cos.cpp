@@ -1,8 +1,6 @@
 // mslv::sin_cos (core/sin_cos.hpp) against libm's sin and cos, which glibc rounds correctly in
 // all but rare cases: the error in units in the last place of the libm value.
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <limits>
 #include <random>
 

@@ -39,12 +39,19 @@ LocalBasisT<T> local_basis(const T& t_s, const T& lon_rad, const T& lat_rad, dou
   return {Vector3<T>(-sl * ct, -sl * st, cl), Vector3<T>(-st, ct, T(0.0)), Vector3<T>(cl * ct, cl * st, sl)};
 }
 
+/// Sines and cosines of a kinematic state's flight-path angle, heading and geocentric latitude.
+template <class T>
+struct KinematicTrigT {
+  T sin_gamma = 0.0, cos_gamma = 1.0, sin_chi = 0.0, cos_chi = 1.0, sin_lat = 0.0, cos_lat = 1.0;
+};
+using KinematicTrig = KinematicTrigT<double>;
+
 /// Spherical position and Earth-relative velocity in flight-path variables, with the local basis
 /// and the sines and cosines of the latitude, flight-path angle and heading they were found from.
 struct FlightPathPoint {
   double r_m = 0.0, lon_rad = 0.0, lat_rad = 0.0, v_mps = 0.0, gamma_rad = 0.0, chi_rad = 0.0;
-  LocalBasis basis;  ///< north, east, up at the point, in the inertial frame
-  double sin_lat = 0.0, cos_lat = 1.0, sin_gamma = 0.0, cos_gamma = 1.0, sin_chi = 0.0, cos_chi = 1.0;
+  LocalBasis basis;   ///< north, east, up at the point, in the inertial frame
+  KinematicTrig trig;
 };
 
 /// Distance from the centre [m] and geocentric latitude [rad] of inertial position `r_I` (the
@@ -76,34 +83,31 @@ inline FlightPathPoint flight_path_from_inertial(double t_s, const Eigen::Vector
   if (rho > 0.0) {
     const double sl = r_I.z() / p.r_m, cl = rho / p.r_m, ct = r_I.x() / rho, st = r_I.y() / rho;
     p.basis = {Eigen::Vector3d(-sl * ct, -sl * st, cl), Eigen::Vector3d(-st, ct, 0.0), Eigen::Vector3d(cl * ct, cl * st, sl)};
-    p.sin_lat = sl;
-    p.cos_lat = cl;
   } else {  // on the axis: the longitude is arbitrary (whatever atan2 gave; the basis uses it)
     p.basis = local_basis(t_s, p.lon_rad, p.lat_rad, omega_radps);
-    p.sin_lat = std::sin(p.lat_rad);
-    p.cos_lat = std::cos(p.lat_rad);
   }
+  KinematicTrig& tr = p.trig;
+  tr.sin_lat = p.basis.up.z();  // sin lat and cos lat, as the basis has them
+  tr.cos_lat = p.basis.north.z();
   const Eigen::Vector3d v_rel = earth_relative_velocity(r_I, v_I, omega_radps);
   const double vn = v_rel.dot(p.basis.north), ve = v_rel.dot(p.basis.east), vu = v_rel.dot(p.basis.up);
   const double horizontal = std::sqrt(vn * vn + ve * ve);
   p.v_mps = v_rel.norm();
   if (p.v_mps > 0.0) {
     p.gamma_rad = std::atan2(vu, horizontal);
-    p.sin_gamma = vu / p.v_mps;
-    p.cos_gamma = horizontal / p.v_mps;
+    tr.sin_gamma = vu / p.v_mps;
+    tr.cos_gamma = horizontal / p.v_mps;
   } else {
     p.gamma_rad = 0.5 * pi;
-    p.sin_gamma = std::sin(p.gamma_rad);
-    p.cos_gamma = std::cos(p.gamma_rad);
+    sin_cos(p.gamma_rad, tr.sin_gamma, tr.cos_gamma);
   }
   if (horizontal > 1e-9 * std::max(1.0, p.v_mps)) {
     p.chi_rad = std::atan2(ve, vn);
-    p.sin_chi = ve / horizontal;
-    p.cos_chi = vn / horizontal;
+    tr.sin_chi = ve / horizontal;
+    tr.cos_chi = vn / horizontal;
   } else {
     p.chi_rad = chi_if_vertical;
-    p.sin_chi = std::sin(p.chi_rad);
-    p.cos_chi = std::cos(p.chi_rad);
+    sin_cos(p.chi_rad, tr.sin_chi, tr.cos_chi);
   }
   return p;
 }

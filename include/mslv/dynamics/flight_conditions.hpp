@@ -43,13 +43,6 @@ struct KinematicStateT {
 };
 using KinematicState = KinematicStateT<double>;
 
-/// Sines and cosines of a kinematic state's flight-path angle, heading and geocentric latitude.
-template <class T>
-struct KinematicTrigT {
-  T sin_gamma = 0.0, cos_gamma = 1.0, sin_chi = 0.0, cos_chi = 1.0, sin_lat = 0.0, cos_lat = 1.0;
-};
-using KinematicTrig = KinematicTrigT<double>;
-
 template <class T>
 struct FlightConditionsT {
   KinematicStateT<T> x;
@@ -333,8 +326,6 @@ template <class T>
 FlightConditionsT<T> flight_conditions(const KinematicStateT<T>& k, const KinematicTrigT<T>* trig,
                                        const FlightSegmentT<T>& seg, const Environment& env) {
   using std::abs;
-  using std::cos;
-  using std::sin;
   FlightConditionsT<T> fc;
   fc.x = k;
   if (trig) {
