@@ -11,6 +11,7 @@
 
 #include "mslv/core/autodiff.hpp"
 #include "mslv/core/constants.hpp"
+#include "mslv/core/frames.hpp"
 #include "mslv/core/sin_cos.hpp"
 #include "mslv/dynamics/rotating_frame_terms.hpp"
 #include "mslv/environment/environment.hpp"
