@@ -6,7 +6,10 @@ write leaves the previous file (or none) and no temporary."""
 from __future__ import annotations
 
 import os
+import re
 from typing import Callable
+
+_TEMPORARY = re.compile(r"^\..+\.\d+\.tmp$")  # write_atomic's ".<name>.<pid>.tmp"
 
 
 def write_atomic(path: str, write: Callable[[str], None]) -> None:
@@ -29,3 +32,12 @@ def write_text(path: str, text: str) -> None:
         with open(p, "w", encoding="utf-8") as f:
             f.write(text)
     write_atomic(path, write)
+
+
+def remove_temporaries(folder: str) -> None:
+    """Removes write_atomic's temporaries from `folder`: what a process killed in mid-write (a
+    signal it cannot handle, such as SIGKILL) left there. Call it only where no other process
+    is writing (a campaign folder is one campaign's at a time)."""
+    for name in os.listdir(folder):
+        if _TEMPORARY.match(name):
+            os.remove(os.path.join(folder, name))

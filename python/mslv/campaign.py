@@ -19,7 +19,7 @@ from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Seque
 import numpy as np
 
 from . import _core, _toml
-from ._atomic import write_atomic, write_text
+from ._atomic import remove_temporaries, write_atomic, write_text
 
 __all__ = ["monte_carlo", "with_dispersions", "campaign_statistics", "drop_ellipses", "read_campaign",
            "plot_campaign"]
@@ -241,9 +241,8 @@ def monte_carlo(mission: Any, runs: int, *, seed: int = 0, dispersions: Optional
     fmt = format
     if out is not None:
         os.makedirs(out, exist_ok=True)
-        for name in os.listdir(out):  # files a killed campaign was writing (one campaign per folder at a time)
-            if (name.startswith(".runs-") or name.startswith("." + _MANIFEST)) and name.endswith(".tmp"):
-                os.remove(os.path.join(out, name))
+        # What a killed campaign was writing: records, manifest, the CLI's statistics and summary.
+        remove_temporaries(out)
         manifest = {"format": _FORMAT, "mslv_version": _core.__version__, "mission": m.name,
                     "mission_sha256": _fingerprint(m), "seed": seed, "parameters": list(paths)}
         mpath = os.path.join(out, _MANIFEST)
