@@ -1,5 +1,7 @@
 // Gravity, aerodynamics, propulsion, steering laws and orbit elements against closed forms.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "catch_compat.hpp"
@@ -130,6 +132,92 @@ TEST_CASE("alpha solver: T sin(alpha) + k alpha = F, limit flagged", "[steering]
   const double b = solve_alpha(1e5, 0.0, 5e4, 10 * kDegToRad, limited);
   CHECK(limited);
   CHECK_THAT(b, WithinRel(10 * kDegToRad, 1e-15));
+}
+
+TEST_CASE("alpha solver: every regime against bisection, AutoDiff against the implicit derivative", "[steering]") {
+  // Bisection on T sin(a) + k a - f over [0, cap] (|f| kept below the cap's force): the same root
+  // by a formulation that shares nothing with the Newton iteration and its stopping rule.
+  auto bisect = [](double th, double k, double f) {
+    double lo = 0.0, hi = 0.5 * kPi, af = std::abs(f);
+    for (int i = 0; i < 200; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (th * std::sin(mid) + k * mid < af ? lo : hi) = mid;
+    }
+    return f < 0.0 ? -0.5 * (lo + hi) : 0.5 * (lo + hi);
+  };
+  std::uint64_t seed = 12345;
+  auto uniform = [&seed] {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(seed >> 11) * 0x1p-53;
+  };
+  double worst = 0.0;
+  for (int n = 0; n < 20000; ++n) {
+    const double th = n % 7 == 0 ? 0.0 : 1e3 + 3e5 * uniform();
+    const double k = n % 5 == 0 ? 0.0 : 1e5 * uniform() * uniform();
+    // Demands from tiny angles to just below the unlimited cap (pi/2): f = force at a0.
+    const double a0 = std::pow(10.0, -6.0 + 6.2 * uniform());
+    if (th == 0.0 && k == 0.0) continue;
+    const double a_true = std::min(a0, 1.4);
+    const double f = (n % 2 ? 1.0 : -1.0) * (th * std::sin(a_true) + k * a_true);
+    bool limited = true;
+    const double a = solve_alpha(th, k, f, 0.0, limited);
+    REQUIRE_FALSE(limited);
+    const double ref = bisect(th, k, f);
+    // The root is known to within the demand's rounding over the force's slope (ill-conditioned
+    // near pi/2 without lift) plus a few units of the angle itself.
+    const double eps = std::numeric_limits<double>::epsilon();
+    const double tol = 4.0 * eps * std::abs(ref) + 4.0 * eps * std::abs(f) / (th * std::cos(ref) + k);
+    worst = std::max(worst, std::abs(a - ref) / tol);
+  }
+  INFO("worst difference in units of the root's own uncertainty " << worst);
+  CHECK(worst < 1.0);
+
+  // Limits: a demand above the force at alpha_max binds, one just below it does not.
+  bool limited = false;
+  const double cap = 12.0 * kDegToRad, th = 2e5, k = 4e4;
+  const double f_cap = th * std::sin(cap) + k * cap;
+  CHECK_THAT(solve_alpha(th, k, 1.0001 * f_cap, cap, limited), WithinRel(cap, 1e-15));
+  CHECK(limited);
+  CHECK_THAT(solve_alpha(th, k, -1.0001 * f_cap, cap, limited), WithinRel(-cap, 1e-15));
+  CHECK(limited);
+  CHECK_THAT(solve_alpha(th, k, 0.9999 * f_cap, cap, limited), WithinRel(bisect(th, k, 0.9999 * f_cap), 1e-14));
+  CHECK_FALSE(limited);
+  CHECK(solve_alpha(0.0, 0.0, 1.0, 0.0, limited) == 0.0);
+  CHECK(limited);
+
+  // AutoDiff in T, k, f: the value is the plain one to the bit, the derivatives those of the implicit
+  // function a(T, k, f): da/dp = -(dg/dp) / (dg/da), g = T sin a + k a - f.
+  const double f = 3e4;
+  const double a = solve_alpha(th, k, f, 0.0, limited);
+  const AutoDiff ad = solve_alpha(AutoDiff(th, derivative_direction(0, 1.0)), AutoDiff(k, derivative_direction(1, 1.0)),
+                                  AutoDiff(f, derivative_direction(2, 1.0)), AutoDiff(0.0), limited);
+  CHECK(ad.value() == a);
+  const double dg = th * std::cos(a) + k;
+  CHECK_THAT(ad.derivatives()(0), WithinRel(-std::sin(a) / dg, 1e-13));
+  CHECK_THAT(ad.derivatives()(1), WithinRel(-a / dg, 1e-13));
+  CHECK_THAT(ad.derivatives()(2), WithinRel(1.0 / dg, 1e-13));
+  // and against a central difference of the plain solver in f
+  const double h = 1.0;
+  const double fd = (solve_alpha(th, k, f + h, 0.0, limited) - solve_alpha(th, k, f - h, 0.0, limited)) / (2.0 * h);
+  CHECK_THAT(ad.derivatives()(2), WithinRel(fd, 1e-8));
+}
+
+TEST_CASE("total angle of attack: |alpha| in the plane of alpha, arccos(cos a cos b) off it", "[aero]") {
+  // Off the plane against the half-angle form of arccos(cos a cos b).
+  for (double a : {-1.2, -0.3, -1e-9, 1e-9, 0.01, 0.7, 1.5, 3.0}) {
+    CHECK_THAT(total_angle_of_attack(a, 0.0), WithinRel(std::abs(a), 1e-15));
+    for (double b : {-0.4, 1e-3, 0.2}) {
+      // sin^2(t/2) = sin^2(a/2) + cos(a) sin^2(b/2), from 1 - cos a cos b (no cancellation)
+      const double sa = std::sin(0.5 * a), sb = std::sin(0.5 * b);
+      const double ref = 2.0 * std::asin(std::sqrt(sa * sa + std::cos(a) * sb * sb));
+      CHECK_THAT(total_angle_of_attack(a, b), WithinRel(ref, 1e-12));
+    }
+  }
+  // The AutoDiff derivative in the plane of alpha: sign(alpha) (beta's is zero there).
+  const AutoDiff t = total_angle_of_attack(AutoDiff(-0.2, derivative_direction(0, 1.0)), AutoDiff(0.0, derivative_direction(1, 1.0)));
+  CHECK(t.value() == 0.2);
+  CHECK(t.derivatives()(0) == -1.0);
+  CHECK(t.derivatives()(1) == 0.0);
 }
 
 TEST_CASE("orbit elements of known states", "[orbit]") {

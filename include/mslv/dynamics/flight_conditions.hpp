@@ -85,29 +85,50 @@ using FlightConditions = FlightConditionsT<double>;
 
 /// Solves T sin(alpha) + k alpha = f for alpha (Newton; k = q S C_L_alpha >= 0), limited to
 /// |alpha| <= alpha_max (pi/2 when alpha_max <= 0). Sets `limited` when the limit binds.
-/// With AutoDiff the converged Newton iterate carries the implicit-function derivative.
+/// Newton on values from the root of the cubic T (a - a^3/6) + k a = f, stopped when the next
+/// step's quadratic-convergence estimate T |sin a| h^2 / (2 g') is below a quarter unit of alpha
+/// (one or two iterations at the gamma programs' angles). With AutoDiff one Newton step in T at
+/// the converged value gives the implicit-function derivative -(dg/dp) / (dg/dalpha), and the
+/// value is the plain iteration's.
 template <class T>
 T solve_alpha(const T& thrust_N, const T& k_N, const T& f_N, const T& alpha_max_rad, bool& limited) {
-  using std::abs;
-  using std::cos;
-  using std::sin;
-  const T cap = alpha_max_rad > 0.0 ? alpha_max_rad : T(0.5 * kPi);
+  const double th = value_of(thrust_N), k = value_of(k_N), f = value_of(f_N);
+  const T cap = value_of(alpha_max_rad) > 0.0 ? alpha_max_rad : T(0.5 * kPi);
+  const double cap_v = value_of(cap);
   limited = false;
-  if (thrust_N + k_N <= 1e-9) {
-    limited = f_N != 0.0;
+  if (th + k <= 1e-9) {
+    limited = f != 0.0;
     return T(0.0);
   }
-  if (abs(f_N) >= thrust_N * sin(cap) + k_N * cap) {
+  // The largest force within the limit is T sin(cap) + k cap, and sin(cap) >= 2 cap / pi up to
+  // pi/2 (Jordan): below that bound no sine is needed to know the limit does not bind.
+  const double bound = cap_v <= 0.5 * kPi ? th * (2.0 / kPi) * cap_v + k * cap_v : 0.0;
+  if (!(std::abs(f) < bound) && std::abs(f) >= th * std::sin(cap_v) + k * cap_v) {
     limited = true;
-    return f_N > 0.0 ? cap : T(-cap);
+    return f > 0.0 ? cap : T(-cap);
   }
-  T a = f_N / (thrust_N + k_N);
+  double a = f / (th + k);
+  if (std::abs(a) < 0.5) a += th * a * a * a / (6.0 * (th + k));
+  double s = 0.0, c = 1.0, dg = th + k;
   for (int i = 0; i < 8; ++i) {
-    const T step = (thrust_N * sin(a) + k_N * a - f_N) / (thrust_N * cos(a) + k_N);
+    sin_cos(a, s, c);
+    dg = th * c + k;
+    const double step = (th * s + k * a - f) / dg;
     a -= step;
-    if (abs(value_of(step)) < 1e-15) break;
+    if (std::abs(step) < 1e-15 ||
+        th * (std::abs(s) + std::abs(step)) * step * step <= 0x1p-54 * 2.0 * dg * std::abs(a))
+      break;
   }
-  return a > cap ? cap : a < -cap ? T(-cap) : a;
+  if (a > cap_v) return cap;
+  if (a < -cap_v) return T(-cap);
+  if constexpr (std::is_same_v<T, double>) {
+    return a;
+  } else {
+    using std::sin;
+    const T at = T(a);
+    const T g = thrust_N * sin(at) + k_N * at - f_N;
+    return make_autodiff(a, T(at - g / dg).derivatives());
+  }
 }
 
 /// Solves T sin(alpha) + q S C_L(M, |alpha|) sign(alpha) = f for alpha with a tabulated lift,
@@ -169,6 +190,8 @@ T total_angle_of_attack(const T& alpha_rad, const T& beta_rad, const T& sin_alph
   using std::atan2;
   using std::sqrt;
   if (value_of(alpha_rad) == 0.0 && value_of(beta_rad) == 0.0) return T(0.0);
+  // In the plane of alpha (beta = 0, its derivative there is zero too) the angle is |alpha|.
+  if (value_of(beta_rad) == 0.0 && std::abs(value_of(alpha_rad)) <= kPi) return alpha_rad < 0.0 ? T(-alpha_rad) : alpha_rad;
   const T off_axis = sqrt(sin_alpha * sin_alpha + cos_alpha * cos_alpha * sin_beta * sin_beta);
   return atan2(off_axis, T(cos_alpha * cos_beta));
 }
