@@ -632,6 +632,9 @@ struct Simulation::Impl final : OdeSystem {
     initial_inertial_speed = inertial(0.0, x.data()).v_I.norm();
 
     trajectory.select(mission.output.columns);
+    // A launch to orbit on a 1 s grid is some 500-1500 rows: room for them at once rather than
+    // a dozen regrowths of every column.
+    if (mission.output.record_trajectory) trajectory.reserve(1024);
     records_pitch_rate = trajectory.records("pitch_rate_deg_s");
     records_inertial_speed = trajectory.records("inertial_speed_m_s");
     records_iip = trajectory.records("iip_lat_deg") || trajectory.records("iip_lon_deg");

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,9 @@ inline double pitch_angle(const FlightConditions& fc) {
   const double north_d = north * std::cos(tilt) - up * std::sin(tilt);
   return std::atan2(up_d, std::hypot(north_d, east));
 }
+
+/// Number of output columns (for_each_column's calls).
+inline constexpr std::size_t kTrajectoryColumnCount = 54;
 
 /// The single definition of the output columns: calls f(name, value) for each, in order.
 /// Documented in docs/outputs.md.
@@ -152,6 +156,7 @@ inline const std::vector<std::string>& trajectory_column_names() {
     row.x = &x;
     row.xdot = &xd;
     for_each_column(row, [&](const char* name, double) { n.emplace_back(name); });
+    if (n.size() != kTrajectoryColumnCount) throw std::logic_error("kTrajectoryColumnCount is not the columns' count");
     return n;
   }();
   return names;
@@ -172,13 +177,18 @@ class Trajectory {
     }
     names_.clear();
     columns_.clear();
-    slot_.assign(all.size(), -1);
+    source_.clear();
     for (std::size_t i = 0; i < all.size(); ++i)
       if (keep_[i]) {
-        slot_[i] = static_cast<int>(names_.size());
+        source_.push_back(i);
         names_.push_back(all[i]);
         columns_.emplace_back();
       }
+  }
+  /// Room for `rows` rows in every recorded column (the rows still grow past it).
+  void reserve(std::size_t rows) {
+    if (keep_.empty()) select({});
+    for (auto& c : columns_) c.reserve(rows);
   }
   /// Whether column `name` is recorded.
   bool records(const char* name) const {
@@ -190,11 +200,10 @@ class Trajectory {
   }
   void append(const TrajectoryRow& row) {
     if (keep_.empty()) select({});
+    double values[kTrajectoryColumnCount];
     std::size_t i = 0;
-    for_each_column(row, [&](const char*, double value) {
-      const int k = slot_[i++];
-      if (k >= 0) columns_[static_cast<std::size_t>(k)].push_back(value);
-    });
+    for_each_column(row, [&](const char*, double value) { values[i++] = value; });
+    for (std::size_t j = 0; j < columns_.size(); ++j) columns_[j].push_back(values[source_[j]]);
   }
   std::size_t rows() const { return columns_.empty() ? 0 : columns_.front().size(); }
   const std::vector<std::string>& names() const { return names_; }
@@ -212,7 +221,7 @@ class Trajectory {
   std::vector<std::string> names_;
   std::vector<std::vector<double>> columns_;
   std::vector<char> keep_;   // per standard column: recorded (empty until select or the first row)
-  std::vector<int> slot_;    // per standard column: its index in columns_, or -1
+  std::vector<std::size_t> source_;  // per recorded column: its index among all the columns
 };
 
 }  // namespace mslv
