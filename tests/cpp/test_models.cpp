@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "catch_compat.hpp"
+#include "mslv/analysis/impact_point.hpp"
 #include "mslv/analysis/orbit.hpp"
 #include "mslv/dynamics/flight_conditions.hpp"
 #include "mslv/environment/igf1980_gravity.hpp"
@@ -218,6 +219,79 @@ TEST_CASE("total angle of attack: |alpha| in the plane of alpha, arccos(cos a co
   CHECK(t.value() == 0.2);
   CHECK(t.derivatives()(0) == -1.0);
   CHECK(t.derivatives()(1) == 0.0);
+}
+
+TEST_CASE("instantaneous impact point against a two-body fall integrated step by step", "[orbit]") {
+  // RK4 on r'' = -mu r / |r|^3 with 0.02 s steps, the crossing of |r| = R found by bisection on
+  // the cubic Hermite interpolant of the last step: no Kepler equation, no anomaly.
+  const double mu = kEarthMu_m3ps2, R = kEarthRadius_m, w = kEarthRotation_radps;
+  auto accel = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d { return -mu * p / std::pow(p.norm(), 3); };
+  struct Case {
+    double alt_m, speed_mps, gamma_deg, lat_deg, azimuth_deg;
+  };
+  for (const Case& k : {Case{100e3, 3000.0, 20.0, 5.0, 90.0}, Case{40e3, 1500.0, 60.0, -20.0, 30.0},
+                        Case{250e3, 6500.0, -2.0, 45.0, 170.0}, Case{80e3, 2200.0, -30.0, 0.0, 270.0},
+                        Case{150e3, 7000.0, 5.0, 70.0, 10.0},
+                        // nearly vertical (Curtis's gravity turn at 8 s): e is 1 - 1e-10, so the
+                        // semi-major axis must come from the energy, not p / (1 - e^2)
+                        Case{130.0, 32.8, 89.85, 0.0, 90.0}}) {
+    const double lat = k.lat_deg * kDegToRad, lon = 0.3, g = k.gamma_deg * kDegToRad, chi = k.azimuth_deg * kDegToRad;
+    const Eigen::Vector3d up(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
+    const Eigen::Vector3d east(-std::sin(lon), std::cos(lon), 0.0), north = up.cross(east);
+    InertialState s;
+    s.r_I = (R + k.alt_m) * up;
+    s.v_I = k.speed_mps * (std::cos(g) * (std::cos(chi) * north + std::sin(chi) * east) + std::sin(g) * up);
+    const double t0 = 12.5;
+    const ImpactPoint ip = instantaneous_impact_point(s, t0, mu, R, w);
+    REQUIRE(ip.valid);
+    Eigen::Vector3d p = s.r_I, v = s.v_I;
+    const double dt = 0.02;
+    double t = 0.0;
+    for (int i = 0; i < 2000000; ++i) {
+      const Eigen::Vector3d k1v = accel(p), k1p = v;
+      const Eigen::Vector3d k2v = accel(p + 0.5 * dt * k1p), k2p = v + 0.5 * dt * k1v;
+      const Eigen::Vector3d k3v = accel(p + 0.5 * dt * k2p), k3p = v + 0.5 * dt * k2v;
+      const Eigen::Vector3d k4v = accel(p + dt * k3p), k4p = v + dt * k3v;
+      const Eigen::Vector3d pn = p + dt / 6.0 * (k1p + 2.0 * k2p + 2.0 * k3p + k4p);
+      const Eigen::Vector3d vn = v + dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+      if (pn.norm() < R) {
+        auto hermite = [&](double u) -> Eigen::Vector3d {
+          const double u2 = u * u, u3 = u2 * u;
+          return (2 * u3 - 3 * u2 + 1) * p + (u3 - 2 * u2 + u) * dt * v + (-2 * u3 + 3 * u2) * pn + (u3 - u2) * dt * vn;
+        };
+        double lo = 0.0, hi = 1.0;
+        for (int j = 0; j < 60; ++j) (hermite(0.5 * (lo + hi)).norm() > R ? lo : hi) = 0.5 * (lo + hi);
+        const double u = 0.5 * (lo + hi);
+        const Eigen::Vector3d hit = hermite(u);
+        const double tof = t + u * dt;
+        CHECK_THAT(ip.time_to_impact_s, WithinRel(tof, 1e-9));
+        CHECK_THAT(ip.lat_rad, WithinAbs(std::asin(hit.z() / hit.norm()), 1e-10));
+        const double lon_ef = std::remainder(std::atan2(hit.y(), hit.x()) - w * (t0 + tof), 2.0 * kPi);
+        CHECK_THAT(ip.lon_rad, WithinAbs(lon_ef, 1e-10));
+        break;
+      }
+      p = pn;
+      v = vn;
+      t += dt;
+    }
+  }
+  // No estimate for radial motion, and an orbit whose perigee clears the ground has none.
+  InertialState radial;
+  radial.r_I = {R + 1e5, 0.0, 0.0};
+  radial.v_I = {500.0, 0.0, 0.0};
+  CHECK_FALSE(instantaneous_impact_point(radial, 0.0, mu, R, w).valid);
+  InertialState orbit;
+  orbit.r_I = {R + 3e5, 0.0, 0.0};
+  orbit.v_I = {0.0, std::sqrt(mu / (R + 3e5)) * 1.001, 0.0};
+  CHECK_FALSE(instantaneous_impact_point(orbit, 0.0, mu, R, w).valid);
+  // At or below the surface: the point below, now.
+  InertialState ground;
+  ground.r_I = {0.0, R, 0.0};
+  ground.v_I = {0.0, 10.0, 0.0};
+  const ImpactPoint here = instantaneous_impact_point(ground, 100.0, mu, R, w);
+  CHECK(here.valid);
+  CHECK(here.time_to_impact_s == 0.0);
+  CHECK_THAT(here.lon_rad, WithinAbs(std::remainder(0.5 * kPi - w * 100.0, 2.0 * kPi), 1e-15));
 }
 
 TEST_CASE("orbit elements of known states", "[orbit]") {

@@ -5,6 +5,7 @@
 /// definition; drag and the gravity harmonics are left out, so it is an estimate (the dropped
 /// bodies' impact points, simulation/drop_body.hpp, are flown with both).
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -22,6 +23,10 @@ struct ImpactPoint {
 
 /// IIP of inertial state `s` at mission time `t_s` (the frames of core/frames.hpp: Earth-fixed
 /// longitude = inertial longitude - omega t). At or below the surface: the point below.
+/// Kepler's equation in the eccentric anomaly E, taken from the vectors without trigonometry:
+/// e cos E0 = 1 - r0/a, e sin E0 = r.v / sqrt(mu a); at r = R, e cos Ei = 1 - R/a on the
+/// descending branch (sin Ei < 0); the time of flight from the mean anomalies' difference; the
+/// impact position r f + v g with Lagrange's coefficients of Ei - E0 (docs/outputs.md).
 inline ImpactPoint instantaneous_impact_point(const InertialState& s, double t_s, double mu, double radius_m,
                                               double omega_radps) {
   ImpactPoint ip;
@@ -40,29 +45,28 @@ inline ImpactPoint instantaneous_impact_point(const InertialState& s, double t_s
   const double h2 = h.squaredNorm();
   if (!(h2 > 0.0)) return ip;  // radial motion: no orbit plane (the vertical rise); no estimate
   const double p = h2 / mu;
-  const Eigen::Vector3d e_vec = v.cross(h) / mu - r / r0;
-  const double e = e_vec.norm();
+  const double e = (v.cross(h) / mu - r / r0).norm();
   if (!(e < 1.0) || !(e > 1e-12)) return ip;  // escape, or circular: no descent to the ground
-  const double c = (p / radius_m - 1.0) / e;  // cos of the true anomaly at r = R
-  if (!(c > -1.0 && c < 1.0)) return ip;      // perigee above the ground
-  // True anomaly now, in [0, 2 pi), from the eccentricity vector and the radial velocity.
-  const Eigen::Vector3d h_hat = h / std::sqrt(h2);
-  const Eigen::Vector3d p_hat = e_vec / e, q_hat = h_hat.cross(p_hat);
-  double nu0 = std::atan2(r.dot(q_hat), r.dot(p_hat));
-  if (nu0 < 0.0) nu0 += 2.0 * kPi;
-  const double nu_i = 2.0 * kPi - std::acos(c);  // the descending crossing of r = R
-  if (!(nu_i > nu0)) return at(r, 0.0);           // numerically at the surface already
-  const double a = p / (1.0 - e * e);
-  auto mean_anomaly = [&](double nu) {
-    const double E = 2.0 * std::atan2(std::sqrt(1.0 - e) * std::sin(0.5 * nu), std::sqrt(1.0 + e) * std::cos(0.5 * nu));
-    return E - e * std::sin(E);  // wrapped below: only the difference matters
-  };
-  double dm = mean_anomaly(nu_i) - mean_anomaly(nu0);
-  while (dm < 0.0) dm += 2.0 * kPi;
-  const double tof = dm / std::sqrt(mu / (a * a * a));
-  const double r_i = p / (1.0 + e * std::cos(nu_i));
-  const Eigen::Vector3d pos = r_i * (std::cos(nu_i) * p_hat + std::sin(nu_i) * q_hat);
-  return at(pos, tof);
+  if (!(p / (1.0 + e) < radius_m)) return ip;  // perigee above the ground
+  // The semi-major axis from the energy (vis-viva), not p / (1 - e^2): near a vertical flight e
+  // is within 1e-10 of 1 and that difference would carry no digits.
+  const double a = 1.0 / (2.0 / r0 - v.squaredNorm() / mu);
+  if (!(a > 0.0)) return ip;
+  const double ec0 = 1.0 - r0 / a, es0 = r.dot(v) / std::sqrt(mu * a);  // e cos E0, e sin E0
+  double E0 = std::atan2(es0, ec0);
+  if (E0 < 0.0) E0 += 2.0 * kPi;  // [0, 2 pi), as the descending crossing's (pi, 2 pi)
+  const double eci = 1.0 - radius_m / a;  // e cos Ei
+  const double cos_i = std::max(-1.0, std::min(1.0, eci / e));
+  const double Ei = 2.0 * kPi - std::acos(cos_i);
+  if (!(Ei > E0)) return at(r, 0.0);  // numerically at the surface already
+  const double esi = -e * std::sqrt((1.0 - cos_i) * (1.0 + cos_i));  // e sin Ei
+  const double n = std::sqrt(mu / (a * a * a));
+  const double tof = ((Ei - E0) - (esi - es0)) / n;
+  // cos and sin of Ei - E0 from the two anomalies' e cos and e sin (over e^2).
+  const double e2 = e * e;
+  const double cos_d = (eci * ec0 + esi * es0) / e2, sin_d = (esi * ec0 - eci * es0) / e2;
+  const double f = 1.0 - a / r0 * (1.0 - cos_d), g = (sin_d - (esi - es0)) / n;
+  return at(f * r + g * v, tof);
 }
 
 }  // namespace mslv
