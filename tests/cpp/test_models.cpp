@@ -155,10 +155,11 @@ TEST_CASE("alpha solver: every regime against bisection, AutoDiff against the im
   for (int n = 0; n < 20000; ++n) {
     const double th = n % 7 == 0 ? 0.0 : 1e3 + 3e5 * uniform();
     const double k = n % 5 == 0 ? 0.0 : 1e5 * uniform() * uniform();
-    // Demands from tiny angles to just below the unlimited cap (pi/2): f = force at a0.
+    // Demands from tiny angles to 1.56 rad, within 0.6 deg of the unlimited cap (pi/2), where
+    // without lift the root is nearly double: f = force at a0.
     const double a0 = std::pow(10.0, -6.0 + 6.2 * uniform());
     if (th == 0.0 && k == 0.0) continue;
-    const double a_true = std::min(a0, 1.4);
+    const double a_true = std::min(a0, 1.56);
     const double f = (n % 2 ? 1.0 : -1.0) * (th * std::sin(a_true) + k * a_true);
     bool limited = true;
     const double a = solve_alpha(th, k, f, 0.0, limited);
@@ -185,28 +186,39 @@ TEST_CASE("alpha solver: every regime against bisection, AutoDiff against the im
   CHECK_FALSE(limited);
   CHECK(solve_alpha(0.0, 0.0, 1.0, 0.0, limited) == 0.0);
   CHECK(limited);
+  // At the unlimited cap without lift a demand of the whole thrust binds, whatever the rounding
+  // of the shortcut's bound (2 cap / pi is 1 + 1 ulp for some thrusts).
+  for (double t : {1.0e5, 1.2345e5, 2.8e5, 9.0e4, 3.3e3}) {
+    CHECK(solve_alpha(t, 0.0, t, 0.0, limited) == 0.5 * kPi);
+    CHECK(limited);
+  }
 
   // AutoDiff in T, k, f: the value is the plain one to the bit, the derivatives those of the implicit
-  // function a(T, k, f): da/dp = -(dg/dp) / (dg/da), g = T sin a + k a - f.
-  const double f = 3e4;
-  const double a = solve_alpha(th, k, f, 0.0, limited);
-  const AutoDiff ad = solve_alpha(AutoDiff(th, derivative_direction(0, 1.0)), AutoDiff(k, derivative_direction(1, 1.0)),
-                                  AutoDiff(f, derivative_direction(2, 1.0)), AutoDiff(0.0), limited);
-  CHECK(ad.value() == a);
-  const double dg = th * std::cos(a) + k;
-  CHECK_THAT(ad.derivatives()(0), WithinRel(-std::sin(a) / dg, 1e-13));
-  CHECK_THAT(ad.derivatives()(1), WithinRel(-a / dg, 1e-13));
-  CHECK_THAT(ad.derivatives()(2), WithinRel(1.0 / dg, 1e-13));
-  // and against a central difference of the plain solver in f
-  const double h = 1.0;
-  const double fd = (solve_alpha(th, k, f + h, 0.0, limited) - solve_alpha(th, k, f - h, 0.0, limited)) / (2.0 * h);
-  CHECK_THAT(ad.derivatives()(2), WithinRel(fd, 1e-8));
+  // function a(T, k, f): da/dp = -(dg/dp) / (dg/da), g = T sin a + k a - f, at the returned alpha.
+  // Demands that stop after one iteration (f = 1e4: alpha 2.4 deg, a last step of 1e-9 rad) and
+  // after two, and a large angle.
+  for (double f : {1e4, 3e4, 6e4, 1.9e5}) {
+    const double a = solve_alpha(th, k, f, 0.0, limited);
+    const AutoDiff ad = solve_alpha(AutoDiff(th, derivative_direction(0, 1.0)), AutoDiff(k, derivative_direction(1, 1.0)),
+                                    AutoDiff(f, derivative_direction(2, 1.0)), AutoDiff(0.0), limited);
+    CHECK(ad.value() == a);
+    const double dg = th * std::cos(a) + k;
+    CHECK_THAT(ad.derivatives()(0), WithinRel(-std::sin(a) / dg, 1e-14));
+    CHECK_THAT(ad.derivatives()(1), WithinRel(-a / dg, 1e-14));
+    CHECK_THAT(ad.derivatives()(2), WithinRel(1.0 / dg, 1e-14));
+    // and against a central difference of the plain solver in f
+    const double h = 1.0;
+    const double fd = (solve_alpha(th, k, f + h, 0.0, limited) - solve_alpha(th, k, f - h, 0.0, limited)) / (2.0 * h);
+    CHECK_THAT(ad.derivatives()(2), WithinRel(fd, 1e-8));
+  }
 }
 
 TEST_CASE("total angle of attack: |alpha| in the plane of alpha, arccos(cos a cos b) off it", "[aero]") {
   // Off the plane against the half-angle form of arccos(cos a cos b).
   for (double a : {-1.2, -0.3, -1e-9, 1e-9, 0.01, 0.7, 1.5, 3.0}) {
     CHECK_THAT(total_angle_of_attack(a, 0.0), WithinRel(std::abs(a), 1e-15));
+    // the general form in the plane of alpha, which |alpha| replaces there
+    CHECK_THAT(total_angle_of_attack(a, 0.0), WithinRel(std::atan2(std::abs(std::sin(a)), std::cos(a)), 4e-16));
     for (double b : {-0.4, 1e-3, 0.2}) {
       // sin^2(t/2) = sin^2(a/2) + cos(a) sin^2(b/2), from 1 - cos a cos b (no cancellation)
       const double sa = std::sin(0.5 * a), sb = std::sin(0.5 * b);
@@ -247,6 +259,7 @@ TEST_CASE("instantaneous impact point against a two-body fall integrated step by
     Eigen::Vector3d p = s.r_I, v = s.v_I;
     const double dt = 0.02;
     double t = 0.0;
+    bool crossed = false;
     for (int i = 0; i < 2000000; ++i) {
       const Eigen::Vector3d k1v = accel(p), k1p = v;
       const Eigen::Vector3d k2v = accel(p + 0.5 * dt * k1p), k2p = v + 0.5 * dt * k1v;
@@ -268,12 +281,14 @@ TEST_CASE("instantaneous impact point against a two-body fall integrated step by
         CHECK_THAT(ip.lat_rad, WithinAbs(std::asin(hit.z() / hit.norm()), 1e-10));
         const double lon_ef = std::remainder(std::atan2(hit.y(), hit.x()) - w * (t0 + tof), 2.0 * kPi);
         CHECK_THAT(ip.lon_rad, WithinAbs(lon_ef, 1e-10));
+        crossed = true;
         break;
       }
       p = pn;
       v = vn;
       t += dt;
     }
+    CHECK(crossed);
   }
   // No estimate for radial motion, and an orbit whose perigee clears the ground has none.
   InertialState radial;

@@ -86,10 +86,10 @@ using FlightConditions = FlightConditionsT<double>;
 /// Solves T sin(alpha) + k alpha = f for alpha (Newton; k = q S C_L_alpha >= 0), limited to
 /// |alpha| <= alpha_max (pi/2 when alpha_max <= 0). Sets `limited` when the limit binds.
 /// Newton on values from the root of the cubic T (a - a^3/6) + k a = f, stopped when the next
-/// step's quadratic-convergence estimate T |sin a| h^2 / (2 g') is below a quarter unit of alpha
-/// (one or two iterations at the gamma programs' angles). With AutoDiff one Newton step in T at
-/// the converged value gives the implicit-function derivative -(dg/dp) / (dg/dalpha), and the
-/// value is the plain iteration's.
+/// step's quadratic-convergence estimate T |sin a| h^2 / (2 g') is below 2^-54 |alpha| (a
+/// quarter to a half unit in its last place): one or two iterations at the gamma programs'
+/// angles. With AutoDiff the derivative is the implicit function's, -(dg/dp) / (dg/dalpha) at
+/// the converged alpha, and the value is the plain iteration's.
 template <class T>
 T solve_alpha(const T& thrust_N, const T& k_N, const T& f_N, const T& alpha_max_rad, bool& limited) {
   const double th = value_of(thrust_N), k = value_of(k_N), f = value_of(f_N);
@@ -101,18 +101,22 @@ T solve_alpha(const T& thrust_N, const T& k_N, const T& f_N, const T& alpha_max_
     return T(0.0);
   }
   // The largest force within the limit is T sin(cap) + k cap, and sin(cap) >= 2 cap / pi up to
-  // pi/2 (Jordan): below that bound no sine is needed to know the limit does not bind.
-  const double bound = cap_v <= 0.5 * kPi ? th * (2.0 / kPi) * cap_v + k * cap_v : 0.0;
+  // pi/2 (Jordan): below that bound no sine is needed to know the limit does not bind. The bound
+  // is lowered by 2^-50 so that its own rounding (at cap = pi/2 it equals T sin(cap) in exact
+  // arithmetic) can never put it above the force.
+  const double bound = cap_v <= 0.5 * kPi ? (th * (2.0 / kPi) + k) * cap_v * (1.0 - 0x1p-50) : 0.0;
   if (!(std::abs(f) < bound) && std::abs(f) >= th * std::sin(cap_v) + k * cap_v) {
     limited = true;
     return f > 0.0 ? cap : T(-cap);
   }
   double a = f / (th + k);
   if (std::abs(a) < 0.5) a += th * a * a * a / (6.0 * (th + k));
-  double s = 0.0, c = 1.0, dg = th + k;
-  for (int i = 0; i < 8; ++i) {
+  // Near pi/2 without lift the root is nearly double (the slope T cos a vanishes) and Newton
+  // only halves the error per step: hence the generous cap on iterations.
+  for (int i = 0; i < 64; ++i) {
+    double s = 0.0, c = 1.0;
     sin_cos(a, s, c);
-    dg = th * c + k;
+    const double dg = th * c + k;
     const double step = (th * s + k * a - f) / dg;
     a -= step;
     if (std::abs(step) < 1e-15 ||
@@ -125,9 +129,11 @@ T solve_alpha(const T& thrust_N, const T& k_N, const T& f_N, const T& alpha_max_
     return a;
   } else {
     using std::sin;
+    double s = 0.0, c = 1.0;
+    sin_cos(a, s, c);  // the slope at the converged alpha, not at the last iterate
     const T at = T(a);
     const T g = thrust_N * sin(at) + k_N * at - f_N;
-    return make_autodiff(a, T(at - g / dg).derivatives());
+    return make_autodiff(a, T(at - g / (th * c + k)).derivatives());
   }
 }
 

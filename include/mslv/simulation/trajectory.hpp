@@ -2,6 +2,7 @@
 /// Columnar trajectory: one vector per output column, names carrying units.
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -203,6 +204,7 @@ class Trajectory {
     double values[kTrajectoryColumnCount];
     std::size_t i = 0;
     for_each_column(row, [&](const char*, double value) { values[i++] = value; });
+    assert(i == kTrajectoryColumnCount);
     for (std::size_t j = 0; j < columns_.size(); ++j) columns_[j].push_back(values[source_[j]]);
   }
   std::size_t rows() const { return columns_.empty() ? 0 : columns_.front().size(); }
